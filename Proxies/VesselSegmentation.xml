@@ -7,7 +7,8 @@
         Multi-scale Hessian vesselness (ITK's HessianToObjectnessMeasureImageFilter inside
         MultiScaleHessianBasedMeasureImageFilter: the generalised Frangi measure), a threshold
         (Otsu's on the voxels with vesselness, or a value), the connected component holding the
-        seed point or else the largest, and optional hole filling. Output 0: the image with Label
+        seed point or else the largest, grown to the lumen's half-maximum edge, and optional hole
+        filling. Output 0: the image with Label
         and Vesselness. Output 1: the lumen surface in the same physical frame. With VMTK's
         vmtkimagevesselenhancement defaults (sigma 1 mm, one step, alpha = beta = 0.5, gamma 5,
         unscaled, bright) the vesselness equals VMTK's.
@@ -69,6 +70,18 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="SeedPoint" label="Seed Point" command="SetSeedPoint" number_of_elements="3" default_values="0 0 0">
         <Documentation>(mm, the image's physical frame) A point inside the vessel to keep.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GrowToEdge" label="Grow To Edge" command="SetGrowToEdge" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Grow the vesselness core out to the lumen's edge. The Hessian's response falls off inside the wall, so the thresholded vesselness alone is the vessel's core (radius about a quarter short).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EdgeFraction" label="Edge Fraction" command="SetEdgeFraction" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.01" max="0.99"/>
+        <Documentation>The edge's intensity, as the fraction of the way from the background's median intensity to that of the core's interior (0.5: the half-maximum edge).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumGrowth" label="Maximum Growth" command="SetMaximumGrowth" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>(mm) How far beyond the core the label may grow; it keeps the growth from leaking into bright neighbours.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="FillHoles" label="Fill Holes" command="SetFillHoles" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

@@ -6,6 +6,7 @@
 #include "itkDanielssonDistanceMapImageFilter.h"
 #include "itkFastMarchingImageFilter.h"
 #include "itkImageRegionConstIteratorWithIndex.h"
+#include "itkLinearInterpolateImageFunction.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -18,6 +19,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -145,6 +148,101 @@ std::vector<Index> Descend(FloatImage* time, const Index& target)
   }
   return path;
 }
+
+// The distance (mm) from a physical point to the nearest background voxel's centre: the nearest
+// of those Danielsson's vector map gives for the eight voxels around the point (exact where the
+// point is a voxel centre; the trilinear D would fall short on the ridge, D's maximum).
+template <class VectorImage>
+double BackgroundDistance(VectorImage* toBackground, const FloatImage::PointType& point)
+{
+  itk::ContinuousIndex<double, 3> x;
+  toBackground->TransformPhysicalPointToContinuousIndex(point, x);
+  const auto region = toBackground->GetLargestPossibleRegion();
+  double best = std::numeric_limits<double>::max();
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    Index voxel;
+    for (int c = 0; c < 3; ++c)
+    {
+      voxel[c] = static_cast<Index::IndexValueType>(std::floor(x[c])) + ((corner >> c) & 1);
+    }
+    if (region.IsInside(voxel))
+    {
+      FloatImage::PointType background;
+      toBackground->TransformIndexToPhysicalPoint(voxel + toBackground->GetPixel(voxel), background);
+      best = std::min(best, point.EuclideanDistanceTo(background));
+    }
+  }
+  return best;
+}
+
+// A voxel path is up to half a voxel off the lumen's axis, and where the distance map's ridge is
+// flat it wanders across it. Each point climbs the trilinear distance map within the plane normal
+// to the path (so it moves across the vessel, not along it), by at most one voxel in all.
+std::vector<std::array<double, 3>> Centre(FloatImage* distance, const std::vector<Index>& path)
+{
+  using Interpolator = itk::LinearInterpolateImageFunction<FloatImage, double>;
+  auto interpolate = Interpolator::New();
+  interpolate->SetInputImage(distance);
+  using Continuous = Interpolator::ContinuousIndexType;
+  const auto n = path.size();
+  std::vector<std::array<double, 3>> centred(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Index& before = path[i >= 2 ? i - 2 : 0];
+    const Index& after = path[std::min(i + 2, n - 1)];
+    double tangent[3], norm = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      tangent[c] = static_cast<double>(after[c] - before[c]);
+      norm += tangent[c] * tangent[c];
+    }
+    norm = std::sqrt(norm);
+    Continuous x, start;
+    for (int c = 0; c < 3; ++c)
+    {
+      tangent[c] = norm > 0 ? tangent[c] / norm : 0.0;
+      x[c] = start[c] = static_cast<double>(path[i][c]);
+    }
+    for (int iteration = 0; iteration < 8; ++iteration)
+    {
+      double gradient[3], along = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        Continuous plus = x, minus = x;
+        plus[c] += 0.5;
+        minus[c] -= 0.5;
+        if (!interpolate->IsInsideBuffer(plus) || !interpolate->IsInsideBuffer(minus))
+        {
+          gradient[c] = 0.0;
+          continue;
+        }
+        gradient[c] =
+          interpolate->EvaluateAtContinuousIndex(plus) - interpolate->EvaluateAtContinuousIndex(minus);
+        gradient[c] /= distance->GetSpacing()[c]; // per mm
+        along += gradient[c] * tangent[c];
+      }
+      double moved = 0.0;
+      Continuous next = x;
+      for (int c = 0; c < 3; ++c)
+      {
+        // a quarter voxel per step at the wall's unit slope, less near the ridge
+        next[c] += 0.25 * (gradient[c] - along * tangent[c]);
+        moved += (next[c] - start[c]) * (next[c] - start[c]);
+      }
+      if (moved > 1.0 ||
+        interpolate->EvaluateAtContinuousIndex(next) < interpolate->EvaluateAtContinuousIndex(x))
+      {
+        break;
+      }
+      x = next;
+    }
+    FloatImage::PointType q;
+    distance->TransformContinuousIndexToPhysicalPoint(x, q);
+    centred[i] = { q[0], q[1], q[2] };
+  }
+  return centred;
+}
 } // namespace
 
 vtkMRNavCenterlineExtraction::vtkMRNavCenterlineExtraction() = default;
@@ -245,6 +343,10 @@ int vtkMRNavCenterlineExtraction::RequestData(
       targets.push_back(Farthest(time, distance));
     }
 
+    auto* toBackground = map->GetVectorDistanceMap();
+    const auto& spacing = distance->GetSpacing();
+    const double wallOffset = 0.5 * std::max({ spacing[0], spacing[1], spacing[2] });
+    const double minimumRadius = 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     vtkNew<vtkCellArray> lines;
@@ -255,19 +357,22 @@ int vtkMRNavCenterlineExtraction::RequestData(
     {
       std::vector<Index> path = Descend(time, target);
       lines->InsertNextCell(static_cast<vtkIdType>(path.size()));
-      double total = 0.0, previous[3] = { 0, 0, 0 };
-      for (auto step = path.rbegin(); step != path.rend(); ++step) // source to target
+      std::reverse(path.begin(), path.end()); // source to target
+      double total = 0.0;
+      const auto centred = Centre(distance, path);
+      for (std::size_t i = 0; i < centred.size(); ++i)
       {
-        FloatImage::PointType q;
-        distance->TransformIndexToPhysicalPoint(*step, q);
-        const double p[3] = { q[0], q[1], q[2] };
-        if (step != path.rbegin())
+        const double* p = centred[i].data();
+        if (i > 0)
         {
-          total += std::sqrt(vtkMath::Distance2BetweenPoints(p, previous));
+          total += std::sqrt(vtkMath::Distance2BetweenPoints(p, centred[i - 1].data()));
         }
-        std::copy(p, p + 3, previous);
         lines->InsertCellPoint(points->InsertNextPoint(p));
-        radius->InsertNextValue(distance->GetPixel(*step));
+        FloatImage::PointType q;
+        std::copy(p, p + 3, q.Begin());
+        // The lumen's surface lies up to half a voxel nearer than the first background voxel's
+        // centre, between it and the last lumen voxel.
+        radius->InsertNextValue(std::max(BackgroundDistance(toBackground, q) - wallOffset, minimumRadius));
       }
       length->InsertNextValue(total);
     }

@@ -10,8 +10,11 @@
  * arrival time, so every line runs from the source to its target and the lines share their
  * trunk, as VMTK's centerlines do. SourcePoint and the TargetPoints (mm, the image's physical
  * frame) snap to the nearest lumen voxel; without targets the two ends of the longest geodesic
- * path are used. Point array MaximumInscribedSphereRadius (mm: D at the path's voxels), cell
- * array Length (mm). The output feeds CenterlinePCHIP.
+ * path are used. Each point is then centred: it climbs the trilinear D across the vessel (within
+ * the plane normal to the path) by at most a voxel. Point array MaximumInscribedSphereRadius
+ * (mm): D there less half the largest voxel spacing, because D reaches the first background
+ * voxel's centre and the lumen's surface lies up to half a voxel nearer. Cell array Length (mm).
+ * The output feeds CenterlinePCHIP.
  */
 #ifndef vtkMRNavCenterlineExtraction_h
 #define vtkMRNavCenterlineExtraction_h

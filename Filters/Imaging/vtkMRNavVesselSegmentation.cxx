@@ -10,6 +10,7 @@
 #include "itkMultiScaleHessianBasedMeasureImageFilter.h"
 #include "itkOtsuThresholdImageFilter.h"
 #include "itkRelabelComponentImageFilter.h"
+#include "itkSignedMaurerDistanceMapImageFilter.h"
 
 #include "vtkFloatArray.h"
 #include "vtkFlyingEdges3D.h"
@@ -22,8 +23,12 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowedSincPolyDataFilter.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 vtkStandardNewMacro(vtkMRNavVesselSegmentation);
 
@@ -33,6 +38,117 @@ using mrnav::FloatImage;
 using MaskImage = itk::Image<unsigned char, 3>;
 using LabelImage = itk::Image<unsigned int, 3>;
 using HessianImage = itk::Image<itk::SymmetricSecondRankTensor<double, 3>, 3>;
+
+/// The median of `values[i]` over the i where `take(i)`, from at most about 10^6 evenly strided
+/// samples (a median of tens of millions of voxels needs no more); NaN when none is taken.
+template <class Take>
+double StridedMedian(const float* values, std::size_t count, Take take)
+{
+  std::vector<float> sample;
+  const std::size_t stride = std::max<std::size_t>(1, count / 1000000);
+  for (std::size_t i = 0; i < count; i += stride)
+  {
+    if (take(i))
+    {
+      sample.push_back(values[i]);
+    }
+  }
+  if (sample.empty())
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  std::nth_element(sample.begin(), sample.begin() + sample.size() / 2, sample.end());
+  return sample[sample.size() / 2];
+}
+
+/// The thresholded vesselness says which structure is the vessel but not where its wall is: the
+/// Hessian's response falls off inside a wide lumen and spreads beyond a narrow one. The lumen is
+/// taken as the voxels within `growth` mm of that core whose intensity is brighter (darker) than
+/// the level `fraction` of the way from the background's median to the core interior's (0.5:
+/// the half-maximum edge), and of those the connected component that overlaps the core most.
+MaskImage::Pointer GrowToLumenEdge(FloatImage* image, MaskImage* core, double fraction, double growth)
+{
+  // Outside the core: the distance (mm) to its nearest voxel.
+  auto map = itk::SignedMaurerDistanceMapImageFilter<MaskImage, FloatImage>::New();
+  map->SetInput(core);
+  map->SetBackgroundValue(0);
+  map->SetInsideIsPositive(false);
+  map->SetSquaredDistance(false);
+  map->SetUseImageSpacing(true);
+  map->Update();
+  const float* distance = map->GetOutput()->GetBufferPointer();
+  const float* intensity = image->GetBufferPointer();
+  const unsigned char* inCore = core->GetBufferPointer();
+  const auto size = image->GetLargestPossibleRegion().GetSize();
+  const std::size_t count = size[0] * size[1] * size[2];
+  // The core's interior (its voxels whose six neighbours are core too) gives the lumen's level
+  // unblurred by the wall.
+  const std::size_t strides[3] = { 1, size[0], size[0] * size[1] };
+  auto interior = [&](std::size_t i)
+  {
+    if (!inCore[i])
+    {
+      return false;
+    }
+    std::size_t rest = i;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const std::size_t k = rest % size[axis];
+      rest /= size[axis];
+      if (k == 0 || k + 1 == size[axis] || !inCore[i - strides[axis]] || !inCore[i + strides[axis]])
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  double lumen = StridedMedian(intensity, count, interior);
+  if (std::isnan(lumen)) // a core one voxel thin has no interior
+  {
+    lumen = StridedMedian(intensity, count, [&](std::size_t i) { return inCore[i] != 0; });
+  }
+  const double background = StridedMedian(intensity, count, [&](std::size_t i) { return inCore[i] == 0; });
+  const double edge = background + fraction * (lumen - background);
+  const bool bright = lumen >= background;
+
+  auto candidates = MaskImage::New();
+  candidates->CopyInformation(core);
+  candidates->SetRegions(core->GetLargestPossibleRegion());
+  candidates->Allocate();
+  unsigned char* candidate = candidates->GetBufferPointer();
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const bool lumenLike = bright ? intensity[i] >= edge : intensity[i] <= edge;
+    candidate[i] = lumenLike && distance[i] <= growth;
+  }
+  auto components = itk::ConnectedComponentImageFilter<MaskImage, LabelImage>::New();
+  components->SetInput(candidates);
+  components->FullyConnectedOn();
+  components->Update();
+  const unsigned int* component = components->GetOutput()->GetBufferPointer();
+  std::vector<std::size_t> overlap(components->GetObjectCount() + 1, 0);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    overlap[component[i]] += inCore[i] != 0;
+  }
+  overlap[0] = 0;
+  const auto keep =
+    static_cast<unsigned int>(std::max_element(overlap.begin(), overlap.end()) - overlap.begin());
+  if (keep == 0)
+  {
+    throw std::invalid_argument(
+      "no voxel of the vessel reaches the lumen's edge intensity: lower EdgeFraction or "
+      "turn GrowToEdge off.");
+  }
+  auto select = itk::BinaryThresholdImageFilter<LabelImage, MaskImage>::New();
+  select->SetInput(components->GetOutput());
+  select->SetLowerThreshold(keep);
+  select->SetUpperThreshold(keep);
+  select->SetInsideValue(1);
+  select->SetOutsideValue(0);
+  select->Update();
+  return select->GetOutput();
+}
 } // namespace
 
 vtkMRNavVesselSegmentation::vtkMRNavVesselSegmentation()
@@ -73,6 +189,11 @@ int vtkMRNavVesselSegmentation::RequestData(
              this->NumberOfSigmaSteps >= 1))
   {
     problem = "SigmaMinimum must be > 0 mm, SigmaMaximum >= SigmaMinimum, NumberOfSigmaSteps >= 1.";
+  }
+  else if (this->GrowToEdge &&
+    !(this->EdgeFraction > 0.0 && this->EdgeFraction < 1.0 && this->MaximumGrowth >= 0.0))
+  {
+    problem = "EdgeFraction must lie strictly between 0 and 1 and MaximumGrowth must be >= 0 mm.";
   }
   if (!problem.empty())
   {
@@ -169,19 +290,20 @@ int vtkMRNavVesselSegmentation::RequestData(
     select->SetUpperThreshold(keep);
     select->SetInsideValue(1);
     select->SetOutsideValue(0);
-    MaskImage::Pointer label;
+    select->Update();
+    MaskImage::Pointer label = select->GetOutput();
+    this->UpdateProgress(0.85);
+    if (this->GrowToEdge)
+    {
+      label = GrowToLumenEdge(image, label, this->EdgeFraction, this->MaximumGrowth);
+    }
     if (this->FillHoles)
     {
       auto fill = itk::BinaryFillholeImageFilter<MaskImage>::New();
-      fill->SetInput(select->GetOutput());
+      fill->SetInput(label);
       fill->SetForegroundValue(1);
       fill->Update();
       label = fill->GetOutput();
-    }
-    else
-    {
-      select->Update();
-      label = select->GetOutput();
     }
     this->UpdateProgress(0.9);
 
@@ -259,5 +381,7 @@ void vtkMRNavVesselSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Sigma: " << this->SigmaMinimum << " - " << this->SigmaMaximum << " mm in "
      << this->NumberOfSigmaSteps << " steps\n"
      << indent << "Alpha, Beta, Gamma: " << this->Alpha << ", " << this->Beta << ", " << this->Gamma << "\n"
-     << indent << "ThresholdMode: " << (this->ThresholdMode == OTSU ? "Otsu" : "Value") << "\n";
+     << indent << "ThresholdMode: " << (this->ThresholdMode == OTSU ? "Otsu" : "Value") << "\n"
+     << indent << "GrowToEdge: " << this->GrowToEdge << " (EdgeFraction " << this->EdgeFraction
+     << ", MaximumGrowth " << this->MaximumGrowth << " mm)\n";
 }

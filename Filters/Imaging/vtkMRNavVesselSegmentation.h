@@ -5,7 +5,8 @@
  * Multi-scale Hessian vesselness (ITK's HessianToObjectnessMeasureImageFilter, ObjectDimension 1,
  * inside MultiScaleHessianBasedMeasureImageFilter: the generalised Frangi measure), then a
  * threshold (Otsu on the voxels with vesselness > 0, or ThresholdValue), the connected component
- * that holds SeedPoint (mm) or else the largest, and optional hole filling. Output 0: the image
+ * that holds SeedPoint (mm) or else the largest, grown to the lumen's half-maximum edge
+ * (GrowToEdge), and optional hole filling. Output 0: the image
  * with point arrays Label (1 vessel, 0 else) and Vesselness, on the input's grid (origin,
  * spacing and direction kept). Output 1: the lumen surface (flying edges at 0.5 of Label, in the
  * same physical frame), optionally smoothed. With SigmaMinimum = SigmaMaximum = 1, one step,
@@ -66,6 +67,21 @@ public:
   vtkGetMacro(UseSeedPoint, bool);
   vtkSetVector3Macro(SeedPoint, double);
   vtkGetVector3Macro(SeedPoint, double);
+  ///@}
+  ///@{
+  /// Grow the vesselness core to the lumen's edge: into connected voxels within MaximumGrowth mm
+  /// of it whose intensity passes the level EdgeFraction of the way from the background's median
+  /// to the core interior's (0.5: the half-maximum edge). The Hessian's response falls off inside
+  /// the wall, so without it the label is the vessel's core (radius about 25 % short).
+  vtkSetMacro(GrowToEdge, bool);
+  vtkGetMacro(GrowToEdge, bool);
+  vtkSetMacro(EdgeFraction, double);
+  vtkGetMacro(EdgeFraction, double);
+  vtkSetMacro(MaximumGrowth, double);
+  vtkGetMacro(MaximumGrowth, double);
+  ///@}
+  ///@{
+  /// Fill cavities inside the label.
   vtkSetMacro(FillHoles, bool);
   vtkGetMacro(FillHoles, bool);
   ///@}
@@ -87,6 +103,8 @@ protected:
   double ThresholdValue = 0.05;
   bool UseSeedPoint = false;
   double SeedPoint[3] = { 0.0, 0.0, 0.0 };
+  bool GrowToEdge = true;
+  double EdgeFraction = 0.5, MaximumGrowth = 2.0;
   bool FillHoles = true;
   int SurfaceSmoothingIterations = 0;
 

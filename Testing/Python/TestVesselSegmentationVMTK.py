@@ -1,9 +1,12 @@
 """Vessel Segmentation on VMTK's aorta (aorta.mha, read by ParaView's MetaImage reader): with
 vmtkimagevesselenhancement's defaults (sigma 1 mm, one step, alpha = beta = 0.5, gamma 5,
 unscaled, bright) the vesselness equals VMTK's reference to 1e-5; with the filter's own defaults
-the label covers most of the vessel segment VMTK's level sets found (aorta-final-levelset.mha,
-negative inside). Measured here: 85 % of it; the aim is 95 %, not reached yet (see README)."""
+the label covers at least 95 % of the vessel segment VMTK's level sets found
+(aorta-final-levelset.mha, negative inside), without swelling past it: within that segment's
+slab (the level set stops at two cuts across the aorta) the label's voxels outside the level set
+are under 20 % of its volume. Without GrowToEdge the label is the vesselness core (85 %)."""
 import numpy as np
+from scipy import ndimage
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkMetaImageReader
 
@@ -33,11 +36,22 @@ difference = np.abs(ours - vesselness_reference).max()
 print(f"vesselness: largest difference from VMTK {difference:.2e} (VMTK's own tolerance 0.1)")
 mt.check(ours.shape == vesselness_reference.shape and difference <= 1e-5, "VMTK's vesselness to 1e-5")
 
-segmentation = simple.VesselSegmentation(Input=image)
-label = vtk_to_numpy(simple.servermanager.Fetch(segmentation).GetPointData().GetArray("Label"))
-covered = (label[level_set < 0] > 0).mean()
-print(f"default segmentation covers {covered:.1%} of VMTK's level-set segment ({(level_set < 0).sum()} voxels)")
-mt.check(covered >= 0.80, "the label covers at least 80 % of VMTK's segment")
+inside = level_set < 0
+shape = image.GetDataInformation().GetExtent()[1::2]
+segment = inside.reshape(shape[2] + 1, shape[1] + 1, shape[0] + 1)  # z, y, x
+cuts = np.flatnonzero(segment.any(axis=(0, 2)))  # the y-range the level set spans
+slab = np.zeros_like(segment)
+slab[:, cuts[0] + 2:cuts[-1] - 1, :] = True
+near = (ndimage.binary_dilation(segment, iterations=6) & slab).ravel()
+for grow in (0, 1):
+    segmentation = simple.VesselSegmentation(Input=image, GrowToEdge=grow)
+    label = vtk_to_numpy(simple.servermanager.Fetch(segmentation).GetPointData().GetArray("Label")) > 0
+    covered = label[inside].mean()
+    extra = (label & near & ~inside).sum() / (inside & near).sum()
+    print(f"GrowToEdge {grow}: covers {covered:.1%} of VMTK's level-set segment ({inside.sum()} voxels); "
+          f"{extra:.1%} more outside it within its slab")
+mt.check(covered >= 0.95, "the default label covers at least 95 % of VMTK's segment")
+mt.check(extra < 0.2, "and swells less than 20 % past it")
 surface = simple.servermanager.Fetch(segmentation, idx=1)
 mt.check(surface.GetNumberOfPoints() > 1000, "a lumen surface")
 mt.finish()

@@ -100,6 +100,16 @@ def curvature_torsion(d1, d2, d3):
 _failures = []
 
 
+def probe(image, positions, name):
+    """The point array `name` of `image` interpolated trilinearly at (n, 3) positions."""
+    from vtkmodules.vtkFiltersCore import vtkProbeFilter
+    probe_filter = vtkProbeFilter()
+    probe_filter.SetInputData(polylines([positions]))
+    probe_filter.SetSourceData(image)
+    probe_filter.Update()
+    return point_array(probe_filter.GetOutput(), name)
+
+
 def check(ok, what):
     """Records a failed check (and says which); finish() then fails the test."""
     if not ok:

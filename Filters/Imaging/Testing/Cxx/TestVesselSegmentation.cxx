@@ -11,6 +11,7 @@
 #include "vtkPolyData.h"
 
 #include <cmath>
+#include <functional>
 #include <string>
 
 namespace
@@ -46,16 +47,16 @@ vtkSmartPointer<vtkImageData> Tube(bool withScalars = true)
   return image;
 }
 
-void ExpectError(const char* label, vtkImageData* input, const std::string& fragment, bool seed = false)
+void ExpectError(const char* label, vtkImageData* input, const std::string& fragment,
+  const std::function<void(vtkMRNavVesselSegmentation*)>& setup = {})
 {
   vtkNew<vtkMRNavVesselSegmentation> f;
   vtkNew<MRNavErrorCounter> errors;
   f->AddObserver(vtkCommand::ErrorEvent, errors);
   f->SetInputData(input);
-  if (seed)
+  if (setup)
   {
-    f->SetUseSeedPoint(true);
-    f->SetSeedPoint(10.2, 20.2, 30.2); // a corner: background
+    setup(f);
   }
   f->Update();
   MRNavCheck(errors->Count == 1 && errors->Message.find(fragment) != std::string::npos,
@@ -95,7 +96,7 @@ int TestVesselSegmentation(int, char*[])
   MRNavCheck(out->GetPointData()->GetArrayName(0) == std::string("Label"), "Label is the first array");
   if (label)
   {
-    int inside = 0, found = 0, outsideFound = 0;
+    int inside = 0, found = 0, outsideFound = 0, lumen = 0, lumenFound = 0, beyondWall = 0;
     for (int k = 0; k < 30; ++k)
     {
       for (int j = 0; j < 30; ++j)
@@ -107,12 +108,18 @@ int TestVesselSegmentation(int, char*[])
           inside += r < 1.5;
           found += r < 1.5 && labelled;
           outsideFound += r > 3.5 && labelled;
+          lumen += r < 2.0;
+          lumenFound += r < 2.0 && labelled;
+          beyondWall += r > 2.0 && labelled;
         }
       }
     }
     MRNavCheck(found > 0.95 * inside,
       "the label covers the tube's core: " + std::to_string(found) + " of " + std::to_string(inside));
     MRNavCheck(outsideFound == 0, "nothing far outside the tube is labelled");
+    MRNavCheck(lumenFound == lumen && beyondWall == 0,
+      "grown to the edge, the label is the tube's lumen: " + std::to_string(lumenFound) + " of " +
+        std::to_string(lumen) + ", " + std::to_string(beyondWall) + " beyond the wall");
   }
   MRNavCheck(out->GetDirectionMatrix()->GetElement(0, 1) == 1.0, "the direction matrix is kept");
   vtkPolyData* surface = vtkPolyData::SafeDownCast(f->GetOutputDataObject(1));
@@ -134,6 +141,15 @@ int TestVesselSegmentation(int, char*[])
   zeros->Fill(0.0);
   flat->GetPointData()->SetScalars(zeros);
   ExpectError("2-D image", flat, "at least 3 voxels");
-  ExpectError("seed in the background", Tube(), "is not in a vessel", true);
+  ExpectError("seed in the background", Tube(), "is not in a vessel",
+    [](vtkMRNavVesselSegmentation* f)
+    {
+      f->SetUseSeedPoint(true);
+      f->SetSeedPoint(10.2, 20.2, 30.2); // a corner: background
+    });
+  ExpectError("edge fraction 1", Tube(), "EdgeFraction must lie",
+    [](vtkMRNavVesselSegmentation* f) { f->SetEdgeFraction(1.0); });
+  ExpectError("negative growth", Tube(), "MaximumGrowth must be",
+    [](vtkMRNavVesselSegmentation* f) { f->SetMaximumGrowth(-1.0); });
   return MRNavFailures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }
