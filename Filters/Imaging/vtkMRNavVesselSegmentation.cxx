@@ -37,7 +37,7 @@ namespace
 using mrnav::FloatImage;
 using MaskImage = itk::Image<unsigned char, 3>;
 using LabelImage = itk::Image<unsigned int, 3>;
-using HessianImage = itk::Image<itk::SymmetricSecondRankTensor<double, 3>, 3>;
+using HessianImage = itk::Image<itk::SymmetricSecondRankTensor<float, 3>, 3>;
 
 /// The median of `values[i]` over the i where `take(i)`, from at most about 10^6 evenly strided
 /// samples (a median of tens of millions of voxels needs no more); NaN when none is taken.

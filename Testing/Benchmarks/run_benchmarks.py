@@ -6,7 +6,10 @@ CenterlinePCHIP: a 400-point centerline resampled to 10^6 points; SciPy's vector
 PchipInterpolator (construction and evaluation) on the same job is the baseline (best of 7).
 MRbotNavigationSimulator: integration steps per second of a 100 s navigation at 1e-4 s steps,
 open loop and SeedPID, against a straightforward NumPy loop of the same open-loop model
-(numpy_navigation.py). DbDtCalculator: seconds for 10^7 samples. Times on shared machines are
+(numpy_navigation.py). DbDtCalculator: seconds for 10^7 samples. Imaging: Vessel Segmentation
+(defaults) plus Centerline Extraction on synthetic angiograms of 256^3 (one thread and two, the
+same-run comparison) and 512 x 512 x 200 voxels: seconds and peak memory against the aim of one
+minute and 4 GB. Times on shared machines are
 noisy; the ratios are what to read.
 """
 import os
@@ -31,9 +34,10 @@ def scipy_points_per_second(samples, repeats=7):
     return samples / best
 
 
-def run(build, name):
+def run(build, name, *arguments):
     program = os.path.join(build, "bin", name)
-    lines = subprocess.run([program], check=True, capture_output=True, text=True).stdout.split("\n")
+    lines = subprocess.run([program, *map(str, arguments)], check=True, capture_output=True,
+                           text=True).stdout.split("\n")
     return dict((k, float(v)) for k, v in (line.split() for line in lines if line.strip()))
 
 
@@ -60,6 +64,23 @@ def dbdt(build):
           f"{results['dbdt_filter_seconds']:.3f} s")
 
 
+def imaging(build):
+    print("Imaging: Vessel Segmentation + Centerline Extraction (synthetic tree, 0.4 mm voxels); "
+          "aim for 512 x 512 x 200: under 60 s and 4 GB")
+    print(f"  {'volume':14s} {'threads':>7s} {'segment s':>9s} {'centerline s':>12s} {'total s':>8s} "
+          f"{'peak MB':>8s} {'MB/Mvoxel':>9s}")
+    totals = {}
+    for size, threads in (((256, 256, 256), 1), ((256, 256, 256), 2), ((512, 512, 200), 2)):
+        r = run(build, "BenchmarkImaging", *size, threads)
+        total = r["segmentation_seconds"] + r["centerline_seconds"]
+        totals[(size, threads)] = total
+        print(f"  {'x'.join(map(str, size)):14s} {threads:7d} {r['segmentation_seconds']:9.1f} "
+              f"{r['centerline_seconds']:12.1f} {total:8.1f} {r['peak_megabytes']:8.0f} "
+              f"{r['peak_megabytes'] / (r['voxels'] / 1e6):9.1f}")
+    one, two = totals[((256, 256, 256), 1)], totals[((256, 256, 256), 2)]
+    print(f"  two threads on 256^3: {one / two:.2f}x one thread (parallel efficiency {one / two / 2:.0%})")
+
+
 def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
     results = run(build, "BenchmarkCenterlinePCHIP")
@@ -72,6 +93,7 @@ def main():
         print(f"  {name:28s} {rate / 1e6:8.1f} {rate / baseline:9.2f}")
     navigation(build)
     dbdt(build)
+    imaging(build)
 
 
 if __name__ == "__main__":
