@@ -19,6 +19,10 @@
       <OutputPort name="Series" index="1"/>
       <OutputPort name="Sphere" index="2"/>
       <OutputPort name="GradientWaveform" index="3"/>
+      <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
+        <TimeStepsInformationHelper/>
+        <Documentation>The sphere's animation times: one per tracking period up to Max Time.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxSlewRate" label="Max Slew Rate" command="SetMaxSlewRate" number_of_elements="1" default_values="200">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(T/m/s) Gradients move between commands as ramps no steeper than this.</Documentation>

@@ -73,8 +73,8 @@ int vtkMRNavNavigationSimulator::FillOutputPortInformation(int port, vtkInformat
 int vtkMRNavNavigationSimulator::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  // The sphere (port 2) is time-aware: one step per tracking period, up to MaxTime.
-  vtkInformation* info = outputVector->GetInformationObject(2);
+  // The sphere (port 2) is time-aware: one step per tracking period, up to MaxTime. Port 0
+  // carries the same steps so that ParaView's time keeper (which reads port 0) animates it.
   const double period = this->TrackingPeriod > 0.0 ? this->TrackingPeriod : 0.1;
   const std::size_t count = static_cast<std::size_t>(
     std::min(100000.0, std::max(1.0, std::floor(std::max(this->MaxTime, 0.0) / period)) + 1));
@@ -83,9 +83,13 @@ int vtkMRNavNavigationSimulator::RequestInformation(
   {
     steps[i] = i * period;
   }
-  info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(), static_cast<int>(count));
   const double range[2] = { 0.0, steps.back() };
-  info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  for (int port : { 0, 2 })
+  {
+    vtkInformation* info = outputVector->GetInformationObject(port);
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(), static_cast<int>(count));
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
   return 1;
 }
 

@@ -1,7 +1,9 @@
-"""The main job, `pvpython -m mrnav.study`, on the bundled phantom: every file is there, the
-pictures are real PNGs of the expected size, the CSV and summary agree with the path it
-wrote, the state file reloads the pipeline, and bad input gives one sentence, exit 2 and no
-output folder."""
+"""The main job, `pvpython -m mrnav.study`. With no arguments (the bundled phantom study: the
+synthetic angiogram, its inlet and both outlets) every file is there, the pictures are real PNGs
+of the expected size, the CSV agrees with the path it wrote, study.json holds both lines, the
+twelve scenarios and a verdict whose reasons follow from them, and the state file reloads the
+whole pipeline. On the seed vessel without gravity the verdict is navigable and safe, exit 0.
+Bad input gives one sentence, exit 2 and no output folder."""
 import csv
 import json
 import os
@@ -16,21 +18,21 @@ import mrnav
 import mrnav_testing as mt
 
 
-
 def study(*arguments):
     return subprocess.run([shutil.which("pvpython"), "-m", "mrnav.study", *arguments],
-                          capture_output=True, text=True, timeout=300)
+                          capture_output=True, text=True, timeout=600)
 
 
 work = tempfile.mkdtemp(prefix="mrnav-study-test-")
 output = os.path.join(work, "out")
 run = study("--output", output)
 # On failure show the start of stderr (VTK's message), not only the backtrace that ends it.
-mt.check(run.returncode == 0, f"the study exits 0 (got {run.returncode}): {run.stderr[:1500]} ... {run.stderr[-500:]}")
-mt.check("[6/6]" in run.stdout, "progress is shown")
-expected = ["centerline-geometry.csv", "curvature.png", "figures", "path.vtp", "study.pvsm", "summary.json",
+mt.check(run.returncode in (0, 1), f"the study completes (got {run.returncode}): {run.stderr[:1500]} ... {run.stderr[-500:]}")
+mt.check("[9/9]" in run.stdout, "progress is shown")
+expected = ["centerline-geometry.csv", "curvature.png", "figures", "path.vtp", "study.json", "study.pvsm",
             "view.png"]
 mt.check(sorted(os.listdir(output)) == expected if os.path.isdir(output) else False, f"files {expected}")
+mt.check(sorted(os.listdir(os.path.join(output, "figures"))) == ["line-0", "line-1"], "figures per line")
 mt.check(not [f for f in os.listdir(work) if ".partial-" in f], "no partial folder left behind")
 
 for picture, size in (("view.png", (1200, 800)), ("curvature.png", (800, 600))):
@@ -58,33 +60,65 @@ for column, values in (("Abscissa_mm", mt.point_array(path, "Abscissa")),
     got = np.array([float(r[column]) for r in rows])
     mt.check(np.allclose(got, values[ids], rtol=1e-10, atol=1e-12), f"CSV column {column} equals path.vtp")
 
-with open(os.path.join(output, "summary.json")) as stream:
-    summary = json.load(stream)
+with open(os.path.join(output, "study.json")) as stream:
+    result = json.load(stream)
 lengths = mt.cell_array(path, "Length")
-mt.check(len(summary["lines"]) == 2 and np.allclose([l["length_mm"] for l in summary["lines"]], lengths),
-      "summary lengths equal the Length cell array")
+mt.check(len(result["lines"]) == 2 and np.allclose([l["length_mm"] for l in result["lines"]], lengths),
+         "study.json's lengths equal the Length cell array")
 mt.check(120 < lengths.min() and lengths.max() < 135, f"phantom lines are 120-135 mm long ({lengths})")
-mt.check(len(summary["navigation"]) == 6 and all(r["SafetyMode"] == "Normal" for r in summary["navigation"]),
-      "six navigation scenarios, ramps planned in normal mode")
-mt.check(all(r["CompliantNormal"] == "yes" for r in summary["navigation"]), "normal mode holds in every scenario")
-mt.check(os.path.isfile(os.path.join(output, "figures", "safety-summary.csv")), "the safety summary is written")
+scenarios = result["scenarios"]
+mt.check(len(scenarios) == 12 and all(r["SafetyMode"] == "Normal" for r in scenarios),
+         "twelve scenarios (2 lines x 3 flows x 2 Tp), ramps planned in normal mode")
+verdict = result["verdict"]
+mt.check(verdict["safe"] == all(r["CompliantNormal"] == "yes" for r in scenarios), "safe iff every scenario complies")
+blocked = [line["navigability"]["Navigable"] == 0 for line in result["lines"]]
+mt.check(verdict["navigable"] == (not any(blocked) and all(r["Reached"] and not r["WallContacts"] for r in scenarios)),
+         "navigable iff every line is navigable and every run arrives without touching the wall")
+mt.check(len(verdict["reasons"]) == sum(blocked) + sum(1 for r in scenarios if not r["Reached"] or r["WallContacts"])
+         + sum(1 for r in scenarios if r["CompliantNormal"] != "yes"), "one reason per failure")
+mt.check(run.returncode == (0 if verdict["navigable"] and verdict["safe"] else 1), "the exit status is the verdict")
+# At 1 ml/s the phantom's narrow branches need more than 40 mT/m to hold the sphere back.
+mt.check(not verdict["navigable"] and "need more than the maximum gradient" in verdict["reasons"][0],
+         f"the phantom is not navigable at 40 mT/m, and says why ({verdict['reasons'][:1]})")
+print(f"phantom verdict: navigable {verdict['navigable']}, safe {verdict['safe']}; {verdict['reasons'][0]}")
 
 # The state reopens the pipeline (with the plugin loaded first, as in the GUI).
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
 simple.LoadState(os.path.join(output, "study.pvsm"))
 names = {key[0] for key in simple.GetSources()}
-mt.check({"Centerline", "Path", "Lumen"} <= names, f"state holds Centerline, Path and Lumen ({names})")
+wanted = {"Image", "Vessel", "Centerline", "Path", "Corridor", "Navigation0", "Navigation1"}
+mt.check(wanted <= names, f"the state holds the whole pipeline {sorted(wanted)} ({sorted(names)})")
 reloaded = simple.FindSource("Path")
 reloaded.UpdatePipeline()
-mt.check(reloaded.GetDataInformation().GetNumberOfPoints() == path.GetNumberOfPoints(), "state path re-executes")
+mt.check(reloaded.GetDataInformation().GetNumberOfPoints() == path.GetNumberOfPoints(), "the state's path re-executes")
+simple.FindSource("Navigation0").UpdatePipelineInformation()
+steps = simple.GetTimeKeeper().TimestepValues
+mt.check(len(steps) > 10, f"the sphere is animated over time ({len(steps)} steps)")
+
+# The seed's vessel without gravity: navigable and safe, exit 0.
+seed_output = os.path.join(work, "seed")
+run = study("--centerline", mrnav.sample_path("seed-path.vtp"), "--gravity=0,0,0", "--flows", "Steady",
+            "--output", seed_output)
+with open(os.path.join(seed_output, "study.json")) as stream:
+    seed_verdict = json.load(stream)["verdict"]
+mt.check(run.returncode == 0 and seed_verdict["navigable"] and seed_verdict["safe"] and not seed_verdict["reasons"],
+         f"the seed vessel without gravity is navigable and safe, exit 0 (got {run.returncode}, {seed_verdict})")
 
 # Bad input: one sentence, exit 2, nothing written.
-for arguments, fragment in ((["--centerline", os.path.join(work, "missing.vtp")], "does not exist"),
-                            (["--step-length", "-1"], "greater than 0"),
-                            (["--output", "/proc/mrnav/out"], "cannot write the output folder")):
-    bad_output = arguments[-1] if arguments[0] == "--output" else os.path.join(work, "bad")
-    run = study(*arguments) if arguments[0] == "--output" else study(*arguments, "--output", bad_output)
+phantom = mrnav.sample_path("phantom-mra.mha")
+inlet = ["--image", phantom, "--start=0,1,0"]
+outlet = "--target=12.2,122,16.6"
+for arguments, fragment in ((["--image", os.path.join(work, "missing.nii.gz"), "--start=0,0,0", "--target=1,1,1"],
+                             "does not exist"),
+                            (["--study", os.path.join(work, "missing.json")], "does not exist"),
+                            (inlet + ["--target=500,0,0"], "lies outside the image"),
+                            (["--image", phantom, "--start=-30,20,20", outlet], "is not in a vessel"),
+                            (inlet + ["--target=1,2"], "not three comma-separated numbers"),
+                            (inlet + [outlet, "--step-length", "-1"], "greater than 0"),
+                            (inlet + [outlet, "--output", "/proc/mrnav/out"], "cannot write the output folder")):
+    bad_output = arguments[-1] if "--output" in arguments else os.path.join(work, "bad")
+    run = study(*arguments) if "--output" in arguments else study(*arguments, "--output", bad_output)
     message = run.stderr.strip().splitlines()
     mt.check(run.returncode == 2, f"{arguments}: exit 2 (got {run.returncode})")
     mt.check(len(message) == 1 and fragment in message[0], f"{arguments}: one sentence with '{fragment}': {message}")

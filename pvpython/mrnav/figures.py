@@ -44,35 +44,46 @@ def _write(path, header, rows):
             writer.writerow([f"{v:.12g}" if isinstance(v, float) else v for v in row])
 
 
-def run_scenarios(path_source, safety_mode="None", gravity=(0.0, 0.0, 0.0), path_index=0):
-    """Runs the six scenarios; returns {(flow, tp): dict of fetched outputs} and the waveforms."""
+def run_scenarios(path_source, safety_mode="None", gravity=(0.0, 0.0, 0.0), path_index=0, flows=FLOWS,
+                  periods=TRACKING_PERIODS, sphere_radius=0.3):
+    """Runs every flow x tracking period on line `path_index`; returns {(flow, tp): dict of fetched
+    outputs} and the waveforms. The proxies it makes are deleted again."""
     from paraview import simple
     results, waveforms = {}, {}
-    for flow in FLOWS:
+    for flow in flows:
         waveform = simple.BloodFlowWaveform(Preset=flow, MeanFlowRate=1.0, Duration=120)
         waveforms[flow] = simple.servermanager.Fetch(waveform)
-        for tp in TRACKING_PERIODS:
+        for tp in periods:
             run = simple.MRbotNavigationSimulator(Path=path_source, Flow=waveform, PathIndex=path_index,
-                                                  TrackingPeriod=tp, Gravity=list(gravity), SafetyMode=safety_mode)
+                                                  TrackingPeriod=tp, Gravity=list(gravity), SafetyMode=safety_mode,
+                                                  SphereRadius=sphere_radius)
             dbdt = simple.DbDtCalculator(Input=simple.OutputPort(run, 3))
             results[(flow, tp)] = {"trajectory": simple.servermanager.Fetch(run),
                                    "series": simple.servermanager.Fetch(run, idx=1),
                                    "dbdt": simple.servermanager.Fetch(dbdt)}
+            simple.Delete(dbdt)
+            simple.Delete(run)
+        simple.Delete(waveform)
     return results, waveforms
 
 
-def write_figures(folder, path_data, results, waveforms, safety_mode="None"):
+def write_figures(folder, path_data, results, waveforms, safety_mode="None", path_index=0):
     import matplotlib
     matplotlib.use("Agg")
     from matplotlib import pyplot
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     os.makedirs(folder, exist_ok=True)
-    abscissa = vtk_to_numpy(path_data.GetPointData().GetArray("Abscissa"))
-    curvature = vtk_to_numpy(path_data.GetPointData().GetArray("Curvature"))
+    cells = path_data.GetLines()
+    offsets = vtk_to_numpy(cells.GetOffsetsArray())
+    ids = vtk_to_numpy(cells.GetConnectivityArray())[offsets[path_index]:offsets[path_index + 1]]
+    abscissa = vtk_to_numpy(path_data.GetPointData().GetArray("Abscissa"))[ids]
+    curvature = vtk_to_numpy(path_data.GetPointData().GetArray("Curvature"))[ids]
+    flows = [flow for flow in FLOWS if flow in waveforms]
+    periods = sorted({tp for (_, tp) in results})
     _write(os.path.join(folder, "curvature.csv"), ["Abscissa_mm", "Curvature_per_mm"], zip(abscissa, curvature))
     summary = []
-    for flow in FLOWS:
+    for flow in flows:
         time, rate = _column(waveforms[flow], "Time"), _column(waveforms[flow], "FlowRate")
         _write(os.path.join(folder, f"{flow.lower()}-flow.csv"), ["Time_s", "FlowRate_ml_per_s"], zip(time, rate))
         figure, axes = pyplot.subplots(5, 1, figsize=(9, 12))
@@ -81,14 +92,14 @@ def write_figures(folder, path_data, results, waveforms, safety_mode="None"):
         axes[0].set_ylabel("curvature (1/mm)")
         axes[0].set_title(f"(a) path curvature — {flow} flow")
         gradient_rows, dbdt_rows = [], []
-        end = max(_field(results[(flow, tp)]["trajectory"], "TimeToTarget") for tp in TRACKING_PERIODS)
+        end = max(_field(results[(flow, tp)]["trajectory"], "TimeToTarget") for tp in periods)
         end = end if end > 0 else time[-1]
         shown = time <= end
         axes[1].plot(time[shown], rate[shown], color="black")
         axes[1].set_ylabel("flow (ml/s)")
         axes[1].set_title("(b) blood flow")
         dbdt_figure, dbdt_axes = pyplot.subplots(3, 1, figsize=(9, 8), sharex=True)
-        for tp in TRACKING_PERIODS:
+        for tp in periods:
             series, dbdt = results[(flow, tp)]["series"], results[(flow, tp)]["dbdt"]
             t, g = _column(series, "Time"), _column(series, "Gradient")
             for i in range(len(t)):
@@ -97,8 +108,8 @@ def write_figures(folder, path_data, results, waveforms, safety_mode="None"):
             for i in range(len(td)):
                 dbdt_rows.append((tp, td[i], d[i, 0], d[i, 1], d[i, 2]))
             for axis, name in enumerate("xyz"):
-                axes[2 + axis].plot(t, g[:, axis], color=COLOURS[tp], label=f"Tp = {tp * 1e3:.0f} ms")
-                dbdt_axes[axis].plot(td, d[:, axis], color=COLOURS[tp], label=f"Tp = {tp * 1e3:.0f} ms",
+                axes[2 + axis].plot(t, g[:, axis], color=COLOURS.get(tp), label=f"Tp = {tp * 1e3:.0f} ms")
+                dbdt_axes[axis].plot(td, d[:, axis], color=COLOURS.get(tp), label=f"Tp = {tp * 1e3:.0f} ms",
                                      drawstyle="steps-post")
             summary.append(summary_row(flow, tp, safety_mode, results[(flow, tp)]))
         for axis, name in enumerate("xyz"):
@@ -120,18 +131,18 @@ def write_figures(folder, path_data, results, waveforms, safety_mode="None"):
         _write(os.path.join(folder, f"{flow.lower()}-dbdt.csv"),
                ["TrackingPeriod_s", "Time_s", "DbDtX_T_per_s", "DbDtY_T_per_s", "DbDtZ_T_per_s"], dbdt_rows)
     _write(os.path.join(folder, "safety-summary.csv"), SUMMARY_COLUMNS, summary)
-    write_report(os.path.join(folder, "report.html"), summary)
+    write_report(os.path.join(folder, "report.html"), summary, flows)
     return summary
 
 
-def write_report(path, summary):
+def write_report(path, summary, flows=FLOWS):
     """A page with the safety summary and the figures, for a person to read."""
     import html
     head = "".join(f"<th>{html.escape(c)}</th>" for c in SUMMARY_COLUMNS)
     body = "".join("<tr>" + "".join(f"<td>{html.escape(f'{v:.4g}' if isinstance(v, float) else str(v))}</td>"
                                     for v in row) + "</tr>" for row in summary)
     pictures = "".join(f'<h2>{flow} flow</h2><img src="{flow.lower()}-navigation.png">'
-                       f'<img src="{flow.lower()}-dbdt.png">' for flow in FLOWS)
+                       f'<img src="{flow.lower()}-dbdt.png">' for flow in flows)
     with open(path, "w") as stream:
         stream.write("<!DOCTYPE html><html><head><meta charset='utf-8'><title>MRNav navigation and safety</title>"
                      "<style>table{border-collapse:collapse;font:12px sans-serif}td,th{border:1px solid #999;"

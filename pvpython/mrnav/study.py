@@ -1,20 +1,24 @@
-"""The MRNav study: `pvpython -m mrnav.study [options]` (pvpython/ on PYTHONPATH).
+"""The MRNav planning study: `pvpython -m mrnav.study [options]` (pvpython/ on PYTHONPATH).
 
-It resamples a centerline (by default the bundled synthetic phantom) with the Centerline PCHIP
-filter, navigates the seed's sphere along its first line under the three seed flows and both
-tracking periods, checks the gradients' dB/dt, and writes, into one output folder:
+From an angiogram, a start point and one or more targets (mm, the image's LPS frame), or a saved
+study file, or a centerline: Medical Image Reader -> Vessel Segmentation (the component holding
+the start) -> Centerline Extraction (start to every target) -> Centerline PCHIP -> Virtual
+Fixture Tube -> Navigability Map -> the navigation of the sphere along every line under each
+flow and tracking period asked for -> dB/dt against IEC 60601-2-33. With no arguments it runs
+Data/phantom-study.json: the bundled synthetic angiogram, its inlet and both outlets.
 
-  path.vtp                  the resampled path with every point and cell array
-  centerline-geometry.csv   Line, Abscissa, X, Y, Z, Radius, Curvature, Torsion per sample
-  curvature.png             curvature and radius along each line
-  view.png                  3-D view: the vessel lumen as a tube, the path coloured by curvature
-  study.pvsm                a ParaView state that reopens the pipeline in the GUI
-  summary.json              inputs, software versions, per-line length, tortuosity, curvature,
-                            and every navigation scenario's results
-  figures/                  the seed's figures and the safety summary for line 0 (mrnav.figures)
+Written into the output folder:
+  study.pvsm                a ParaView state: vessel surface, the white intended path and
+                            corridor, the red actual paths and the sphere animated over time
+  view.png                  the 3-D view of that state
+  study.json                inputs, software versions, per-line geometry and navigability,
+                            every scenario's results, and the verdict with its reasons
+  path.vtp, centerline-geometry.csv, curvature.png   the planned path and its geometry
+  figures/line-N/           the seed's figures, CSVs, safety-summary.csv and report.html per line
 
 The folder is written under a temporary name and renamed when complete, so a failed run never
-leaves a folder that looks finished. Exit status: 0 done, 2 bad input (one sentence on stderr).
+leaves a folder that looks finished. Exit status: 0 navigable and safe, 1 not navigable or not
+safe (the reasons are in study.json and on stdout), 2 bad input (one sentence on stderr).
 """
 import argparse
 import csv
@@ -27,26 +31,95 @@ import tempfile
 
 import mrnav
 
-BAD_INPUT = 2
+NAVIGABLE_AND_SAFE, NOT_NAVIGABLE_OR_UNSAFE, BAD_INPUT = 0, 1, 2
 CURVATURE_METHODS = ("Smooth", "SeedPCHIP", "Discrete")
+SUPINE_GRAVITY = (0.0, 9.81, 0.0)  # m/s^2: a supine patient's posterior, +y in LPS
 
 
 class StudyError(Exception):
     """Bad input: the message is one sentence that says what is wrong and what to do."""
 
 
+def point(text):
+    """X,Y,Z as three numbers."""
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        values = []
+    if len(values) != 3:
+        raise argparse.ArgumentTypeError(f"'{text}' is not three comma-separated numbers X,Y,Z")
+    return values
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):  # one sentence and exit 2, as for any bad input
+        raise StudyError(f"{message} (see --help).")
+
+
 def parse_arguments(argv):
-    parser = argparse.ArgumentParser(prog="pvpython -m mrnav.study", description=__doc__.split("\n\n")[0],
+    from mrnav import figures
+    parser = Parser(prog="pvpython -m mrnav.study", description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--centerline", default=mrnav.sample_path("phantom-centerline.vtp"),
-                        help="centerline polydata (.vtp) in mm (default: the bundled phantom)")
+    source = parser.add_argument_group("what to plan (default: --study Data/phantom-study.json)")
+    source.add_argument("--study", help="a saved study (JSON: image, start, targets, and any option below)")
+    source.add_argument("--image", help="an angiogram: NIfTI, NRRD, MetaImage or a DICOM series")
+    source.add_argument("--start", type=point, metavar="X,Y,Z",
+                        help="where the sphere starts (mm, the image's LPS frame); write --start=X,Y,Z "
+                             "when X is negative (pvpython takes -12.5 for one of its own options)")
+    source.add_argument("--target", type=point, action="append", metavar="X,Y,Z",
+                        help="where it must go (mm); repeat for several targets")
+    source.add_argument("--centerline", help="plan on a centerline polydata (.vtp, mm) instead of an image")
     parser.add_argument("--output", default="mrnav-output", help="output folder (default: %(default)s)")
-    parser.add_argument("--step-length", type=float, default=0.1, help="resampling step in mm (default 0.1)")
-    parser.add_argument("--curvature-method", choices=CURVATURE_METHODS, default="Smooth")
-    parser.add_argument("--smoothing-iterations", type=int, default=0)
-    parser.add_argument("--safety-mode", choices=("None", "Normal", "FirstLevel"), default="Normal",
+    parser.add_argument("--flows", nargs="+", choices=figures.FLOWS, help="flow presets (default: all three)")
+    parser.add_argument("--tracking-periods", type=float, nargs="+", help="Tp in s (default: 0.1 0.2)")
+    parser.add_argument("--sphere-radius", type=float, help="mm (default 0.3, the seed's sphere)")
+    parser.add_argument("--gravity", type=point, metavar="GX,GY,GZ",
+                        help="m/s^2 in the image frame (default 0,9.81,0: a supine patient, LPS)")
+    parser.add_argument("--safety-mode", choices=("None", "Normal", "FirstLevel"),
                         help="IEC 60601-2-33 mode the gradient ramps are planned in (default Normal)")
-    return parser.parse_args(argv)
+    parser.add_argument("--step-length", type=float, help="resampling step in mm (default 0.1)")
+    parser.add_argument("--curvature-method", choices=CURVATURE_METHODS, help="default Smooth")
+    parser.add_argument("--smoothing-iterations", type=int,
+                        help="Laplacian passes of the path (default 20 from an image, 0 from a centerline)")
+    options = parser.parse_args(argv)
+    if not (options.study or options.image or options.centerline):
+        options.study = mrnav.sample_path("phantom-study.json")
+    if options.study:
+        load_study_file(options)
+    if options.centerline and options.image:
+        raise StudyError("give either an image or a centerline, not both.")
+    defaults = {"flows": list(figures.FLOWS), "tracking_periods": list(figures.TRACKING_PERIODS),
+                "sphere_radius": 0.3, "gravity": list(SUPINE_GRAVITY), "safety_mode": "Normal", "step_length": 0.1,
+                "curvature_method": "Smooth", "smoothing_iterations": 0 if options.centerline else 20}
+    for key, value in defaults.items():
+        if getattr(options, key) is None:
+            setattr(options, key, value)
+    return options
+
+
+def load_study_file(options):
+    """Fills the options a study file gives and the command line does not (paths relative to it)."""
+    if not os.path.isfile(options.study):
+        raise StudyError(f"the study file {options.study} does not exist; pass --study FILE.json or --image.")
+    try:
+        with open(options.study) as stream:
+            study = json.load(stream)
+    except (OSError, ValueError) as error:
+        raise StudyError(f"cannot read the study file {options.study} ({error}); it must be JSON.")
+    if not isinstance(study, dict):
+        raise StudyError(f"the study file {options.study} must hold a JSON object with image, start and targets.")
+    folder = os.path.dirname(os.path.abspath(options.study))
+    for key in ("image", "centerline"):
+        if getattr(options, key) is None and study.get(key):
+            setattr(options, key, os.path.join(folder, study[key]))
+    if options.start is None and "start" in study:
+        options.start = study["start"]
+    if options.target is None and "targets" in study:
+        options.target = study["targets"]
+    for key in ("flows", "tracking_periods", "sphere_radius", "gravity", "safety_mode", "step_length",
+                "curvature_method", "smoothing_iterations"):
+        if getattr(options, key) is None and key in study:
+            setattr(options, key, study[key])
 
 
 def progress(step, total, message):
@@ -88,15 +161,64 @@ def ensure_display(argv):
 
 
 def check_inputs(options):
-    if not os.path.isfile(options.centerline):
+    from mrnav import figures
+    if options.image:
+        if not os.path.exists(options.image):
+            raise StudyError(f"the image {options.image} does not exist; pass --image FILE (or a DICOM folder).")
+        if options.start is None or not options.target:
+            raise StudyError("an image needs a start point and at least one target: --start=X,Y,Z --target=X,Y,Z.")
+        for p in [options.start] + list(options.target):
+            if not (isinstance(p, list) and len(p) == 3 and all(isinstance(v, (int, float)) for v in p)):
+                raise StudyError(f"the point {p} is not three numbers (mm).")
+    elif not os.path.isfile(options.centerline):
         raise StudyError(f"the centerline file {options.centerline} does not exist; pass --centerline FILE.vtp.")
-    if not options.centerline.lower().endswith(".vtp"):
+    elif not options.centerline.lower().endswith(".vtp"):
         raise StudyError(f"{options.centerline} is not a .vtp polydata file; convert it or pass another.")
     if not (options.step_length > 0):
         raise StudyError(f"--step-length {options.step_length} must be a length in mm greater than 0.")
+    if not (options.sphere_radius > 0):
+        raise StudyError(f"--sphere-radius {options.sphere_radius} must be a radius in mm greater than 0.")
+    if not all(tp > 0 for tp in options.tracking_periods):
+        raise StudyError(f"--tracking-periods {options.tracking_periods} must all be greater than 0 s.")
+    unknown = [f for f in options.flows if f not in figures.FLOWS]
+    if unknown:
+        raise StudyError(f"unknown flow preset {unknown[0]}; choose among {', '.join(figures.FLOWS)}.")
     parent = os.path.dirname(os.path.abspath(options.output))
     if not os.path.isdir(parent) or not os.access(parent, os.W_OK):
         raise StudyError(f"cannot write the output folder {options.output}: {parent} is not a writable folder.")
+
+
+def update(proxy, what):
+    """Updates a pipeline stage; a VTK error of the filter becomes the study's one sentence."""
+    from vtkmodules.vtkCommonCore import vtkCommand
+    algorithm = proxy.GetClientSideObject()
+    errors = []
+
+    def record(caller, event, message=None):
+        errors.append(message or "")
+    record.CallDataType = 13  # VTK_STRING: the observer receives the message
+    tag = algorithm.AddObserver(vtkCommand.ErrorEvent, record)
+    try:
+        proxy.UpdatePipeline()
+    finally:
+        algorithm.RemoveObserver(tag)
+    if errors:
+        text = errors[0].strip().splitlines()[-1]
+        text = text.split("): ", 1)[-1]  # drop VTK's "Class (0x...)" prefix
+        text = text.split(": ", 1)[-1] if text.split(": ", 1)[0].isidentifier() else text
+        raise StudyError(f"{what}: {text.rstrip('.')}.")
+    return algorithm.GetOutputDataObject(0)
+
+
+def check_point_in_image(image, point, name):
+    ijk = [0.0, 0.0, 0.0]
+    image.TransformPhysicalPointToContinuousIndex(point, ijk)
+    dims = image.GetDimensions()
+    if not all(-0.5 <= ijk[c] <= dims[c] - 0.5 for c in range(3)):
+        bounds = [image.GetOrigin()[c] for c in range(3)]
+        raise StudyError(f"the {name} ({', '.join(f'{v:g}' for v in point)}) mm lies outside the image "
+                         f"(voxel {', '.join(f'{v:.0f}' for v in ijk)} of {dims[0]} x {dims[1]} x {dims[2]}, origin "
+                         f"{', '.join(f'{v:g}' for v in bounds)} mm); give it in the image's LPS frame.")
 
 
 def write_csv(path, table):
@@ -129,31 +251,49 @@ def plot_curvature(path, lines):
     pyplot.close(figure)
 
 
-def run(options, folder):
+def plan_path(options, steps):
+    """The stages up to the resampled path; returns (path proxy, vessel surface proxy or None)."""
     from paraview import simple
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-
-    steps = 6
-    progress(1, steps, f"reading {options.centerline}")
-    reader = simple.XMLPolyDataReader(registrationName="Centerline", FileName=[os.path.abspath(options.centerline)])
-    reader.UpdatePipeline()
-    radius_name = "MaximumInscribedSphereRadius"
-    arrays = reader.PointData.keys()
-    if radius_name not in arrays:
-        radius_name = "Radius" if "Radius" in arrays else None
-
-    progress(2, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
-    path = simple.CenterlinePCHIPResample(registrationName="Path", Input=reader, StepLength=options.step_length,
+    if options.centerline:
+        progress(1, steps, f"reading {options.centerline}")
+        centerline = simple.XMLPolyDataReader(registrationName="Centerline",
+                                              FileName=[os.path.abspath(options.centerline)])
+        update(centerline, f"cannot read {options.centerline}")
+        surface = None
+    else:
+        progress(1, steps, f"reading {options.image}")
+        reader = simple.MedicalImageReader(registrationName="Image", FileName=os.path.abspath(options.image))
+        image = update(reader, f"cannot read the image {options.image}")
+        check_point_in_image(image, options.start, "start point")
+        for k, target in enumerate(options.target):
+            check_point_in_image(image, target, f"target {k + 1}")
+        progress(2, steps, "segmenting the vessel that holds the start point")
+        vessel = simple.VesselSegmentation(registrationName="Vessel", Input=reader, UseSeedPoint=1,
+                                           SeedPoint=list(options.start))
+        update(vessel, "the start point is not in a vessel the segmentation finds")
+        surface = simple.OutputPort(vessel, 1)
+        progress(3, steps, f"extracting the centerline from the start to {len(options.target)} target(s)")
+        centerline = simple.CenterlineExtraction(registrationName="Centerline", Input=vessel, UseSourcePoint=1,
+                                                 SourcePoint=list(options.start),
+                                                 TargetPoints=[c for t in options.target for c in t])
+        update(centerline, "no path through the vessel")
+    progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
+    arrays = centerline.PointData.keys()
+    radius_name = next((n for n in ("MaximumInscribedSphereRadius", "Radius") if n in arrays), "None")
+    path = simple.CenterlinePCHIPResample(registrationName="Path", Input=centerline, StepLength=options.step_length,
                                           CurvatureMethod=options.curvature_method,
                                           SmoothingIterations=options.smoothing_iterations,
-                                          RadiusArrayName=radius_name or "None")
-    data = simple.servermanager.Fetch(path)
+                                          RadiusArrayName=radius_name)
+    data = update(path, "the centerline cannot be resampled")
     if data.GetNumberOfPoints() == 0:
-        raise StudyError(f"{options.centerline} holds no usable centerline (see the error above); "
-                         "check that it has polylines with at least two distinct points.")
+        raise StudyError("the centerline holds no usable line; check that it has polylines of two distinct points.")
+    return path, surface, radius_name
 
-    progress(3, steps, "writing path.vtp, centerline-geometry.csv and curvature.png")
+
+def write_geometry(folder, data, radius_name):
+    """path.vtp, centerline-geometry.csv and curvature.png; returns per-line arrays."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
     # Inline binary, not VTK's default appended data: Debian 12's expat security update (2.5.0-1+deb12u2,
     # reparse deferral) breaks ParaView 5.11's reading of appended XML files (VTK issue 19258).
     writer = vtkXMLPolyDataWriter()
@@ -169,80 +309,180 @@ def run(options, folder):
         array = point_data.GetArray(name) if name else None
         return vtk_to_numpy(array) if array is not None else None
 
-    abscissa, curvature, torsion = column("Abscissa"), column("Curvature"), column("Torsion")
-    radius = column(radius_name)
-    cells = data.GetLines()
-    offsets = vtk_to_numpy(cells.GetOffsetsArray())
-    connectivity = vtk_to_numpy(cells.GetConnectivityArray())
+    abscissa, curvature, torsion, radius = (column(n) for n in ("Abscissa", "Curvature", "Torsion", radius_name))
+    offsets = vtk_to_numpy(data.GetLines().GetOffsetsArray())
+    connectivity = vtk_to_numpy(data.GetLines().GetConnectivityArray())
     length = vtk_to_numpy(data.GetCellData().GetArray("Length"))
     tortuosity = vtk_to_numpy(data.GetCellData().GetArray("Tortuosity"))
     lines, table = [], []
     for index in range(len(offsets) - 1):
         ids = connectivity[offsets[index]:offsets[index + 1]]
         line_radius = radius[ids] if radius is not None else [float("nan")] * len(ids)
-        lines.append({"abscissa": abscissa[ids], "curvature": curvature[ids], "radius": line_radius})
+        lines.append({"abscissa": abscissa[ids], "curvature": curvature[ids], "radius": line_radius,
+                      "length_mm": float(length[index]), "tortuosity": float(tortuosity[index])})
         for j, i in enumerate(ids):
             table.append((index, abscissa[i], *points[i], line_radius[j], curvature[i], torsion[i]))
     write_csv(os.path.join(folder, "centerline-geometry.csv"), table)
     plot_curvature(os.path.join(folder, "curvature.png"), lines)
+    return lines
 
-    progress(4, steps, "rendering view.png and saving study.pvsm")
+
+def navigability(path, index, options):
+    from paraview import simple
+    from mrnav.figures import _field
+    proxy = simple.NavigabilityMap(Path=path, PathIndex=index, SphereRadius=options.sphere_radius,
+                                   Gravity=list(options.gravity))
+    data = update(proxy, f"the navigability map of line {index}")
+    result = {name: _field(data, name) for name in ("Navigable", "CanLevitate", "WorstMargin", "WorstAbscissa",
+                                                    "NonNavigableLength")}
+    fits = data.GetPointData().GetArray("CorridorRadius")
+    result["Fits"] = int(fits is None or fits.GetRange()[0] > 0)
+    simple.Delete(proxy)
+    return result
+
+
+def verdict(lines, scenarios, safety_mode):
+    """Navigable: every line's sphere fits and can be pushed everywhere, and every scenario reaches
+    its target without touching the wall. Safe: every scenario's gradients keep within the IEC mode asked for (normal mode
+    when the ramps are not planned)."""
+    unnavigable, unsafe = [], []
+    for index, line in enumerate(lines):
+        nav = line["navigability"]
+        if not nav["Fits"]:
+            unnavigable.append(f"line {index}: the sphere does not fit through the corridor everywhere")
+        if not nav["CanLevitate"]:
+            unnavigable.append(f"line {index}: the gradients cannot hold the sphere against gravity")
+        elif not nav["Navigable"]:
+            unnavigable.append(f"line {index}: {nav['NonNavigableLength']:.1f} mm need more than the maximum "
+                               f"gradient (worst margin {nav['WorstMargin']:.1f} mT/m at {nav['WorstAbscissa']:.1f} mm)")
+    mode = "FirstLevel" if safety_mode == "FirstLevel" else "Normal"
+    for s in scenarios:
+        where = f"line {s['Line']}, {s['Flow']} flow, Tp {s['TrackingPeriod_s']:g} s"
+        if not s["Reached"]:
+            unnavigable.append(f"{where}: the sphere did not reach the target ({s['EndReason']})")
+        elif s["WallContacts"]:
+            unnavigable.append(f"{where}: reached, but the sphere touched the wall ({s['WallContacts']} time "
+                               "steps in contact)")
+        if s[f"Compliant{mode}"] != "yes":
+            unsafe.append(f"{where}: dB/dt exceeds the IEC {mode} limit "
+                          f"(margin {s[f'WorstMargin{mode}_T_per_s']:.1f} T/s)")
+    return {"navigable": not unnavigable, "safe": not unsafe, "iec_mode": mode, "reasons": unnavigable + unsafe}
+
+
+def show_state(folder, path, surface, options, line_count):
+    """The 3-D view and the state: vessel surface, white path and corridor, red actual paths, and
+    the sphere of line 0 (Normal flow if asked, fastest tracking) animated over time."""
+    from paraview import simple
     view = simple.CreateView("RenderView")
     view.ViewSize = [1200, 800]
     view.OrientationAxesVisibility = 1
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.1, 0.1, 0.15]
     simple.SetActiveView(view)
-    if radius_name:
-        lumen = simple.Tube(registrationName="Lumen", Input=path, Scalars=["POINTS", radius_name],
-                            VaryRadius="By Absolute Scalar", NumberofSides=24, Capping=0)
-        lumen_display = simple.Show(lumen, view)
-        simple.ColorBy(lumen_display, ("POINTS", None))
-        lumen_display.DiffuseColor = [0.85, 0.35, 0.35]
-        lumen_display.Opacity = 0.3
+    if surface is not None:
+        vessel = simple.Show(surface, view)
+        vessel.DiffuseColor = [0.85, 0.45, 0.45]
+        vessel.Opacity = 0.25
+    corridor = simple.VirtualFixtureTube(registrationName="Corridor", Input=path, SphereRadius=options.sphere_radius)
+    corridor_display = simple.Show(corridor, view)
+    simple.ColorBy(corridor_display, ("POINTS", None))
+    corridor_display.DiffuseColor = [1.0, 1.0, 1.0]
+    corridor_display.Opacity = 0.2
     path_display = simple.Show(path, view)
-    path_display.LineWidth = 3.0
-    simple.ColorBy(path_display, ("POINTS", "Curvature"))
-    path_display.RescaleTransferFunctionToDataRange(True, False)
-    path_display.SetScalarBarVisibility(view, True)
-    simple.GetScalarBar(simple.GetColorTransferFunction("Curvature"), view).Title = "Curvature (1/mm)"
+    simple.ColorBy(path_display, ("POINTS", None))
+    path_display.DiffuseColor = [1.0, 1.0, 1.0]
+    path_display.AmbientColor = [1.0, 1.0, 1.0]
+    path_display.LineWidth = 2.0
+    flow = "Normal" if "Normal" in options.flows else options.flows[0]
+    waveform = simple.BloodFlowWaveform(registrationName=f"{flow}Flow", Preset=flow, MeanFlowRate=1.0, Duration=120)
+    for index in range(line_count):
+        run = simple.MRbotNavigationSimulator(registrationName=f"Navigation{index}", Path=path, Flow=waveform,
+                                              PathIndex=index, TrackingPeriod=min(options.tracking_periods),
+                                              SphereRadius=options.sphere_radius, Gravity=list(options.gravity),
+                                              SafetyMode=options.safety_mode)
+        actual = simple.Show(simple.OutputPort(run, 0), view)
+        simple.ColorBy(actual, ("POINTS", None))
+        actual.DiffuseColor = actual.AmbientColor = [1.0, 0.1, 0.1]
+        actual.LineWidth = 3.0
+        if index == 0:
+            sphere = simple.Show(simple.OutputPort(run, 2), view)
+            simple.ColorBy(sphere, ("POINTS", None))
+            sphere.DiffuseColor = [1.0, 0.85, 0.2]
+    scene = simple.GetAnimationScene()
+    scene.UpdateAnimationUsingDataTimeSteps()
+    scene.AnimationTime = scene.EndTime
     view.ResetCamera()
     simple.Render(view)
     simple.SaveScreenshot(os.path.join(folder, "view.png"), view, ImageResolution=[1200, 800])
     simple.SaveState(os.path.join(folder, "study.pvsm"))
 
-    progress(5, steps, "navigating the sphere: 3 flows x Tp 0.1 / 0.2 s, with dB/dt (figures/)")
-    from mrnav import figures
-    results, waveforms = figures.run_scenarios(path, options.safety_mode)
-    safety = figures.write_figures(os.path.join(folder, "figures"), data, results, waveforms, options.safety_mode)
 
-    progress(6, steps, "writing summary.json")
+def run(options, folder):
     from paraview import servermanager
-    summary = {
-        "inputs": {"centerline": os.path.abspath(options.centerline), "step_length_mm": options.step_length,
-                   "curvature_method": options.curvature_method,
+    from mrnav import figures
+
+    steps = 9
+    path, surface, radius_name = plan_path(options, steps)
+    data = servermanager.Fetch(path)
+    progress(5, steps, "writing path.vtp, centerline-geometry.csv and curvature.png")
+    lines = write_geometry(folder, data, radius_name)
+
+    progress(6, steps, "mapping navigability (corridor, required gradient) along every line")
+    for index, line in enumerate(lines):
+        line["navigability"] = navigability(path, index, options)
+
+    scenarios = []
+    total = len(lines) * len(options.flows) * len(options.tracking_periods)
+    progress(7, steps, f"navigating: {total} runs ({len(lines)} line(s) x {', '.join(options.flows)} x Tp "
+                       f"{', '.join(f'{tp:g}' for tp in options.tracking_periods)} s), with dB/dt")
+    for index in range(len(lines)):
+        results, waveforms = figures.run_scenarios(path, options.safety_mode, options.gravity, index,
+                                                   flows=options.flows, periods=options.tracking_periods,
+                                                   sphere_radius=options.sphere_radius)
+        rows = figures.write_figures(os.path.join(folder, "figures", f"line-{index}"), data, results, waveforms,
+                                     options.safety_mode, path_index=index)
+        scenarios += [dict(zip(["Line"] + figures.SUMMARY_COLUMNS, [index] + row)) for row in rows]
+
+    progress(8, steps, "rendering view.png and saving study.pvsm")
+    show_state(folder, path, surface, options, len(lines))
+
+    progress(9, steps, "writing study.json")
+    outcome = verdict(lines, scenarios, options.safety_mode)
+    study = {
+        "inputs": {"image": options.image and os.path.abspath(options.image),
+                   "centerline": options.centerline and os.path.abspath(options.centerline),
+                   "study": options.study and os.path.abspath(options.study),
+                   "start_mm": options.start, "targets_mm": options.target, "flows": options.flows,
+                   "tracking_periods_s": options.tracking_periods, "sphere_radius_mm": options.sphere_radius,
+                   "gravity_m_per_s2": options.gravity, "safety_mode": options.safety_mode,
+                   "step_length_mm": options.step_length, "curvature_method": options.curvature_method,
                    "smoothing_iterations": options.smoothing_iterations, "radius_array": radius_name},
         "software": {"mrnav": "0.1.0", "paraview": servermanager.vtkSMProxyManager.GetParaViewSourceVersion(),
                      "plugin": mrnav.plugin_path()},
-        "lines": [{"length_mm": float(length[i]), "tortuosity": float(tortuosity[i]),
+        "lines": [{"length_mm": line["length_mm"], "tortuosity": line["tortuosity"],
                    "samples": int(len(line["abscissa"])),
                    "max_curvature_per_mm": float(line["curvature"].max()),
-                   "mean_curvature_per_mm": float(line["curvature"].mean())} for i, line in enumerate(lines)],
-        "navigation": [dict(zip(figures.SUMMARY_COLUMNS, row)) for row in safety],
+                   "min_radius_mm": float(min(line["radius"])),
+                   "navigability": line["navigability"]} for line in lines],
+        "scenarios": scenarios,
+        "verdict": outcome,
     }
-    with open(os.path.join(folder, "summary.json"), "w") as stream:
-        json.dump(summary, stream, indent=2)
+    with open(os.path.join(folder, "study.json"), "w") as stream:
+        json.dump(study, stream, indent=2)
+    return outcome
 
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
-    options = parse_arguments(argv)
     try:
+        options = parse_arguments(argv)
         check_inputs(options)
         ensure_display(argv)
         mrnav.load_plugin()
         output = os.path.abspath(options.output)
         folder = tempfile.mkdtemp(prefix=os.path.basename(output) + ".partial-", dir=os.path.dirname(output))
         try:
-            run(options, folder)
+            outcome = run(options, folder)
             os.chmod(folder, 0o755)  # mkdtemp makes it private
             if os.path.isdir(output):
                 shutil.rmtree(output)
@@ -253,7 +493,12 @@ def main(argv=None):
         print(f"mrnav.study: {error}", file=sys.stderr)
         return BAD_INPUT
     print(f"Study written to {output}")
-    return 0
+    print(f"Navigable: {'yes' if outcome['navigable'] else 'no'}; safe ({outcome['iec_mode']} mode): "
+          f"{'yes' if outcome['safe'] else 'no'}")
+    for reason in outcome["reasons"]:
+        print(f"  - {reason}")
+    ok = outcome["navigable"] and outcome["safe"]
+    return NAVIGABLE_AND_SAFE if ok else NOT_NAVIGABLE_OR_UNSAFE
 
 
 if __name__ == "__main__":
