@@ -8,7 +8,9 @@ set(mrnav_module_files
 set(mrnav_proxies
   "${PROJECT_SOURCE_DIR}/Proxies/CenterlinePCHIP.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/SphereModel.xml"
+  "${PROJECT_SOURCE_DIR}/Proxies/NavigationModel.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/MRbotNavigationSimulator.xml"
+  "${PROJECT_SOURCE_DIR}/Proxies/EnsembleStudy.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/NavigabilityMap.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/BloodFlowWaveform.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/DbDtCalculator.xml"

@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="MRbotNavigationSimulator" class="vtkMRNavNavigationSimulator" label="MRbot Navigation Simulator"
-      base_proxygroup="mrnav_internal" base_proxyname="SphereModel">
+      base_proxygroup="mrnav_internal" base_proxyname="NavigationModel">
       <Documentation
         long_help="Simulates a magnetised sphere steered along a vessel path by MRI gradients under a PID + feedforward controller."
         short_help="MRI-gradient navigation of a sphere along a path.">
@@ -23,110 +23,6 @@
         <TimeStepsInformationHelper/>
         <Documentation>The sphere's animation times: one per tracking period up to Max Time.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="MaxSlewRate" label="Max Slew Rate" command="SetMaxSlewRate" number_of_elements="1" default_values="200">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(T/m/s) Gradients move between commands as ramps no steeper than this.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="SafetyMode" label="Safety Mode" command="SetSafetyMode" number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="None"/>
-          <Entry value="1" text="Normal"/>
-          <Entry value="2" text="FirstLevel"/>
-        </EnumerationDomain>
-        <Documentation>Plan each gradient ramp so that its dB/dt at Safety Distance stays inside this IEC 60601-2-33 mode (None: ramps limited by Max Slew Rate only).</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="SafetyDistance" label="Safety Distance" command="SetSafetyDistance" number_of_elements="1" default_values="0.5">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(m) Distance from the isocentre at which ramps are kept inside the limit (seed eq (14): 0.5 m).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="GradientUpdatePeriod" label="Gradient Update Period" command="SetGradientUpdatePeriod" number_of_elements="1" default_values="0.1">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(s) Time between gradient commands (seed: 100 ms). Also the controller's step delta.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="PropulsionDutyCycle" label="Propulsion Duty Cycle" command="SetPropulsionDutyCycle" number_of_elements="1" default_values="1">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Part of each update period spent pushing; the rest is imaging (gradient zero).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="TrackingPeriod" label="Tracking Period" command="SetTrackingPeriod" number_of_elements="1" default_values="0.1">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(s) Time between tracked positions (seed: 0.1 and 0.2 s).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="TrackingNoise" label="Tracking Noise" command="SetTrackingNoise" number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(mm) Standard deviation per axis of Gaussian noise on each tracked position.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="TrackingLatency" label="Tracking Latency" command="SetTrackingLatency" number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(s) Delay before a tracked position reaches the controller.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="NoiseSeed" label="Noise Seed" command="SetNoiseSeed" number_of_elements="1" default_values="1">
-        <Documentation>Seed of the tracking noise (runs are reproducible).</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="ControllerMode" label="Controller Mode" command="SetControllerMode" number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="SeedPID"/>
-          <Entry value="1" text="OpenLoop"/>
-        </EnumerationDomain>
-        <Documentation>SeedPID: the seed's eqs (4)-(8), (11), (12) (see Kp). OpenLoop: the constant ConstantGradient, for validation.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="ConstantGradient" label="Constant Gradient" command="SetConstantGradient" number_of_elements="3" default_values="0 0 0">
-        <Documentation>(mT/m) The gradient of the OpenLoop mode.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="Kr" label="Kr" command="SetKr" number_of_elements="1" default_values="0.7">
-        <Documentation>(1/s) Weight of the position error in the velocity error (seed eq (4)).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="Kp" label="Kp" command="SetKp" number_of_elements="1" default_values="2">
-        <Documentation>Proportional gain (seed: 2). The PID output, a velocity, becomes a force through the sphere's Stokes drag coefficient 6 pi mu Rs, so Kp is dimensionless, Ki and Kr in 1/s and Kd in s.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="Ki" label="Ki" command="SetKi" number_of_elements="1" default_values="1">
-        <Documentation>(1/s) Integral gain (seed: 1); integration pauses on a saturated axis (no wind-up).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="Kd" label="Kd" command="SetKd" number_of_elements="1" default_values="0.01">
-        <Documentation>(s) Derivative gain (seed: 0.01); the first command takes no derivative kick.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="TimeStep" label="Time Step" command="SetTimeStep" number_of_elements="1" default_values="1e-4">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(s) Integration step (seed: 1e-4 s); at most the tracking and update periods.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="MaxTime" label="Max Time" command="SetMaxTime" number_of_elements="1" default_values="120">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(s) The run ends after this time if the sphere has not reached the end.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="StallTime" label="Stall Time" command="SetStallTime" number_of_elements="1" default_values="10">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(s) The run ends when the sphere gains less than 0.1 mm along the path for this long.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="OutputEvery" label="Output Every" command="SetOutputEvery" number_of_elements="1" default_values="100">
-        <IntRangeDomain name="range" min="1"/>
-        <Documentation>Record one sample every this many steps (keeps memory bounded for long runs).</Documentation>
-      </IntVectorProperty>
-      <PropertyGroup label="Scanner">
-        <Property name="MaxSlewRate"/>
-        <Property name="SafetyMode"/>
-        <Property name="SafetyDistance"/>
-        <Property name="GradientUpdatePeriod"/>
-        <Property name="PropulsionDutyCycle"/>
-      </PropertyGroup>
-      <PropertyGroup label="Tracking">
-        <Property name="TrackingPeriod"/>
-        <Property name="TrackingNoise"/>
-        <Property name="TrackingLatency"/>
-        <Property name="NoiseSeed"/>
-      </PropertyGroup>
-      <PropertyGroup label="Controller">
-        <Property name="ControllerMode"/>
-        <Property name="ConstantGradient"/>
-        <Property name="Kr"/>
-        <Property name="Kp"/>
-        <Property name="Ki"/>
-        <Property name="Kd"/>
-      </PropertyGroup>
-      <PropertyGroup label="Integration">
-        <Property name="TimeStep"/>
-        <Property name="MaxTime"/>
-        <Property name="StallTime"/>
-        <Property name="OutputEvery"/>
-      </PropertyGroup>
       <Hints>
         <ShowInMenu category="MRNav"/>
       </Hints>

@@ -48,6 +48,11 @@ mrnav_add_pvpython_test(Python.ImageToCorridorPhantom Python/TestImageToCorridor
 mrnav_add_pvpython_test(Python.StudyCommand Python/TestStudyCommand.py LABELS python)
 mrnav_add_pvpython_test(Validation.StudyAorta Python/TestStudyAorta.py LABELS validation)
 mrnav_add_pvpython_test(MPI.CenterlinePCHIPParallel MPI/TestCenterlinePCHIPParallel.py LABELS mpi MPI 2)
+mrnav_add_pvpython_test(Python.EnsembleStudy Python/TestEnsembleStudy.py LABELS python)
+mrnav_add_pvpython_test(MPI.EnsembleStudyParallel MPI/TestEnsembleStudyParallel.py LABELS mpi MPI 2)
+# The two-process table is compared with the one the serial test wrote.
+set_tests_properties(Python.EnsembleStudy PROPERTIES FIXTURES_SETUP ensemble_serial)
+set_tests_properties(MPI.EnsembleStudyParallel PROPERTIES FIXTURES_REQUIRED ensemble_serial)
 
 # The VTK-free core must stay free of VTK and ITK (as TTK checks its base layer).
 add_test(NAME Unit.CoreIsVTKFree

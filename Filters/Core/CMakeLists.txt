@@ -2,6 +2,7 @@
 add_library(MRNavCore STATIC
   BloodFlow.cxx
   CenterlineResampler.cxx
+  EnsembleStudy.cxx
   FlowWaveform.cxx
   GradientSafety.cxx
   NavigationSimulator.cxx

@@ -1,5 +1,6 @@
 set(classes
   vtkMRNavBloodFlowWaveform
+  vtkMRNavEnsembleStudy
   vtkMRNavNavigationSimulator
   vtkMRNavNavigabilityMap
   vtkMRNavSphereModel

@@ -93,18 +93,8 @@ int vtkMRNavNavigationSimulator::RequestInformation(
   return 1;
 }
 
-bool vtkMRNavNavigationSimulator::Simulate(vtkInformationVector** inputVector)
+void vtkMRNavNavigationSimulator::FillNavigationOptions(mrnav::NavigationOptions& o) const
 {
-  vtkPolyData* pathData = vtkPolyData::GetData(inputVector[0], 0);
-  vtkTable* flowTable = vtkTable::GetData(inputVector[1], 0);
-  vtkMTimeType stamp = std::max(this->GetMTime(), pathData ? pathData->GetMTime() : 0);
-  stamp = std::max(stamp, flowTable ? flowTable->GetMTime() : 0);
-  if (this->Result && stamp <= this->ResultTime)
-  {
-    return true; // the animation asks for new times; the navigation itself is unchanged
-  }
-  this->Result.reset();
-  mrnav::NavigationOptions o;
   this->FillModelOptions(o);
   o.MaxSlewRate = this->MaxSlewRate;
   o.RampSafety = static_cast<mrnav::SafetyMode>(this->SafetyMode);
@@ -126,6 +116,21 @@ bool vtkMRNavNavigationSimulator::Simulate(vtkInformationVector** inputVector)
   o.MaxTime = this->MaxTime;
   o.StallTime = this->StallTime;
   o.OutputEvery = this->OutputEvery;
+}
+
+bool vtkMRNavNavigationSimulator::Simulate(vtkInformationVector** inputVector)
+{
+  vtkPolyData* pathData = vtkPolyData::GetData(inputVector[0], 0);
+  vtkTable* flowTable = vtkTable::GetData(inputVector[1], 0);
+  vtkMTimeType stamp = std::max(this->GetMTime(), pathData ? pathData->GetMTime() : 0);
+  stamp = std::max(stamp, flowTable ? flowTable->GetMTime() : 0);
+  if (this->Result && stamp <= this->ResultTime)
+  {
+    return true; // the animation asks for new times; the navigation itself is unchanged
+  }
+  this->Result.reset();
+  mrnav::NavigationOptions o;
+  this->FillNavigationOptions(o);
   try
   {
     const mrnav::NavigationPath path = mrnav::ReadNavigationPath(this, pathData, this->PathIndex);

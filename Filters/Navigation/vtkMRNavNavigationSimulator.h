@@ -97,6 +97,9 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// Every option of the navigation from the properties, in SI.
+  void FillNavigationOptions(mrnav::NavigationOptions& o) const;
+
   double MaxSlewRate = 200.0, GradientUpdatePeriod = 0.1, PropulsionDutyCycle = 1.0;
   int SafetyMode = SAFETY_NONE;
   double SafetyDistance = 0.5;

@@ -1,0 +1,311 @@
+#include "vtkMRNavEnsembleStudy.h"
+
+#include "EnsembleStudy.h"
+#include "mrnavFieldData.h"
+#include "mrnavNavigationInput.h"
+
+#include "vtkCommunicator.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include <algorithm>
+#include <memory>
+#include <string>
+
+vtkStandardNewMacro(vtkMRNavEnsembleStudy);
+vtkCxxSetObjectMacro(vtkMRNavEnsembleStudy, Controller, vtkMultiProcessController);
+
+namespace
+{
+const char* const FlowNames[] = { "Steady", "Normal", "Tachycardia", "Input" };
+
+template <class T, class V>
+void Append(vtkObject* self, std::vector<T>& axis, V value)
+{
+  axis.push_back(static_cast<T>(value));
+  self->Modified();
+}
+
+template <class T>
+void Clear(vtkObject* self, std::vector<T>& axis)
+{
+  axis.clear();
+  self->Modified();
+}
+} // namespace
+
+vtkMRNavEnsembleStudy::vtkMRNavEnsembleStudy()
+{
+  this->SetNumberOfOutputPorts(1);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkMRNavEnsembleStudy::~vtkMRNavEnsembleStudy()
+{
+  this->SetController(nullptr);
+}
+
+void vtkMRNavEnsembleStudy::AddFlow(int preset)
+{
+  Append(this, this->Flows, preset);
+}
+void vtkMRNavEnsembleStudy::RemoveAllFlows()
+{
+  Clear(this, this->Flows);
+}
+void vtkMRNavEnsembleStudy::AddHeartRate(double bpm)
+{
+  Append(this, this->HeartRates, bpm);
+}
+void vtkMRNavEnsembleStudy::RemoveAllHeartRates()
+{
+  Clear(this, this->HeartRates);
+}
+void vtkMRNavEnsembleStudy::AddTrackingPeriod(double s)
+{
+  Append(this, this->TrackingPeriods, s);
+}
+void vtkMRNavEnsembleStudy::RemoveAllTrackingPeriods()
+{
+  Clear(this, this->TrackingPeriods);
+}
+void vtkMRNavEnsembleStudy::AddNoiseSeed(int seed)
+{
+  Append(this, this->NoiseSeeds, seed);
+}
+void vtkMRNavEnsembleStudy::RemoveAllNoiseSeeds()
+{
+  Clear(this, this->NoiseSeeds);
+}
+void vtkMRNavEnsembleStudy::AddSphereRadius(double mm)
+{
+  Append(this, this->SphereRadii, mm);
+}
+void vtkMRNavEnsembleStudy::RemoveAllSphereRadii()
+{
+  Clear(this, this->SphereRadii);
+}
+void vtkMRNavEnsembleStudy::AddMaxGradient(double g)
+{
+  Append(this, this->MaxGradients, g);
+}
+void vtkMRNavEnsembleStudy::RemoveAllMaxGradients()
+{
+  Clear(this, this->MaxGradients);
+}
+
+int vtkMRNavEnsembleStudy::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+  return 1;
+}
+
+int vtkMRNavEnsembleStudy::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+{
+  return 1; // a summary table: no time steps
+}
+
+int vtkMRNavEnsembleStudy::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Every process needs the whole path (and flow): ask for the one piece, not this process's.
+  for (int port = 0; port < 2; ++port)
+  {
+    if (vtkInformation* info = inputVector[port]->GetInformationObject(0))
+    {
+      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    }
+  }
+  return 1;
+}
+
+int vtkMRNavEnsembleStudy::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkTable* output = vtkTable::GetData(outputVector, 0);
+  output->Initialize();
+  const int processes = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+
+  // Every process has the same inputs, so they all stop here together on bad input.
+  mrnav::NavigationOptions base;
+  this->FillNavigationOptions(base);
+  std::unique_ptr<mrnav::NavigationPath> path;
+  std::unique_ptr<mrnav::PeriodicFlow> flowTable;
+  std::vector<mrnav::Scenario> scenarios;
+  try
+  {
+    vtkTable* flowInput = vtkTable::GetData(inputVector[1], 0);
+    path = std::make_unique<mrnav::NavigationPath>(
+      mrnav::ReadNavigationPath(this, vtkPolyData::GetData(inputVector[0], 0), this->PathIndex));
+    flowTable = std::make_unique<mrnav::PeriodicFlow>(mrnav::ReadFlow(flowInput, this->MeanFlowRate));
+    mrnav::ScenarioAxes axes;
+    for (int flow : this->Flows)
+    {
+      if (flow < 0 || flow > 3)
+      {
+        throw std::invalid_argument("Flows holds " + std::to_string(flow) +
+          ": use 0 Steady, 1 Normal, 2 Tachycardia or 3 (the Flow input).");
+      }
+      if (flow == 3 && !flowInput)
+      {
+        throw std::invalid_argument("Flows holds 3 (the Flow input) but no flow table is connected.");
+      }
+      axes.Flows.push_back(static_cast<mrnav::FlowPreset>(flow));
+    }
+    axes.HeartRates = this->HeartRates;
+    axes.TrackingPeriods = this->TrackingPeriods;
+    for (int seed : this->NoiseSeeds)
+    {
+      axes.NoiseSeeds.push_back(static_cast<unsigned>(seed));
+    }
+    for (double r : this->SphereRadii)
+    {
+      axes.SphereRadii.push_back(std::max(r, 0.0) * 1e-3);
+    }
+    for (double g : this->MaxGradients)
+    {
+      axes.MaxGradients.push_back(std::max(g, 0.0) * 1e-3);
+    }
+    if (this->SamplingMode == RANDOM && this->NumberOfSamples < 1)
+    {
+      throw std::invalid_argument("NumberOfSamples must be at least 1.");
+    }
+    scenarios = this->SamplingMode == RANDOM
+      ? mrnav::RandomScenarios(
+          axes, static_cast<std::size_t>(this->NumberOfSamples), static_cast<unsigned>(this->RandomSeed))
+      : mrnav::ScenarioGrid(axes);
+    for (const auto& scenario : scenarios)
+    {
+      mrnav::NavigationOptions options = base;
+      options.TrackingPeriod = scenario.TrackingPeriod;
+      options.Sphere.Radius = scenario.SphereRadius > 0.0 ? scenario.SphereRadius : base.Sphere.Radius;
+      mrnav::ValidateNavigationOptions(options, *path);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("EnsembleStudy: " << e.what());
+    return 1;
+  }
+
+  // Run every processes-th scenario; the rows (plus a failure flag) are summed over processes.
+  constexpr std::size_t width = mrnav::ScenarioOutcome::Count + 1;
+  const std::size_t n = scenarios.size();
+  std::vector<double> mine(n * width, 0.0), all(n * width, 0.0);
+  std::string failure;
+  std::size_t done = 0;
+  const std::size_t share = (n + processes - 1 - rank) / processes;
+  for (std::size_t i = rank; i < n; i += processes)
+  {
+    try
+    {
+      const auto values = mrnav::RunScenario(
+        *path, scenarios[i], base, *flowTable, this->MeanFlowRate, std::max(this->MaxTime, 1.0))
+                            .Values();
+      std::copy(values.begin(), values.end(), mine.begin() + i * width);
+    }
+    catch (const std::exception& e)
+    {
+      mine[i * width + width - 1] = 1.0;
+      failure = e.what();
+    }
+    this->UpdateProgress(static_cast<double>(++done) / std::max<std::size_t>(share, 1));
+  }
+  if (processes > 1)
+  {
+    this->Controller->AllReduce(
+      mine.data(), all.data(), static_cast<vtkIdType>(mine.size()), vtkCommunicator::SUM_OP);
+  }
+  else
+  {
+    all.swap(mine);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (all[i * width + width - 1] != 0.0)
+    {
+      vtkErrorMacro("EnsembleStudy: scenario "
+        << i << " failed" << (failure.empty() ? std::string(" on another process") : ": " + failure));
+      return 1;
+    }
+  }
+  if (rank != 0)
+  {
+    return 1; // process 0 holds the table
+  }
+
+  auto column = [output](const char* name, auto array)
+  {
+    array->SetName(name);
+    array->SetNumberOfTuples(0);
+    output->AddColumn(array);
+    return array;
+  };
+  auto scenarioId = column("Scenario", vtkSmartPointer<vtkIntArray>::New());
+  auto flowName = column("Flow", vtkSmartPointer<vtkStringArray>::New());
+  auto heartRate = column("HeartRate", vtkSmartPointer<vtkDoubleArray>::New());
+  auto period = column("TrackingPeriod", vtkSmartPointer<vtkDoubleArray>::New());
+  auto seed = column("NoiseSeed", vtkSmartPointer<vtkIntArray>::New());
+  auto radius = column("SphereRadius", vtkSmartPointer<vtkDoubleArray>::New());
+  auto gradient = column("MaxGradient", vtkSmartPointer<vtkDoubleArray>::New());
+  auto reached = column("Reached", vtkSmartPointer<vtkIntArray>::New());
+  auto reason = column("EndReason", vtkSmartPointer<vtkStringArray>::New());
+  auto timeToTarget = column("TimeToTarget", vtkSmartPointer<vtkDoubleArray>::New());
+  auto rms = column("RMSError", vtkSmartPointer<vtkDoubleArray>::New());
+  auto maxError = column("MaxError", vtkSmartPointer<vtkDoubleArray>::New());
+  auto contacts = column("WallContacts", vtkSmartPointer<vtkIntArray>::New());
+  auto violations = column("CorridorViolations", vtkSmartPointer<vtkIntArray>::New());
+  auto peakGradient = column("PeakGradient", vtkSmartPointer<vtkDoubleArray>::New());
+  auto peakSlew = column("PeakSlewRate", vtkSmartPointer<vtkDoubleArray>::New());
+  auto peakDbDt = column("PeakDbDt", vtkSmartPointer<vtkDoubleArray>::New());
+  auto margin = column("WorstMarginNormal", vtkSmartPointer<vtkDoubleArray>::New());
+  auto compliant = column("CompliantNormal", vtkSmartPointer<vtkIntArray>::New());
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const mrnav::Scenario& s = scenarios[i];
+    const auto o = mrnav::ScenarioOutcome::FromValues(&all[i * width]);
+    scenarioId->InsertNextValue(static_cast<int>(i));
+    flowName->InsertNextValue(FlowNames[static_cast<int>(s.Flow)]);
+    heartRate->InsertNextValue(s.Flow == mrnav::FlowPreset::Steady || s.Flow == mrnav::FlowPreset::Table
+        ? 0.0
+        : (s.HeartRate > 0.0 ? s.HeartRate : (s.Flow == mrnav::FlowPreset::Tachycardia ? 130.0 : 70.0)));
+    period->InsertNextValue(s.TrackingPeriod);
+    seed->InsertNextValue(static_cast<int>(s.NoiseSeed));
+    radius->InsertNextValue((s.SphereRadius > 0.0 ? s.SphereRadius : base.Sphere.Radius) * 1e3);
+    gradient->InsertNextValue((s.MaxGradient > 0.0 ? s.MaxGradient : base.MaxGradient.maxCoeff()) * 1e3);
+    reached->InsertNextValue(o.Reached ? 1 : 0);
+    reason->InsertNextValue(mrnav::EndReasonName(o.Reason));
+    timeToTarget->InsertNextValue(o.TimeToTarget);
+    rms->InsertNextValue(o.RMSError * 1e3);
+    maxError->InsertNextValue(o.MaxError * 1e3);
+    contacts->InsertNextValue(static_cast<int>(o.WallContacts));
+    violations->InsertNextValue(static_cast<int>(o.CorridorViolations));
+    peakGradient->InsertNextValue(o.PeakGradient * 1e3);
+    peakSlew->InsertNextValue(o.PeakSlewRate);
+    peakDbDt->InsertNextValue(o.PeakDbDt);
+    margin->InsertNextValue(o.WorstMarginNormal);
+    compliant->InsertNextValue(o.CompliantNormal ? 1 : 0);
+  }
+  mrnav::AddFieldValue(output->GetFieldData(), "Runs", static_cast<double>(n));
+  mrnav::AddFieldValue(output->GetFieldData(), "Processes", processes);
+  return 1;
+}
+
+void vtkMRNavEnsembleStudy::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Axes: " << this->Flows.size() << " flows, " << this->HeartRates.size() << " heart rates, "
+     << this->TrackingPeriods.size() << " tracking periods, " << this->NoiseSeeds.size() << " seeds, "
+     << this->SphereRadii.size() << " radii, " << this->MaxGradients.size() << " gradients\n"
+     << indent << "SamplingMode: " << (this->SamplingMode == GRID ? "Grid" : "Random") << "\n";
+}

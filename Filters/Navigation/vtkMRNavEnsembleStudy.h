@@ -1,0 +1,91 @@
+/**
+ * @class vtkMRNavEnsembleStudy
+ * @brief Many navigations of one path: a grid (or a random sample of it) of scenarios, one row each.
+ *
+ * The axes: Flows (presets Steady 0, Normal 1, Tachycardia 2, or 3 for the Flow input's table),
+ * HeartRates (bpm; 0 is the preset's own, 70 or 130), TrackingPeriods (s), NoiseSeeds (of the
+ * tracking noise, TrackingNoise mm), SphereRadii (mm) and MaxGradients (mT/m on every axis);
+ * 0 in the last two keeps SphereRadius and MaxGradient. Everything else is the simulator's
+ * properties (this class is one). Each run is the simulator's navigation plus the dB/dt analysis
+ * of its exact gradient waveform (IEC normal mode at 0.5 m).
+ *
+ * In parallel (pvbatch or pvserver under MPI) every process reads the whole path, runs every
+ * size-th scenario, and the rows are summed across processes; the table is the same for any
+ * number of processes, and process 0 outputs it (the others an empty table, so that ParaView's
+ * gathering does not repeat rows). Field data: Runs, Processes.
+ */
+#ifndef vtkMRNavEnsembleStudy_h
+#define vtkMRNavEnsembleStudy_h
+
+#include "MRNavNavigationModule.h"
+#include "vtkMRNavNavigationSimulator.h"
+
+#include <vector>
+
+class vtkMultiProcessController;
+
+class MRNAVNAVIGATION_EXPORT vtkMRNavEnsembleStudy : public vtkMRNavNavigationSimulator
+{
+public:
+  static vtkMRNavEnsembleStudy* New();
+  vtkTypeMacro(vtkMRNavEnsembleStudy, vtkMRNavNavigationSimulator);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The scenario axes (each at least one value).
+  void AddFlow(int preset);
+  void RemoveAllFlows();
+  void AddHeartRate(double bpm);
+  void RemoveAllHeartRates();
+  void AddTrackingPeriod(double seconds);
+  void RemoveAllTrackingPeriods();
+  void AddNoiseSeed(int seed);
+  void RemoveAllNoiseSeeds();
+  void AddSphereRadius(double mm);
+  void RemoveAllSphereRadii();
+  void AddMaxGradient(double mTPerM);
+  void RemoveAllMaxGradients();
+  ///@}
+
+  enum Sampling
+  {
+    GRID = 0,
+    RANDOM = 1
+  };
+  ///@{
+  /// Grid: every combination. Random: NumberOfSamples distinct combinations drawn with RandomSeed.
+  vtkSetClampMacro(SamplingMode, int, GRID, RANDOM);
+  vtkGetMacro(SamplingMode, int);
+  vtkSetMacro(NumberOfSamples, int);
+  vtkGetMacro(NumberOfSamples, int);
+  vtkSetMacro(RandomSeed, int);
+  vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /// The processes to split the runs over (default: the global controller; none: this process).
+  void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+protected:
+  vtkMRNavEnsembleStudy();
+  ~vtkMRNavEnsembleStudy() override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::vector<int> Flows{ 0, 1, 2 };
+  std::vector<double> HeartRates{ 0.0 }, TrackingPeriods{ 0.1, 0.2 };
+  std::vector<int> NoiseSeeds{ 1 };
+  std::vector<double> SphereRadii{ 0.0 }, MaxGradients{ 0.0 };
+  int SamplingMode = GRID, NumberOfSamples = 20, RandomSeed = 1;
+  vtkMultiProcessController* Controller = nullptr;
+
+private:
+  vtkMRNavEnsembleStudy(const vtkMRNavEnsembleStudy&) = delete;
+  void operator=(const vtkMRNavEnsembleStudy&) = delete;
+};
+
+#endif

@@ -1,0 +1,81 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="EnsembleStudy" class="vtkMRNavEnsembleStudy" label="Ensemble Study"
+      base_proxygroup="mrnav_internal" base_proxyname="NavigationModel">
+      <Documentation
+        long_help="Navigates the path under a grid (or a random sample) of scenarios and tabulates one row per run; runs are split over MPI processes."
+        short_help="Many navigations of one path, one table row each.">
+        The scenario axes: Flows (Steady, Normal, Tachycardia, or the Flow input's table),
+        Heart Rates (bpm; 0 is the preset's own: 70, tachycardia 130), Tracking Periods (s),
+        Noise Seeds (of Tracking Noise), Sphere Radii (mm) and Max Gradients (mT/m, every axis);
+        0 in the last two keeps Sphere Radius and Max Gradient. Every other property is the MRbot
+        Navigation Simulator's. Each run is a navigation plus the dB/dt analysis of its exact
+        gradient waveform (IEC 60601-2-33 normal mode at 0.5 m). Columns: Scenario, Flow,
+        HeartRate, TrackingPeriod, NoiseSeed, SphereRadius, MaxGradient, Reached, EndReason,
+        TimeToTarget (s), RMSError and MaxError (mm), WallContacts, CorridorViolations,
+        PeakGradient (mT/m), PeakSlewRate (T/m/s), PeakDbDt and WorstMarginNormal (T/s),
+        CompliantNormal. Under MPI (pvbatch, pvserver) each process runs every N-th scenario and
+        the table is gathered: it is the same for any number of processes.
+      </Documentation>
+      <IntVectorProperty name="Flows" label="Flows" command="AddFlow" clean_command="RemoveAllFlows"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="3" default_values="0 1 2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Steady"/>
+          <Entry value="1" text="Normal"/>
+          <Entry value="2" text="Tachycardia"/>
+          <Entry value="3" text="Input"/>
+        </EnumerationDomain>
+        <Documentation>Flow presets (mean Mean Flow Rate), or Input for the Flow input's table.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="HeartRates" label="Heart Rates" command="AddHeartRate" clean_command="RemoveAllHeartRates"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="1" default_values="0">
+        <Documentation>(bpm) Heart rates of the pulsatile presets; 0 is the preset's own.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TrackingPeriods" label="Tracking Periods" command="AddTrackingPeriod"
+        clean_command="RemoveAllTrackingPeriods" repeat_command="1" number_of_elements_per_command="1"
+        number_of_elements="2" default_values="0.1 0.2">
+        <Documentation>(s) Tracking periods Tp (the seed: 0.1 and 0.2 s).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NoiseSeeds" label="Noise Seeds" command="AddNoiseSeed" clean_command="RemoveAllNoiseSeeds"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="1" default_values="1">
+        <Documentation>Seeds of the tracking noise (with Tracking Noise above 0, each seed is another noise sequence).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SphereRadii" label="Sphere Radii" command="AddSphereRadius" clean_command="RemoveAllSphereRadii"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="1" default_values="0">
+        <Documentation>(mm) Sphere radii; 0 is Sphere Radius.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxGradients" label="Max Gradients" command="AddMaxGradient" clean_command="RemoveAllMaxGradients"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="1" default_values="0">
+        <Documentation>(mT/m, every axis) Scanner gradient limits; 0 is Max Gradient.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SamplingMode" label="Sampling Mode" command="SetSamplingMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Grid"/>
+          <Entry value="1" text="Random"/>
+        </EnumerationDomain>
+        <Documentation>Grid: every combination of the axes. Random: Number Of Samples distinct combinations, drawn with Random Seed.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfSamples" label="Number Of Samples" command="SetNumberOfSamples" number_of_elements="1" default_values="20">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Combinations drawn in the Random mode.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RandomSeed" label="Random Seed" command="SetRandomSeed" number_of_elements="1" default_values="1">
+        <Documentation>Seed of the Random mode's draw (the same seed gives the same scenarios).</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Scenarios">
+        <Property name="Flows"/>
+        <Property name="HeartRates"/>
+        <Property name="TrackingPeriods"/>
+        <Property name="NoiseSeeds"/>
+        <Property name="SphereRadii"/>
+        <Property name="MaxGradients"/>
+        <Property name="SamplingMode"/>
+        <Property name="NumberOfSamples"/>
+        <Property name="RandomSeed"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="MRNav"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,62 @@
+"""Ensemble Study on one process: the seed vessel under the default grid (3 flows x Tp 0.1 / 0.2 s)
+times 2 noise seeds and 2 maximum gradients (24 runs). Every row equals what the MRbot Navigation
+Simulator and the DbDt Calculator give for that scenario alone; the grid is in its documented
+order; the Random mode draws distinct rows of the grid, reproducibly; a bad axis gives one error
+and an empty table. Writes Temporary/ensemble-1.csv for the two-process test."""
+import mrnav
+import mrnav_ensemble as ensemble_setup
+import mrnav_testing as mt
+
+mrnav.load_plugin()
+from paraview import simple  # noqa: E402
+
+path, ensemble, table = ensemble_setup.run(simple)
+rows = ensemble_setup.rows(table)
+mt.check(len(rows) == 24, f"24 runs ({len(rows)})")
+column = {name: [r[i] for r in rows] for i, name in enumerate(ensemble_setup.COLUMNS)}
+expected_order = [(f, tp, seed, g) for f in ("Steady", "Normal", "Tachycardia") for tp in (0.1, 0.2)
+                  for seed in (1, 2) for g in (40.0, 60.0)]
+got_order = [(eval(f), float(tp), int(s), float(g)) for f, tp, s, g in
+             zip(column["Flow"], column["TrackingPeriod"], column["NoiseSeed"], column["MaxGradient"])]
+mt.check(got_order == expected_order, "the grid runs flow slowest, maximum gradient fastest")
+
+# Each row against the simulator run alone with the same settings.
+checked = 0
+for i in (0, 5, 11, 18, 23):
+    flow, tp, seed, gradient = expected_order[i]
+    waveform = simple.BloodFlowWaveform(Preset=flow, MeanFlowRate=1.0, Duration=120)
+    alone = simple.MRbotNavigationSimulator(Path=path, Flow=waveform, TrackingPeriod=tp, NoiseSeed=seed,
+                                            TrackingNoise=0.2, MaxGradient=[gradient] * 3, Gravity=[0, 0, 0],
+                                            SafetyMode="Normal", OutputEvery=1000)
+    trajectory = simple.servermanager.Fetch(alone)
+    dbdt = simple.servermanager.Fetch(simple.DbDtCalculator(Input=simple.OutputPort(alone, 3)))
+    pairs = [("TimeToTarget", mt.field(trajectory, "TimeToTarget")), ("RMSError", mt.field(trajectory, "RMSError")),
+             ("WallContacts", mt.field(trajectory, "WallContacts")),
+             ("PeakGradient", mt.field(trajectory, "PeakGradient")), ("PeakDbDt", mt.field(dbdt, "PeakDbDt")),
+             ("WorstMarginNormal", mt.field(dbdt, "WorstMarginNormal"))]
+    for name, value in pairs:
+        ours = float(column[name][i])
+        mt.check(abs(ours - value) <= 1e-9 * max(1.0, abs(value)), f"row {i} {name}: {ours} vs the simulator's {value}")
+    checked += 1
+print(f"{checked} rows equal the simulator and the DbDt Calculator run alone; "
+      f"{sum(int(r) for r in column['Reached'])} of 24 reach the target")
+mt.check(mt.field(table, "Processes") == 1 and mt.field(table, "Runs") == 24, "field data Runs and Processes")
+
+random = simple.servermanager.Fetch(simple.EnsembleStudy(Path=path, SamplingMode="Random", NumberOfSamples=5,
+                                                         RandomSeed=3, **ensemble_setup.SETTINGS))
+again = simple.servermanager.Fetch(simple.EnsembleStudy(Path=path, SamplingMode="Random", NumberOfSamples=5,
+                                                        RandomSeed=3, **ensemble_setup.SETTINGS))
+drawn = ensemble_setup.rows(random)
+index = [ensemble_setup.COLUMNS.index(n) for n in ("Flow", "TrackingPeriod", "NoiseSeed", "MaxGradient")]
+keys = [tuple(r[k] for k in index) for r in drawn]
+full = {tuple(r[k] for k in index): r[ensemble_setup.COLUMNS.index("TimeToTarget"):] for r in rows}
+mt.check(len(drawn) == 5 and len(set(keys)) == 5, "Random: five distinct scenarios")
+mt.check(all(full[k] == r[ensemble_setup.COLUMNS.index("TimeToTarget"):] for k, r in zip(keys, drawn)),
+         "Random: each drawn row equals the grid's")
+mt.check(ensemble_setup.rows(again) == drawn, "Random: the same seed draws the same scenarios")
+
+bad = simple.EnsembleStudy(Path=path, TrackingPeriods=[])
+table_bad = simple.servermanager.Fetch(bad)
+mt.check(table_bad.GetNumberOfRows() == 0, "an empty axis gives an empty table")
+ensemble_setup.write(table, "ensemble-1.csv")
+mt.finish()
