@@ -53,6 +53,9 @@ mrnav_add_pvpython_test(MPI.EnsembleStudyParallel MPI/TestEnsembleStudyParallel.
 # The two-process table is compared with the one the serial test wrote.
 set_tests_properties(Python.EnsembleStudy PROPERTIES FIXTURES_SETUP ensemble_serial)
 set_tests_properties(MPI.EnsembleStudyParallel PROPERTIES FIXTURES_REQUIRED ensemble_serial)
+mrnav_add_pvpython_test(MPI.ImagingParallel MPI/TestImagingParallel.py LABELS mpi MPI 2)
+set_tests_properties(Python.ImageToCorridorPhantom PROPERTIES FIXTURES_SETUP phantom_serial)
+set_tests_properties(MPI.ImagingParallel PROPERTIES FIXTURES_REQUIRED phantom_serial)
 
 # The VTK-free core must stay free of VTK and ITK (as TTK checks its base layer).
 add_test(NAME Unit.CoreIsVTKFree

@@ -5,14 +5,19 @@
 
 #include "itkCommand.h"
 #include "itkImage.h"
+#include "itkImageRegionConstIterator.h"
 #include "itkImageRegionIterator.h"
 #include "itkProcessObject.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
+#include "vtkExtentTranslator.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkMatrix3x3.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 
@@ -32,9 +37,11 @@ inline FloatImage::Pointer ToITK(vtkImageData* image, vtkDataArray* scalars)
     region.SetSize(c, dims[c]);
   }
   out->SetRegions(region);
-  const double* spacing = image->GetSpacing();
-  const double* origin = image->GetOrigin();
-  out->SetSpacing(spacing);
+  out->SetSpacing(image->GetSpacing());
+  // ITK's index 0 is the first voxel of the extent, which need not be VTK's index 0.
+  const int* extent = image->GetExtent();
+  double origin[3];
+  image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], origin);
   out->SetOrigin(origin);
   FloatImage::DirectionType direction;
   vtkMatrix3x3* d = image->GetDirectionMatrix();
@@ -63,6 +70,56 @@ void CopyPixels(ImageT* image, ArrayT* array)
   const auto count = image->GetLargestPossibleRegion().GetNumberOfPixels();
   array->SetNumberOfTuples(static_cast<vtkIdType>(count));
   std::copy(image->GetBufferPointer(), image->GetBufferPointer() + count, array->GetPointer(0));
+}
+
+/// Copies the voxels of `extent` from `image`, which covers `imageExtent` (its index 0 is the
+/// extent's first voxel), into `array` (x fastest, as VTK lays out that extent).
+template <class ImageT, class ArrayT>
+void CopyExtent(ImageT* image, const int imageExtent[6], const int extent[6], ArrayT* array)
+{
+  typename ImageT::RegionType region;
+  for (int c = 0; c < 3; ++c)
+  {
+    region.SetIndex(c, extent[2 * c] - imageExtent[2 * c]);
+    region.SetSize(c, static_cast<itk::SizeValueType>(std::max(0, extent[2 * c + 1] - extent[2 * c] + 1)));
+  }
+  array->SetNumberOfTuples(static_cast<vtkIdType>(region.GetNumberOfPixels()));
+  auto* out = array->GetPointer(0);
+  for (itk::ImageRegionConstIterator<ImageT> it(image, region); !it.IsAtEnd(); ++it)
+  {
+    *out++ = it.Get();
+  }
+}
+
+/// Asks an input for the whole image in one piece (what global operations need on every process).
+inline void RequestWholeInput(vtkInformation* input)
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  input->Set(Pipeline::UPDATE_EXTENT(), input->Get(Pipeline::WHOLE_EXTENT()), 6);
+  input->Set(Pipeline::UPDATE_PIECE_NUMBER(), 0);
+  input->Set(Pipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  input->Set(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
+/// The extent an output is asked for: its piece of `whole` when the request is by pieces (as
+/// ParaView's parallel requests are), else its update extent.
+inline void RequestedPiece(vtkInformation* output, const int whole[6], int piece[6])
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  const int pieces =
+    output->Has(Pipeline::UPDATE_NUMBER_OF_PIECES()) ? output->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()) : 1;
+  if (pieces <= 1)
+  {
+    output->Get(Pipeline::UPDATE_EXTENT(), piece);
+    return;
+  }
+  vtkNew<vtkExtentTranslator> translator;
+  translator->SetWholeExtent(const_cast<int*>(whole));
+  translator->SetPiece(output->Get(Pipeline::UPDATE_PIECE_NUMBER()));
+  translator->SetNumberOfPieces(pieces);
+  translator->SetGhostLevel(0);
+  translator->PieceToExtent();
+  translator->GetExtent(piece);
 }
 
 /// Forwards an ITK filter's progress to a VTK algorithm, scaled into [start, start + span].

@@ -18,6 +18,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 #include <array>
@@ -265,12 +266,23 @@ int vtkMRNavCenterlineExtraction::FillInputPortInformation(int, vtkInformation* 
   return 1;
 }
 
+int vtkMRNavCenterlineExtraction::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  mrnav::RequestWholeInput(inputVector[0]->GetInformationObject(0));
+  return 1;
+}
+
 int vtkMRNavCenterlineExtraction::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
+  if (outputVector->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  {
+    return 1; // the lines are process 0's; the others would only repeat them
+  }
   vtkDataArray* labels = input ? input->GetPointData()->GetArray("Label") : nullptr;
   if (!labels && input)
   {

@@ -14,7 +14,8 @@
  * the plane normal to the path) by at most a voxel. Point array MaximumInscribedSphereRadius
  * (mm): D there less half the largest voxel spacing, because D reaches the first background
  * voxel's centre and the lumen's surface lies up to half a voxel nearer. Cell array Length (mm).
- * The output feeds CenterlinePCHIP.
+ * The output feeds CenterlinePCHIP. In parallel every process reads the whole label (a minimal
+ * path is global) and process 0 outputs the lines, the others nothing.
  */
 #ifndef vtkMRNavCenterlineExtraction_h
 #define vtkMRNavCenterlineExtraction_h
@@ -53,6 +54,7 @@ protected:
   vtkMRNavCenterlineExtraction();
   ~vtkMRNavCenterlineExtraction() override = default;
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   bool UseSourcePoint = false;

@@ -246,6 +246,7 @@ int vtkMRNavMedicalImageReader::RequestInformation(
     double origin[3], spacing[3], direction[9];
     Frame(image, this->OutputRAS, origin, spacing, direction);
     info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+    info->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
     info->Set(vtkDataObject::ORIGIN(), origin, 3);
     info->Set(vtkDataObject::SPACING(), spacing, 3);
     info->Set(vtkDataObject::DIRECTION(), direction, 9);
@@ -270,6 +271,7 @@ int vtkMRNavMedicalImageReader::RequestInformation(
 int vtkMRNavMedicalImageReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
+  vtkInformation* info = outputVector->GetInformationObject(0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->Initialize();
   if (!this->InformationError.empty())
@@ -278,20 +280,32 @@ int vtkMRNavMedicalImageReader::RequestData(
   }
   try
   {
+    // The extent asked for (a process's piece under MPI, else the whole image): ITK reads just
+    // that region where the format can stream, else all of it, and the piece is copied out.
+    int extent[6];
+    info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
     auto reader = OpenImage(this->FileName);
+    reader->UpdateOutputInformation();
+    FloatImage* image = reader->GetOutput();
+    FloatImage::RegionType region;
+    for (int c = 0; c < 3; ++c)
+    {
+      region.SetIndex(c, extent[2 * c]);
+      region.SetSize(c, static_cast<itk::SizeValueType>(std::max(0, extent[2 * c + 1] - extent[2 * c] + 1)));
+    }
+    image->SetRequestedRegion(region);
     mrnav::ForwardProgress(reader, this, 0.0, 1.0);
     reader->Update();
-    FloatImage* image = reader->GetOutput();
-    const auto size = image->GetLargestPossibleRegion().GetSize();
     double origin[3], spacing[3], direction[9];
     Frame(image, this->OutputRAS, origin, spacing, direction);
-    output->SetDimensions(int(size[0]), int(size[1]), int(size[2]));
+    output->SetExtent(extent);
     output->SetOrigin(origin);
     output->SetSpacing(spacing);
     output->SetDirectionMatrix(direction);
     vtkNew<vtkFloatArray> scalars;
     scalars->SetName("ImageScalars");
-    mrnav::CopyPixels(image, scalars.GetPointer());
+    const int itkIndexZero[6] = { 0, 0, 0, 0, 0, 0 }; // ITK's index is the whole image's
+    mrnav::CopyExtent(image, itkIndexZero, extent, scalars.GetPointer());
     output->GetPointData()->SetScalars(scalars);
   }
   catch (const itk::ExceptionObject& e)

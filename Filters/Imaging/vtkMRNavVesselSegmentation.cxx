@@ -20,6 +20,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowedSincPolyDataFilter.h"
 
@@ -162,6 +163,15 @@ int vtkMRNavVesselSegmentation::FillOutputPortInformation(int port, vtkInformati
   return 1;
 }
 
+int vtkMRNavVesselSegmentation::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Otsu's threshold, the connected component and the edge's intensities are global: every
+  // piece needs the whole image.
+  mrnav::RequestWholeInput(inputVector[0]->GetInformationObject(0));
+  return 1;
+}
+
 int vtkMRNavVesselSegmentation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -169,6 +179,8 @@ int vtkMRNavVesselSegmentation::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
   surface->Initialize();
+  int piece[6]; // this process's part of the output (the whole image on one process)
+  mrnav::RequestedPiece(outputVector->GetInformationObject(0), input->GetExtent(), piece);
   int dims[3];
   input->GetDimensions(dims);
   vtkDataArray* scalars = input->GetPointData()->GetScalars();
@@ -307,14 +319,15 @@ int vtkMRNavVesselSegmentation::RequestData(
     }
     this->UpdateProgress(0.9);
 
-    // Port 0: Label then Vesselness on the input's grid.
+    // Port 0: Label then Vesselness on the input's grid, this process's piece of it.
     output->CopyStructure(input);
+    output->SetExtent(piece);
     vtkNew<vtkUnsignedCharArray> labels;
     labels->SetName("Label");
-    mrnav::CopyPixels(label.GetPointer(), labels.GetPointer());
+    mrnav::CopyExtent(label.GetPointer(), input->GetExtent(), piece, labels.GetPointer());
     vtkNew<vtkFloatArray> measure;
     measure->SetName("Vesselness");
-    mrnav::CopyPixels(vesselness->GetOutput(), measure.GetPointer());
+    mrnav::CopyExtent(vesselness->GetOutput(), input->GetExtent(), piece, measure.GetPointer());
     output->GetPointData()->Initialize();
     output->GetPointData()->SetScalars(labels);
     output->GetPointData()->AddArray(measure);
@@ -332,9 +345,10 @@ int vtkMRNavVesselSegmentation::RequestData(
     return 1;
   }
 
-  // Port 1: the lumen surface at Label 0.5, moved into the image's physical frame.
+  // Port 1: the lumen surface at Label 0.5 of this piece (pieces share their boundary planes, so
+  // their surfaces join), moved into the image's physical frame.
   vtkNew<vtkImageData> grid;
-  grid->SetDimensions(dims);
+  grid->SetExtent(piece);
   grid->SetOrigin(input->GetOrigin());
   grid->SetSpacing(input->GetSpacing());
   grid->GetPointData()->SetScalars(output->GetPointData()->GetArray("Label"));

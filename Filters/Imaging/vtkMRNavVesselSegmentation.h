@@ -12,6 +12,10 @@
  * same physical frame), optionally smoothed. With SigmaMinimum = SigmaMaximum = 1, one step,
  * Alpha = Beta = 0.5, Gamma = 5, ScaleVesselness off and BrightVessels on, the vesselness is
  * VMTK's vmtkimagevesselenhancement (Frangi) with its defaults.
+ *
+ * In parallel each process asks for the whole image as its ghost region (the threshold, the
+ * component and the growth are global), computes the same label, and outputs its own piece of
+ * it and the surface of that piece: the label equals one process's, voxel for voxel.
  */
 #ifndef vtkMRNavVesselSegmentation_h
 #define vtkMRNavVesselSegmentation_h
@@ -93,6 +97,7 @@ protected:
   vtkMRNavVesselSegmentation();
   ~vtkMRNavVesselSegmentation() override = default;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double SigmaMinimum = 1.0, SigmaMaximum = 3.0;
