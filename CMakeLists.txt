@@ -20,8 +20,19 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 # (a bare find_package(ParaView) fails on missing OGG/THEORA files). Never find VTK on its
 # own: ParaView ships its own VTK and the system libvtk9 must not be linked.
 find_package(MPI REQUIRED COMPONENTS C)
+# The client modules (pqCore, RemotingViews) link VTK modules whose third-party targets ParaView's
+# package does not create itself: find them first (VTK's FindNetCDF is in its package folder).
+find_path(MRNAV_PARAVIEW_VTK_CMAKE_DIR FindNetCDF.cmake REQUIRED
+  PATH_SUFFIXES "lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk")
+list(APPEND CMAKE_MODULE_PATH "${MRNAV_PARAVIEW_VTK_CMAKE_DIR}")
+find_package(LibXml2 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
+find_package(NetCDF REQUIRED)
+find_package(Boost REQUIRED)
 find_package(ParaView REQUIRED COMPONENTS
-  RemotingCore RemotingServerManager RemotingClientServerStream)
+  RemotingCore RemotingServerManager RemotingClientServerStream RemotingViews pqCore pqComponents)
+# The GUI's MRNav toolbar is Qt 5, as Debian's ParaView client.
+find_package(Qt5 REQUIRED COMPONENTS Widgets)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # ITK 5.2 (Debian), for the image filters; there is no ITKVtkGlue, so MRNav bridges images itself.
 find_package(ITK 5.2 REQUIRED COMPONENTS

@@ -17,12 +17,23 @@ set(mrnav_proxies
   "${PROJECT_SOURCE_DIR}/Proxies/VirtualFixtureTube.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/VesselSegmentation.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/MedicalImageReader.xml"
+  "${PROJECT_SOURCE_DIR}/Proxies/SyntheticAngiogram.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/CenterlineExtraction.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/FlowWaveformReader.xml")
+
+# The GUI part: the MRNav toolbar (built into the same plugin; pvpython and pvbatch skip it).
+paraview_plugin_add_toolbar(
+  CLASS_NAME pqMRNavStudyToolbar
+  INTERFACES mrnav_toolbar_interfaces
+  SOURCES mrnav_toolbar_sources)
 
 paraview_add_plugin(MRNav
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
   MODULES MRNav::Centerline MRNav::Imaging MRNav::Navigation MRNav::Readers MRNav::Safety
   MODULE_FILES ${mrnav_module_files}
-  SERVER_MANAGER_XML ${mrnav_proxies})
+  SERVER_MANAGER_XML ${mrnav_proxies}
+  UI_INTERFACES ${mrnav_toolbar_interfaces}
+  SOURCES pqMRNavStudyToolbar.cxx pqMRNavStudyToolbar.h ${mrnav_toolbar_sources})
+set_target_properties(MRNav PROPERTIES AUTOMOC ON)
+target_link_libraries(MRNav PRIVATE ParaView::pqComponents ParaView::pqCore ParaView::RemotingViews Qt5::Widgets)

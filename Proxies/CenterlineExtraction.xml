@@ -7,7 +7,7 @@
         The distance to the wall D (Danielsson distance map) sets the speed (D / Dmax)^p of a
         fast-marching front from the source; each target joins the source by steepest descent on
         the arrival time, so the lines share their trunk. Points snap to the nearest lumen voxel;
-        without targets the ends of the longest geodesic path are used. Point array
+        without targets the ends of the longest geodesic path are used, moved in from the vessel's tips to where the lumen is half the line's median radius. Point array
         MaximumInscribedSphereRadius (mm), cell array Length (mm). Feeds CenterlinePCHIP.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
@@ -35,6 +35,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Exponent p of the speed (D / Dmax)^p: larger keeps the paths nearer the lumen's middle.</Documentation>
       </DoubleVectorProperty>
+      <!-- A handle in the 3-D view; with the mouse over a surface, P picks the point on it. -->
+      <PropertyGroup label="Source Point" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="SourcePoint"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="MRNav"/>
       </Hints>

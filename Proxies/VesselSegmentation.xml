@@ -91,6 +91,10 @@
         <IntRangeDomain name="range" min="0" max="200"/>
         <Documentation>Windowed-sinc smoothing passes of the lumen surface (0: none).</Documentation>
       </IntVectorProperty>
+      <!-- A handle in the 3-D view; with the mouse over a surface, P picks the point on it. -->
+      <PropertyGroup label="Seed Point" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="SeedPoint"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="MRNav"/>
       </Hints>

@@ -66,12 +66,13 @@ set_tests_properties(Unit.CoreIsVTKFree PROPERTIES LABELS unit)
 # gui: the real ParaView client under an X server (the test command starts Xvfb) plays the
 # XML events and compares the render view with the baseline (smTestDriver fails on a mismatch).
 set(CenterlinePCHIPMenu_USES_DIRECT_DATA ON)
+set(StudyToolbar_USES_DIRECT_DATA ON)
 paraview_add_client_tests(
   LOAD_PLUGIN MRNav
   PLUGIN_PATH "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/MRNav"
   BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
-  TEST_SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/XML/CenterlinePCHIPMenu.xml")
-set_tests_properties(pv.CenterlinePCHIPMenu PROPERTIES LABELS gui TIMEOUT 300)
+  TEST_SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/XML/CenterlinePCHIPMenu.xml" "${CMAKE_CURRENT_SOURCE_DIR}/XML/StudyToolbar.xml")
+set_tests_properties(pv.CenterlinePCHIPMenu pv.StudyToolbar PROPERTIES LABELS gui TIMEOUT 300)
 
 # The C++ sources follow .clang-format (as TTK's CI checks its own).
 find_program(MRNAV_CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)

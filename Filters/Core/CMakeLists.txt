@@ -7,6 +7,7 @@ add_library(MRNavCore STATIC
   GradientSafety.cxx
   NavigationSimulator.cxx
   PiecewiseCubic.cxx
+  SyntheticAngiogram.cxx
   SpherePhysics.cxx
   VirtualFixture.cxx)
 target_include_directories(MRNavCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

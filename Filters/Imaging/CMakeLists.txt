@@ -2,9 +2,10 @@
 set(classes
   vtkMRNavCenterlineExtraction
   vtkMRNavMedicalImageReader
+  vtkMRNavSyntheticAngiogram
   vtkMRNavVesselSegmentation)
 vtk_module_add_module(MRNav::Imaging
   CLASSES ${classes}
   PRIVATE_HEADERS mrnavITKBridge.h)
-vtk_module_link(MRNav::Imaging PRIVATE ${ITK_LIBRARIES})
+vtk_module_link(MRNav::Imaging PRIVATE ${ITK_LIBRARIES} MRNavCore)
 vtk_module_include(MRNav::Imaging PRIVATE ${ITK_INCLUDE_DIRS})

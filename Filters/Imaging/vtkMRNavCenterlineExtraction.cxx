@@ -150,6 +150,35 @@ std::vector<Index> Descend(FloatImage* time, const Index& target)
   return path;
 }
 
+// Automatic endpoints are the lumen's extreme voxels, on the wall of a vessel's tip, where the
+// inscribed sphere shrinks to a voxel: step in from such an end to the first voxel whose
+// distance to the wall is half the line's median (user-given points are kept as they are).
+void TrimAutomaticEnds(std::vector<Index>& path, FloatImage* distance, bool start, bool end)
+{
+  if (path.size() < 8 || !(start || end))
+  {
+    return;
+  }
+  std::vector<float> d;
+  for (const Index& voxel : path)
+  {
+    d.push_back(distance->GetPixel(voxel));
+  }
+  std::vector<float> sorted = d;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const float enough = 0.5f * sorted[sorted.size() / 2];
+  std::size_t first = 0, last = path.size() - 1;
+  while (start && first < last && d[first] < enough)
+  {
+    ++first;
+  }
+  while (end && last > first && d[last] < enough)
+  {
+    --last;
+  }
+  path = std::vector<Index>(path.begin() + first, path.begin() + last + 1);
+}
+
 // The distance (mm) from a physical point to the nearest background voxel's centre: the nearest
 // of those Danielsson's vector map gives for the eight voxels around the point (exact where the
 // point is a voxel centre; the trilinear D would fall short on the ridge, D's maximum).
@@ -368,8 +397,9 @@ int vtkMRNavCenterlineExtraction::RequestData(
     for (const Index& target : targets)
     {
       std::vector<Index> path = Descend(time, target);
-      lines->InsertNextCell(static_cast<vtkIdType>(path.size()));
       std::reverse(path.begin(), path.end()); // source to target
+      TrimAutomaticEnds(path, distance, !this->UseSourcePoint, this->TargetPoints.empty());
+      lines->InsertNextCell(static_cast<vtkIdType>(path.size()));
       double total = 0.0;
       const auto centred = Centre(distance, path);
       for (std::size_t i = 0; i < centred.size(); ++i)

@@ -10,10 +10,11 @@
  * arrival time, so every line runs from the source to its target and the lines share their
  * trunk, as VMTK's centerlines do. SourcePoint and the TargetPoints (mm, the image's physical
  * frame) snap to the nearest lumen voxel; without targets the two ends of the longest geodesic
- * path are used. Each point is then centred: it climbs the trilinear D across the vessel (within
- * the plane normal to the path) by at most a voxel. Point array MaximumInscribedSphereRadius
- * (mm): D there less half the largest voxel spacing, because D reaches the first background
- * voxel's centre and the lumen's surface lies up to half a voxel nearer. Cell array Length (mm).
+ * path are used, each moved in from the vessel's tip to where the lumen is half the line's median
+ * radius (the farthest voxels lie on the tips' walls). Each point is then centred: it climbs the trilinear D
+ * across the vessel (within the plane normal to the path) by at most a voxel. Point array
+ * MaximumInscribedSphereRadius (mm): D there less half the largest voxel spacing, because D reaches the first
+ * background voxel's centre and the lumen's surface lies up to half a voxel nearer. Cell array Length (mm).
  * The output feeds CenterlinePCHIP. In parallel every process reads the whole label (a minimal
  * path is global) and process 0 outputs the lines, the others nothing.
  */

@@ -1,9 +1,12 @@
 // Seconds and peak memory of the image half of the chain on a synthetic angiogram of a given
 // size: Vessel Segmentation with its defaults, then Centerline Extraction between the ends of
-// the longest vessel. Usage: BenchmarkImaging NX NY NZ [THREADS]. The angiogram: 0.4 mm voxels,
-// a tree of bright tubes (radius 4 mm trunk, 2.5 and 1.5 mm branches) in Gaussian noise.
+// the trunk's inlet to both outlets. Usage: BenchmarkImaging NX NY NZ [THREADS]. The angiogram:
+// the core's synthetic one (0.4 mm voxels, a trunk of 4 mm radius forking into 2.5 and 1.5 mm
+// branches, Gaussian noise).
 #include "vtkMRNavCenterlineExtraction.h"
 #include "vtkMRNavVesselSegmentation.h"
+
+#include "SyntheticAngiogram.h"
 
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -20,7 +23,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <random>
 
 namespace
 {
@@ -29,26 +31,6 @@ double PeakMegabytes()
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0;
-}
-
-// The distance (mm) from p to the segment a-b.
-double SegmentDistance(const double p[3], const double a[3], const double b[3])
-{
-  double ab[3], ap[3], t = 0.0, length2 = 0.0;
-  for (int c = 0; c < 3; ++c)
-  {
-    ab[c] = b[c] - a[c];
-    ap[c] = p[c] - a[c];
-    t += ab[c] * ap[c];
-    length2 += ab[c] * ab[c];
-  }
-  t = std::clamp(t / length2, 0.0, 1.0);
-  double d2 = 0.0;
-  for (int c = 0; c < 3; ++c)
-  {
-    d2 += (ap[c] - t * ab[c]) * (ap[c] - t * ab[c]);
-  }
-  return std::sqrt(d2);
 }
 } // namespace
 
@@ -63,39 +45,21 @@ int main(int argc, char* argv[])
   const int threads = argc > 4 ? std::atoi(argv[4]) : 2;
   itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(threads);
   itk::MultiThreaderBase::SetGlobalMaximumNumberOfThreads(threads);
-  const double h = 0.4;
-  const double extent[3] = { n[0] * h, n[1] * h, n[2] * h };
-  // Trunk along x through the middle, two branches leaving it at 40 % towards the corners.
-  const double fork[3] = { 0.4 * extent[0], 0.5 * extent[1], 0.5 * extent[2] };
-  const double start[3] = { 0.05 * extent[0], 0.5 * extent[1], 0.5 * extent[2] };
-  const double ends[2][3] = { { 0.95 * extent[0], 0.8 * extent[1], 0.7 * extent[2] },
-    { 0.95 * extent[0], 0.2 * extent[1], 0.3 * extent[2] } };
-
+  mrnav::SyntheticAngiogramOptions options;
+  options.Dimensions = { n[0], n[1], n[2] };
+  const double h = options.Spacing;
+  const auto tree = mrnav::SyntheticVesselTree(options);
+  const auto& start = tree[0].Start;
+  const std::array<double, 3> ends[2] = { tree[1].End, tree[2].End };
+  std::vector<float> voxels = mrnav::MakeSyntheticAngiogram(options);
   vtkNew<vtkImageData> image;
   image->SetDimensions(n[0], n[1], n[2]);
   image->SetSpacing(h, h, h);
   vtkNew<vtkFloatArray> intensity;
   intensity->SetName("Intensity");
-  intensity->SetNumberOfTuples(static_cast<vtkIdType>(n[0]) * n[1] * n[2]);
-  std::mt19937 random(1);
-  std::normal_distribution<float> noise(0.0f, 50.0f);
-  float* value = intensity->GetPointer(0);
-  for (int k = 0; k < n[2]; ++k)
-  {
-    for (int j = 0; j < n[1]; ++j)
-    {
-      for (int i = 0; i < n[0]; ++i)
-      {
-        const double p[3] = { i * h, j * h, k * h };
-        const double trunk = SegmentDistance(p, start, fork) - 4.0;
-        const double first = SegmentDistance(p, fork, ends[0]) - 2.5;
-        const double second = SegmentDistance(p, fork, ends[1]) - 1.5;
-        const double wall = std::min({ trunk, first, second }); // < 0 in the lumen
-        const double lumen = std::clamp(0.5 - wall / h, 0.0, 1.0);
-        *value++ = static_cast<float>(100.0 + 900.0 * lumen) + noise(random);
-      }
-    }
-  }
+  intensity->SetNumberOfTuples(static_cast<vtkIdType>(voxels.size()));
+  std::copy(voxels.begin(), voxels.end(), intensity->GetPointer(0));
+  std::vector<float>().swap(voxels);
   image->GetPointData()->SetScalars(intensity);
   const double inputMegabytes = PeakMegabytes();
 

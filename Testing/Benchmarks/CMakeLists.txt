@@ -6,7 +6,7 @@ target_link_libraries(BenchmarkNavigation PRIVATE MRNavCore)
 add_executable(BenchmarkDbDt BenchmarkDbDt.cxx)
 target_link_libraries(BenchmarkDbDt PRIVATE MRNav::Safety MRNavCore)
 add_executable(BenchmarkImaging BenchmarkImaging.cxx)
-target_link_libraries(BenchmarkImaging PRIVATE MRNav::Imaging ${ITK_LIBRARIES})
+target_link_libraries(BenchmarkImaging PRIVATE MRNav::Imaging MRNavCore ${ITK_LIBRARIES})
 target_include_directories(BenchmarkImaging PRIVATE ${ITK_INCLUDE_DIRS})
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_custom_target(benchmark

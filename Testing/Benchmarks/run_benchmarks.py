@@ -13,12 +13,20 @@ minute and 4 GB. Times on shared machines are
 noisy; the ratios are what to read.
 """
 import os
+import shutil
 import subprocess
 import sys
 import time
 
 import numpy as np
 from scipy.interpolate import PchipInterpolator
+
+
+SUMMARY = []  # (benchmark, figure, value, aim, compared with)
+
+
+def summarise(benchmark, figure, value, aim, comparison):
+    SUMMARY.append((benchmark, figure, value, aim, comparison))
 
 
 def scipy_points_per_second(samples, repeats=7):
@@ -51,6 +59,9 @@ def navigation(build):
         rate = results[f"{mode}_steps_per_second"]
         print(f"  {mode:10s} {rate / 1e6:6.2f} M steps/s, real-time factor {results[mode + '_real_time_factor']:.0f}, "
               f"{int(results[mode + '_recorded_samples'])} samples kept, {rate / numpy_rate:.0f}x NumPy")
+    seed = results["seed_pid_steps_per_second"]
+    summarise("MRbot Navigation Simulator", "steps per second (SeedPID, one core)", f"{seed / 1e6:.1f} M",
+              "10 M", f"{seed / numpy_rate:.0f}x a NumPy loop of the same model")
     print(f"  numpy      {numpy_rate / 1e6:6.3f} M steps/s (open loop, same model; its velocity after 2 s "
           f"{numpy_velocity[0]:.9f} m/s)")
     print(f"  C++ open-loop velocity after 100 s {results['open_loop_final_velocity']:.9f} m/s (terminal: both agree)")
@@ -62,6 +73,8 @@ def dbdt(build):
     print(f"DbDtCalculator: {n} samples (best of 3): core {results['dbdt_core_seconds']:.3f} s "
           f"({n / results['dbdt_core_seconds'] / 1e6:.0f} M samples/s), filter with its output table "
           f"{results['dbdt_filter_seconds']:.3f} s")
+    summarise("DbDt Calculator", "10^7 samples, filter with its table", f"{results['dbdt_filter_seconds']:.2f} s",
+              "-", f"core alone {results['dbdt_core_seconds']:.2f} s")
 
 
 def imaging(build):
@@ -74,11 +87,42 @@ def imaging(build):
         r = run(build, "BenchmarkImaging", *size, threads)
         total = r["segmentation_seconds"] + r["centerline_seconds"]
         totals[(size, threads)] = total
+        peak = r["peak_megabytes"]
         print(f"  {'x'.join(map(str, size)):14s} {threads:7d} {r['segmentation_seconds']:9.1f} "
               f"{r['centerline_seconds']:12.1f} {total:8.1f} {r['peak_megabytes']:8.0f} "
               f"{r['peak_megabytes'] / (r['voxels'] / 1e6):9.1f}")
     one, two = totals[((256, 256, 256), 1)], totals[((256, 256, 256), 2)]
     print(f"  two threads on 256^3: {one / two:.2f}x one thread (parallel efficiency {one / two / 2:.0%})")
+    summarise("Segmentation + centerline", "512 x 512 x 200, two threads", f"{totals[((512, 512, 200), 2)]:.0f} s, "
+              f"{peak / 1024:.1f} GB", "60 s, 4 GB", f"256^3: two threads {one / two:.2f}x one")
+
+
+def ensemble(build):
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ensemble_benchmark.py")
+    source = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    environment = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+                       PYTHONPATH=os.path.join(source, "pvpython"),
+                       MRNAV_PLUGIN=os.path.join(build, "lib", "paraview-5.11", "plugins", "MRNav", "MRNav.so"))
+    rates = {}
+    for processes in (1, 2):
+        output = subprocess.run([shutil.which("mpiexec"), "-n", str(processes), shutil.which("pvbatch"), script],
+                                check=True, capture_output=True, text=True, env=environment).stdout
+        r = dict((k, float(v)) for k, v in (line.split() for line in output.splitlines()
+                                            if len(line.split()) == 2 and line.split()[0] in ("runs", "seconds")))
+        rates[processes] = r["runs"] / r["seconds"]
+    efficiency = rates[2] / rates[1] / 2
+    print(f"Ensemble Study: 48 navigations with dB/dt (best of 2): {rates[1]:.1f} runs/s on 1 process, "
+          f"{rates[2]:.1f} on 2, parallel efficiency {efficiency:.0%}")
+    summarise("Ensemble Study", "runs per second, 2 MPI processes", f"{rates[2]:.1f}", "-",
+              f"1 process {rates[1]:.1f}: efficiency {efficiency:.0%}")
+
+
+def print_summary():
+    print("\nSummary: every figure against its aim")
+    widths = [max(len(str(row[i])) for row in SUMMARY + [("benchmark", "figure", "value", "aim", "compared with")])
+              for i in range(5)]
+    for row in [("benchmark", "figure", "value", "aim", "compared with")] + SUMMARY:
+        print("  " + "  ".join(str(v).ljust(w) for v, w in zip(row, widths)))
 
 
 def main():
@@ -91,9 +135,14 @@ def main():
     print(f"  {'scipy_pchip_positions':28s} {baseline / 1e6:8.1f} {1.0:9.2f}")
     for name, rate in results.items():
         print(f"  {name:28s} {rate / 1e6:8.1f} {rate / baseline:9.2f}")
+    full = results["filter_all_arrays"]
+    summarise("Centerline PCHIP", "filter, all arrays, 10^6 points", f"{full / 1e6:.0f} Mpts/s", "20 Mpts/s",
+              f"{full / baseline:.1f}x SciPy's PchipInterpolator")
     navigation(build)
     dbdt(build)
     imaging(build)
+    ensemble(build)
+    print_summary()
 
 
 if __name__ == "__main__":
