@@ -46,6 +46,7 @@ mrnav_add_pvpython_test(Python.SafetySeedScenarios Python/TestSafetySeedScenario
 mrnav_add_pvpython_test(Python.SeedFigures Python/TestSeedFigures.py LABELS python)
 mrnav_add_pvpython_test(Python.ImageToCorridorPhantom Python/TestImageToCorridorPhantom.py LABELS python)
 mrnav_add_pvpython_test(Python.StudyCommand Python/TestStudyCommand.py LABELS python)
+mrnav_add_pvpython_test(Python.SyntheticAngiogram Python/TestSyntheticAngiogram.py LABELS python)
 mrnav_add_pvpython_test(Validation.StudyAorta Python/TestStudyAorta.py LABELS validation)
 mrnav_add_pvpython_test(MPI.CenterlinePCHIPParallel MPI/TestCenterlinePCHIPParallel.py LABELS mpi MPI 2)
 mrnav_add_pvpython_test(Python.EnsembleStudy Python/TestEnsembleStudy.py LABELS python)
