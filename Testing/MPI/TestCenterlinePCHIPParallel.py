@@ -7,22 +7,18 @@ gets an empty piece, which the filter must accept silently). Both are gathered t
 and must be identical, and ProcessIdScalars must show that A really ran on both ranks.
 """
 import os
-import sys
 import tempfile
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
-import mrnav  # noqa: E402
-import mrnav_testing as mt  # noqa: E402
+import mrnav
+import mrnav_testing as mt
 
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
-ranks = simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()
-if ranks != 2:
-    raise SystemExit(f"expected 2 MPI ranks, got {ranks}: run under mpiexec -n 2 pvbatch")
+mt.require_ranks(simple, 2)
 
 t = np.linspace(0.0, 6.0, 40) ** 1.3
 lines = [np.c_[4 * np.cos(t), 4 * np.sin(t), 1.5 * t], np.c_[t * 3, np.sin(t) * 2, np.zeros_like(t)]]
@@ -68,4 +64,4 @@ for f in failures:
     print("FAILED:", f)
 if failures:
     raise SystemExit(f"{len(failures)} check(s) failed")
-print(f"identical on {ranks} ranks and on one: {a.GetNumberOfPoints()} points")
+print(f"identical on 2 ranks and on one: {a.GetNumberOfPoints()} points")

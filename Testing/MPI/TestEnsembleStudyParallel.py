@@ -1,20 +1,15 @@
 """mpiexec -n 2 pvbatch: the Ensemble Study's runs split over two processes give the same table,
 row for row and digit for digit, as on one process (Temporary/ensemble-1.csv, written by
 Python.EnsembleStudy)."""
-import os
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
-import mrnav  # noqa: E402
-import mrnav_ensemble as ensemble_setup  # noqa: E402
-import mrnav_testing as mt  # noqa: E402
+import mrnav
+import mrnav_ensemble as ensemble_setup
+import mrnav_testing as mt
 
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
 
-ranks = simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()
-if ranks != 2:
-    raise SystemExit(f"expected 2 MPI ranks, got {ranks}: run under mpiexec -n 2 pvbatch")
+mt.require_ranks(simple, 2)
 _, _, table = ensemble_setup.run(simple)
 mt.check(mt.field(table, "Processes") == 2, "the runs were split over two processes")
 ensemble_setup.write(table, "ensemble-2.csv")

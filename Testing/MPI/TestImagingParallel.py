@@ -5,20 +5,16 @@ one-process label voxel for voxel, with the same lumen surface; the Centerline E
 the whole label and gives the one-process lines (Temporary/phantom-serial.npz, written by
 Python.ImageToCorridorPhantom)."""
 import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
-import mrnav  # noqa: E402
-import mrnav_testing as mt  # noqa: E402
+import mrnav
+import mrnav_testing as mt
 
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
 
-ranks = simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()
-if ranks != 2:
-    raise SystemExit(f"expected 2 MPI ranks, got {ranks}: run under mpiexec -n 2 pvbatch")
+mt.require_ranks(simple, 2)
 serial = np.load(os.path.join(os.getcwd(), "Temporary", "phantom-serial.npz"))
 tree = mt.read_vtp(mrnav.sample_path("phantom-centerline.vtp"))
 points, lines = mt.points(tree), mt.line_ids(tree)

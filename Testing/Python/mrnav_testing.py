@@ -110,6 +110,13 @@ def probe(image, positions, name):
     return point_array(probe_filter.GetOutput(), name)
 
 
+def require_ranks(simple, ranks):
+    """Stops unless the script runs on `ranks` MPI processes (mpiexec -n ranks pvbatch)."""
+    got = simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    if got != ranks:
+        raise SystemExit(f"expected {ranks} MPI ranks, got {got}: run under mpiexec -n {ranks} pvbatch")
+
+
 def check(ok, what):
     """Records a failed check (and says which); finish() then fails the test."""
     if not ok:
