@@ -29,6 +29,7 @@ find_package(LibXml2 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(NetCDF REQUIRED)
 find_package(Boost REQUIRED)
+find_package(Freetype REQUIRED)
 find_package(ParaView REQUIRED COMPONENTS
   RemotingCore RemotingServerManager RemotingClientServerStream RemotingViews pqCore pqComponents)
 # The GUI's MRNav toolbar is Qt 5, as Debian's ParaView client.

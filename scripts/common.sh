@@ -9,7 +9,7 @@ MRNAV_BUILD=${MRNAV_BUILD:-$MRNAV_SOURCE/build}
 MRNAV_PACKAGES=(
   paraview paraview-dev python3-paraview libinsighttoolkit5-dev libeigen3-dev libopenmpi-dev openmpi-bin
   qtbase5-dev libqt5svg5-dev qttools5-dev qttools5-dev-tools libqt5x11extras5-dev qtxmlpatterns5-dev-tools
-  libqt5opengl5-dev libglew-dev libxml2-dev libhdf5-dev libnetcdf-dev libboost-dev
+  libqt5opengl5-dev libglew-dev libxml2-dev libhdf5-dev libnetcdf-dev libboost-dev libfreetype-dev
   libutfcpp-dev libdouble-conversion-dev libexpat1-dev liblzma-dev zlib1g-dev libpython3-dev
   xvfb xauth ninja-build cmake g++ make libgtest-dev clang-format
   python3-scipy python3-numpy python3-matplotlib ccache
