@@ -135,9 +135,10 @@ def main():
     print(f"  {'scipy_pchip_positions':28s} {baseline / 1e6:8.1f} {1.0:9.2f}")
     for name, rate in results.items():
         print(f"  {name:28s} {rate / 1e6:8.1f} {rate / baseline:9.2f}")
-    full = results["filter_all_arrays"]
+    full, floor = results["filter_all_arrays"], results["fresh_output_memory"]
     summarise("Centerline PCHIP", "filter, all arrays, 10^6 points", f"{full / 1e6:.0f} Mpts/s", "20 Mpts/s",
-              f"{full / baseline:.1f}x SciPy's PchipInterpolator")
+              f"core positions {results['core_positions'] / baseline:.1f}x SciPy; "
+              f"memory floor {floor / 1e6:.0f} Mpts/s")
     navigation(build)
     dbdt(build)
     imaging(build)
