@@ -13,8 +13,6 @@ import csv
 import os
 import sys
 
-import numpy as np
-
 import mrnav
 
 FLOWS = ("Steady", "Normal", "Tachycardia")

@@ -215,10 +215,10 @@ def check_point_in_image(image, point, name):
     image.TransformPhysicalPointToContinuousIndex(point, ijk)
     dims = image.GetDimensions()
     if not all(-0.5 <= ijk[c] <= dims[c] - 0.5 for c in range(3)):
-        bounds = [image.GetOrigin()[c] for c in range(3)]
+        origin = image.GetOrigin()
         raise StudyError(f"the {name} ({', '.join(f'{v:g}' for v in point)}) mm lies outside the image "
                          f"(voxel {', '.join(f'{v:.0f}' for v in ijk)} of {dims[0]} x {dims[1]} x {dims[2]}, origin "
-                         f"{', '.join(f'{v:g}' for v in bounds)} mm); give it in the image's LPS frame.")
+                         f"{', '.join(f'{v:g}' for v in origin)} mm); give it in the image's LPS frame.")
 
 
 def write_csv(path, table):
