@@ -48,6 +48,8 @@ mrnav_add_pvpython_test(Python.ImageToCorridorPhantom Python/TestImageToCorridor
 mrnav_add_pvpython_test(Python.StudyCommand Python/TestStudyCommand.py LABELS python)
 mrnav_add_pvpython_test(Python.SyntheticAngiogram Python/TestSyntheticAngiogram.py LABELS python)
 mrnav_add_pvpython_test(Validation.StudyAorta Python/TestStudyAorta.py LABELS validation)
+# The study command's test runs the study twice and its bad inputs a dozen times.
+set_tests_properties(Python.StudyCommand PROPERTIES TIMEOUT 1200)
 mrnav_add_pvpython_test(MPI.CenterlinePCHIPParallel MPI/TestCenterlinePCHIPParallel.py LABELS mpi MPI 2)
 mrnav_add_pvpython_test(Python.EnsembleStudy Python/TestEnsembleStudy.py LABELS python)
 mrnav_add_pvpython_test(MPI.EnsembleStudyParallel MPI/TestEnsembleStudyParallel.py LABELS mpi MPI 2)

@@ -44,6 +44,10 @@ mrnav_start_display() {
   MRNAV_XVFB_PID=$!
   trap 'kill "$MRNAV_XVFB_PID" 2>/dev/null || true' EXIT
   for _ in $(seq 50); do [ -s "$file" ] && break; sleep 0.1; done
+  if [ ! -s "$file" ]; then
+    echo "Xvfb did not start (is the xvfb package installed?); the pictures and GUI tests need it." >&2
+    exit 1
+  fi
   export DISPLAY=":$(cat "$file")"
   rm -f "$file"
 }

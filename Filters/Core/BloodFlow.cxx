@@ -58,15 +58,6 @@ double EjectionTime(double heartRate)
   return std::max(0.1, 0.413 - 0.0017 * heartRate);
 }
 
-double NormalisedPulse(double heartRate, double t)
-{
-  double period, mean, v;
-  const PiecewiseCubic shape = PulseShape(heartRate, period, mean);
-  const double phase = t - std::floor(t / period) * period;
-  shape.Evaluate(shape.FindInterval(phase), phase, 0, &v);
-  return v / mean;
-}
-
 FlowWaveform MakeFlowWaveform(
   FlowPreset preset, double heartRate, double meanFlowRate, double duration, double interval)
 {
@@ -105,6 +96,15 @@ FlowWaveform MakeFlowWaveform(
     waveform.FlowRate.push_back(q);
   }
   return waveform;
+}
+
+double EffectiveHeartRate(FlowPreset preset, double heartRate)
+{
+  if (preset != FlowPreset::Normal && preset != FlowPreset::Tachycardia)
+  {
+    return 0.0;
+  }
+  return heartRate > 0.0 ? heartRate : (preset == FlowPreset::Tachycardia ? 130.0 : 70.0);
 }
 
 double PresetPeriod(FlowPreset preset, double heartRate, double duration)

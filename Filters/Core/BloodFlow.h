@@ -29,8 +29,9 @@ enum class FlowPreset
 /// Left-ventricular ejection time (s) at a heart rate (bpm), Weissler 1968, clamped to 0.1 s.
 double EjectionTime(double heartRate);
 
-/// One cycle of the Normal shape at this heart rate, mean 1: Q(t) / mean for t in [0, 60/HR).
-double NormalisedPulse(double heartRate, double t);
+/// The heart rate a preset runs at (bpm): `heartRate` when positive, else the preset's own (70,
+/// tachycardia 130); 0 for the steady and table flows, which have none.
+double EffectiveHeartRate(FlowPreset preset, double heartRate);
 
 /// The cycle length (s) of a preset at a heart rate: 60 / HR, or `duration` for Steady.
 double PresetPeriod(FlowPreset preset, double heartRate, double duration);

@@ -93,8 +93,7 @@ ScenarioOutcome ScenarioOutcome::FromValues(const double* v)
   return o;
 }
 
-ScenarioOutcome RunScenario(const NavigationPath& path, const Scenario& scenario,
-  const NavigationOptions& base, const PeriodicFlow& flowTable, double meanFlowRate, double flowDuration)
+NavigationOptions ScenarioOptions(const NavigationOptions& base, const Scenario& scenario)
 {
   NavigationOptions options = base;
   options.TrackingPeriod = scenario.TrackingPeriod;
@@ -107,17 +106,27 @@ ScenarioOutcome RunScenario(const NavigationPath& path, const Scenario& scenario
   {
     options.MaxGradient = Vector3::Constant(scenario.MaxGradient);
   }
+  return options;
+}
+
+ScenarioOutcome RunScenario(const NavigationPath& path, const Scenario& scenario,
+  const NavigationOptions& base, const PeriodicFlow& flowTable, double meanFlowRate, double flowDuration)
+{
+  NavigationOptions options = ScenarioOptions(base, scenario);
   options.OutputEvery = 1 << 30; // the summary needs no samples
   NavigationResult result;
   if (scenario.Flow == FlowPreset::Table)
   {
     result = SimulateNavigation(path, flowTable, options);
   }
+  else if (scenario.Flow == FlowPreset::Steady)
+  {
+    result = SimulateNavigation(path, PeriodicFlow(meanFlowRate), options);
+  }
   else
   {
-    const double heartRate = scenario.HeartRate > 0.0
-      ? scenario.HeartRate
-      : (scenario.Flow == FlowPreset::Tachycardia ? 130.0 : 70.0);
+    // Sampled as the Blood Flow Waveform source samples it, so that a run equals the simulator's.
+    const double heartRate = EffectiveHeartRate(scenario.Flow, scenario.HeartRate);
     const FlowWaveform waveform =
       MakeFlowWaveform(scenario.Flow, heartRate, meanFlowRate, flowDuration, 0.005);
     result = SimulateNavigation(

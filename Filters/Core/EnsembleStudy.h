@@ -67,6 +67,10 @@ struct ScenarioOutcome
   static ScenarioOutcome FromValues(const double* values);
 };
 
+/// `base` with what the scenario varies (its tracking period, noise seed, and the sphere radius and
+/// maximum gradient when they are given).
+NavigationOptions ScenarioOptions(const NavigationOptions& base, const Scenario& scenario);
+
 /// Navigates one scenario: `base` gives everything the scenario does not vary; `flowTable` is the
 /// flow of Table scenarios, `meanFlowRate` (ml/s) and `flowDuration` (s) shape the presets.
 /// Throws std::invalid_argument for bad options (as SimulateNavigation).

@@ -31,7 +31,7 @@ struct FlowWaveform
 
 /// Parses a table; throws std::invalid_argument naming the line and the fix when a line is not
 /// two finite numbers, times do not increase, fewer than two samples are found, or the table
-/// holds more than MaximumSamples rows.
+/// holds more than MaximumWaveformSamples rows.
 FlowWaveform ReadFlowWaveform(std::istream& stream, FlowUnit unit);
 
 constexpr std::size_t MaximumWaveformSamples = 10000000;

@@ -31,19 +31,6 @@ double IecLimitCardiac(double t)
   return Rheobase / (1.0 - std::exp(-t / CardiacTimeConstant));
 }
 
-double IecLimit(SafetyMode mode, double t)
-{
-  switch (mode)
-  {
-    case SafetyMode::Normal:
-      return IecLimitNormal(t);
-    case SafetyMode::FirstLevel:
-      return IecLimitFirstLevel(t);
-    default:
-      return Infinity;
-  }
-}
-
 double ShortestSafeRamp(double change, double maxSlewRate, SafetyMode mode, double distance)
 {
   const double magnitude = std::abs(change);
@@ -111,9 +98,9 @@ DbDtSummary AnalyzeDbDt(const double* time, const double* gradient, std::size_t 
     while (i < m)
     {
       // The run [i, j) of intervals whose slew keeps one sign: a ramp (or a plateau, sign 0).
-      const int sign = signOf(change(i) / (time[i + 1] - time[i]));
+      const int sign = signOf(change(i));
       std::size_t j = i + 1;
-      while (sign != 0 && j < m && signOf(change(j) / (time[j + 1] - time[j])) == sign)
+      while (sign != 0 && j < m && signOf(change(j)) == sign)
       {
         ++j;
       }

@@ -26,8 +26,6 @@ enum class SafetyMode
 double IecLimitNormal(double duration);
 double IecLimitFirstLevel(double duration);
 double IecLimitCardiac(double duration);
-/// The limit of a mode (infinite for None).
-double IecLimit(SafetyMode mode, double duration);
 
 /// The shortest ramp (s) that changes a gradient by `change` (T/m) without exceeding `maxSlewRate`
 /// (T/m/s) nor, at distance `distance` (m), the mode's dB/dt limit.

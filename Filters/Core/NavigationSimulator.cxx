@@ -161,8 +161,9 @@ void ValidateNavigationOptions(const NavigationOptions& o, const NavigationPath&
   Require(
     positive(o.MaxTime) && o.MaxTime / o.TimeStep <= 1e10, "MaxTime must be > 0 s and at most 1e10 steps.");
   Require(positive(o.StallTime), "StallTime must be > 0 s.");
-  Require(
-    o.TrackingNoise >= 0.0 && o.TrackingLatency >= 0.0, "TrackingNoise and TrackingLatency must be >= 0.");
+  Require(std::isfinite(o.TrackingNoise) && o.TrackingNoise >= 0.0 && o.TrackingLatency >= 0.0 &&
+      o.TrackingLatency < o.MaxTime,
+    "TrackingNoise must be finite and >= 0, TrackingLatency >= 0 s and shorter than MaxTime.");
   Require(
     o.PropulsionDutyCycle > 0.0 && o.PropulsionDutyCycle <= 1.0, "PropulsionDutyCycle must lie in (0, 1].");
   Require(
@@ -270,7 +271,8 @@ NavigationResult SimulateNavigation(const NavigationPath& path, const PeriodicFl
   auto drag = [&](const Vector3& w, const NavigationPath::Location& l)
   {
     const double wall = o.WallEffect ? FrancisWallFactor(Rs / l.Radius) : 1.0;
-    const double viscosity = o.CarreauBlood ? viscosityFor(w.norm()) : o.BloodViscosity; // no norm per step
+    // Only Carreau needs the slip's norm: the constant viscosity skips it on the hot path.
+    const double viscosity = o.CarreauBlood ? viscosityFor(w.norm()) : o.BloodViscosity;
     return DragForce(o.Drag, o.SeedDragCoefficient, o.BloodDensity, viscosity, Rs, w, wall);
   };
 
@@ -298,6 +300,8 @@ NavigationResult SimulateNavigation(const NavigationPath& path, const PeriodicFl
   const long long trackingEvery = std::max(1LL, std::llround(o.TrackingPeriod / dt));
   const long long updateEvery = std::max(1LL, std::llround(o.GradientUpdatePeriod / dt));
   const long long pushSteps = std::max(1LL, std::llround(o.PropulsionDutyCycle * updateEvery));
+  // The periods as the step grid realises them (a period need not be a whole number of steps).
+  const double trackingInterval = trackingEvery * dt, updateInterval = updateEvery * dt;
   const long long progressEvery = std::max(1LL, maxSteps / 100);
 
   result.Samples.reserve(static_cast<std::size_t>(std::min(maxSteps / o.OutputEvery, 100000LL)) + 2);
@@ -329,7 +333,7 @@ NavigationResult SimulateNavigation(const NavigationPath& path, const PeriodicFl
     {
       if (haveMeasurement)
       {
-        measuredVelocity = (pending.front().second - measured) / o.TrackingPeriod;
+        measuredVelocity = (pending.front().second - measured) / trackingInterval;
       }
       measured = pending.front().second;
       haveMeasurement = true;
@@ -348,7 +352,7 @@ NavigationResult SimulateNavigation(const NavigationPath& path, const PeriodicFl
         const double speed = std::max(0.0, o.V0 / (1.0 + target.Curvature / o.K0) + (Rs - o.RGC) / o.R0);
         setpointVelocity = speed * target.Tangent;
         const Vector3 error = measuredVelocity - setpointVelocity + o.Kr * (measured - target.Point);
-        const double delta = o.GradientUpdatePeriod;
+        const double delta = updateInterval;
         if (firstUpdate)
         {
           previousError = error; // no derivative kick at start-up
@@ -406,7 +410,7 @@ NavigationResult SimulateNavigation(const NavigationPath& path, const PeriodicFl
     // Forces and one semi-implicit Euler step.
     const Vector3 u = bloodVelocity(here, x, t);
     const Vector3 dragForce = drag(u - v, here);
-    const Vector3 magneticForce = volume * o.Sphere.Magnetization * gradient;
+    const Vector3 magneticForce = moment * gradient;
     v += (dragForce + magneticForce + weight) / inertia * dt;
     x += v * dt;
 

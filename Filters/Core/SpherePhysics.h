@@ -52,8 +52,8 @@ double ParticleReynolds(double density, double viscosity, double radius, double 
 Vector3 DragForce(DragModel model, double seedCd, double density, double viscosity, double radius,
   const Vector3& w, double wallFactor = 1.0);
 
-/// The slip |w| at which drag balances a force of magnitude F (N), solved for each law
-/// (closed forms for Stokes and Seed, bisection for Schiller-Naumann).
+/// The slip |w| at which drag balances a force of magnitude F (N), by bisection for every law
+/// (drag grows monotonically with slip); the tests hold it to the Stokes and Seed closed forms.
 double TerminalSlip(DragModel model, double seedCd, double density, double viscosity, double radius,
   double force, double wallFactor = 1.0);
 

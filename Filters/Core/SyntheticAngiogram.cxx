@@ -54,18 +54,20 @@ std::vector<float> MakeSyntheticAngiogram(const SyntheticAngiogramOptions& o)
     }
     voxels *= n;
   }
-  if (voxels > 2e9)
+  if (voxels > MaximumSyntheticVoxels)
   {
-    throw std::invalid_argument("more than 2e9 voxels: choose smaller Dimensions.");
+    throw std::invalid_argument("more than 4e8 voxels (1.6 GB): choose smaller Dimensions.");
   }
-  if (!(o.Spacing > 0.0 && o.RadiusScale > 0.0 && o.Noise >= 0.0))
+  if (!(o.Spacing > 0.0 && o.RadiusScale > 0.0 && o.Noise >= 0.0 && std::isfinite(o.Spacing) &&
+        std::isfinite(o.RadiusScale) && std::isfinite(o.Noise)))
   {
-    throw std::invalid_argument("Spacing and RadiusScale must be > 0 and Noise >= 0.");
+    throw std::invalid_argument("Spacing and RadiusScale must be finite and > 0, Noise finite and >= 0.");
   }
   const auto tree = SyntheticVesselTree(o);
   std::vector<float> image(static_cast<std::size_t>(voxels));
   std::mt19937 random(o.Seed);
-  std::normal_distribution<float> noise(0.0f, static_cast<float>(o.Noise));
+  // (a normal distribution needs a positive deviation: without noise none is drawn)
+  std::normal_distribution<float> noise(0.0f, static_cast<float>(std::max(o.Noise, 1e-30)));
   float* value = image.data();
   for (int k = 0; k < o.Dimensions[2]; ++k)
   {

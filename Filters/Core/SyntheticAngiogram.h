@@ -32,7 +32,10 @@ struct VesselSegment
 std::vector<VesselSegment> SyntheticVesselTree(const SyntheticAngiogramOptions& options);
 
 /// The intensities, x fastest. Throws std::invalid_argument for fewer than 8 voxels along an
-/// axis, more than 2e9 voxels, or a non-positive spacing or radius scale.
+/// axis, more than MaximumSyntheticVoxels, a spacing or radius scale that is not finite and
+/// positive, or a negative or infinite noise.
 std::vector<float> MakeSyntheticAngiogram(const SyntheticAngiogramOptions& options);
+
+constexpr double MaximumSyntheticVoxels = 4e8;
 
 } // namespace mrnav

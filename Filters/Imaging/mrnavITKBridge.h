@@ -6,7 +6,6 @@
 #include "itkCommand.h"
 #include "itkImage.h"
 #include "itkImageRegionConstIterator.h"
-#include "itkImageRegionIterator.h"
 #include "itkProcessObject.h"
 
 #include "vtkAlgorithm.h"
@@ -63,13 +62,17 @@ inline FloatImage::Pointer ToITK(vtkImageData* image, vtkDataArray* scalars)
   return out;
 }
 
-/// Copies an ITK image's pixels into a VTK array (same voxel order: x fastest).
-template <class ImageT, class ArrayT>
-void CopyPixels(ImageT* image, ArrayT* array)
+/// The ITK region of a VTK extent, for an image whose index 0 is the voxel `first` (x, -, y, -,
+/// z, - as an extent's minima).
+inline itk::ImageRegion<3> ExtentRegion(const int extent[6], const int first[6])
 {
-  const auto count = image->GetLargestPossibleRegion().GetNumberOfPixels();
-  array->SetNumberOfTuples(static_cast<vtkIdType>(count));
-  std::copy(image->GetBufferPointer(), image->GetBufferPointer() + count, array->GetPointer(0));
+  itk::ImageRegion<3> region;
+  for (int c = 0; c < 3; ++c)
+  {
+    region.SetIndex(c, extent[2 * c] - first[2 * c]);
+    region.SetSize(c, static_cast<itk::SizeValueType>(std::max(0, extent[2 * c + 1] - extent[2 * c] + 1)));
+  }
+  return region;
 }
 
 /// Copies the voxels of `extent` from `image`, which covers `imageExtent` (its index 0 is the
@@ -77,12 +80,7 @@ void CopyPixels(ImageT* image, ArrayT* array)
 template <class ImageT, class ArrayT>
 void CopyExtent(ImageT* image, const int imageExtent[6], const int extent[6], ArrayT* array)
 {
-  typename ImageT::RegionType region;
-  for (int c = 0; c < 3; ++c)
-  {
-    region.SetIndex(c, extent[2 * c] - imageExtent[2 * c]);
-    region.SetSize(c, static_cast<itk::SizeValueType>(std::max(0, extent[2 * c + 1] - extent[2 * c] + 1)));
-  }
+  const auto region = ExtentRegion(extent, imageExtent);
   array->SetNumberOfTuples(static_cast<vtkIdType>(region.GetNumberOfPixels()));
   auto* out = array->GetPointer(0);
   for (itk::ImageRegionConstIterator<ImageT> it(image, region); !it.IsAtEnd(); ++it)

@@ -110,7 +110,15 @@ void CheckMetaImageData(const std::string& name, itk::ImageIOBase* io)
     }
     else if (key == "CompressedDataSize")
     {
-      compressedSize = std::stoull(value);
+      try
+      {
+        compressedSize = std::stoull(value);
+      }
+      catch (const std::exception&)
+      {
+        throw std::invalid_argument(
+          name + ": its header's CompressedDataSize, '" + value + "', is not a byte count.");
+      }
     }
     else if (key == "ElementDataFile")
     {
@@ -171,6 +179,11 @@ itk::ImageSource<FloatImage>::Pointer OpenImage(const std::string& name)
     }
     io->SetFileName(name);
     io->ReadImageInformation();
+    if (io->GetNumberOfDimensions() > 3)
+    {
+      throw std::invalid_argument(name + " has " + std::to_string(io->GetNumberOfDimensions()) +
+        " dimensions; MRNav reads 3-D images (take one volume of a 4-D series first).");
+    }
     double voxels = 1.0;
     for (unsigned int d = 0; d < io->GetNumberOfDimensions(); ++d)
     {
@@ -287,13 +300,8 @@ int vtkMRNavMedicalImageReader::RequestData(
     auto reader = OpenImage(this->FileName);
     reader->UpdateOutputInformation();
     FloatImage* image = reader->GetOutput();
-    FloatImage::RegionType region;
-    for (int c = 0; c < 3; ++c)
-    {
-      region.SetIndex(c, extent[2 * c]);
-      region.SetSize(c, static_cast<itk::SizeValueType>(std::max(0, extent[2 * c + 1] - extent[2 * c] + 1)));
-    }
-    image->SetRequestedRegion(region);
+    const int itkIndexZero[6] = { 0, 0, 0, 0, 0, 0 }; // ITK indexes the whole image
+    image->SetRequestedRegion(mrnav::ExtentRegion(extent, itkIndexZero));
     mrnav::ForwardProgress(reader, this, 0.0, 1.0);
     reader->Update();
     double origin[3], spacing[3], direction[9];
@@ -304,7 +312,6 @@ int vtkMRNavMedicalImageReader::RequestData(
     output->SetDirectionMatrix(direction);
     vtkNew<vtkFloatArray> scalars;
     scalars->SetName("ImageScalars");
-    const int itkIndexZero[6] = { 0, 0, 0, 0, 0, 0 }; // ITK's index is the whole image's
     mrnav::CopyExtent(image, itkIndexZero, extent, scalars.GetPointer());
     output->GetPointData()->SetScalars(scalars);
   }

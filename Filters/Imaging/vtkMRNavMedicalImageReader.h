@@ -7,7 +7,8 @@
  * spacing and direction in LPS mm (as ITK and DICOM use them), or in RAS with OutputRAS (3D
  * Slicer's and VMTK's frame: x and y negated). The scalars are the voxel intensities as float
  * (point array "ImageScalars"). The header is read first: an image of more than
- * MaximumVoxels voxels, or that is not 3-D, is refused before any allocation.
+ * MaximumVoxels voxels, or of more than 3 dimensions, is refused before any allocation (a 2-D
+ * image is read as one slice). Under MPI each process reads its piece of the extent.
  */
 #ifndef vtkMRNavMedicalImageReader_h
 #define vtkMRNavMedicalImageReader_h

@@ -62,6 +62,19 @@ double StridedMedian(const float* values, std::size_t count, Take take)
   return sample[sample.size() / 2];
 }
 
+/// The mask (1 inside) of component `keep` of a labelled image.
+MaskImage::Pointer SelectComponent(LabelImage* components, unsigned int keep)
+{
+  auto select = itk::BinaryThresholdImageFilter<LabelImage, MaskImage>::New();
+  select->SetInput(components);
+  select->SetLowerThreshold(keep);
+  select->SetUpperThreshold(keep);
+  select->SetInsideValue(1);
+  select->SetOutsideValue(0);
+  select->Update();
+  return select->GetOutput();
+}
+
 /// The thresholded vesselness says which structure is the vessel but not where its wall is: the
 /// Hessian's response falls off inside a wide lumen and spreads beyond a narrow one. The lumen is
 /// taken as the voxels within `growth` mm of that core whose intensity is brighter (darker) than
@@ -141,14 +154,7 @@ MaskImage::Pointer GrowToLumenEdge(FloatImage* image, MaskImage* core, double fr
       "no voxel of the vessel reaches the lumen's edge intensity: lower EdgeFraction or "
       "turn GrowToEdge off.");
   }
-  auto select = itk::BinaryThresholdImageFilter<LabelImage, MaskImage>::New();
-  select->SetInput(components->GetOutput());
-  select->SetLowerThreshold(keep);
-  select->SetUpperThreshold(keep);
-  select->SetInsideValue(1);
-  select->SetOutsideValue(0);
-  select->Update();
-  return select->GetOutput();
+  return SelectComponent(components->GetOutput(), keep);
 }
 } // namespace
 
@@ -296,14 +302,7 @@ int vtkMRNavVesselSegmentation::RequestData(
         throw std::invalid_argument(s.str());
       }
     }
-    auto select = itk::BinaryThresholdImageFilter<LabelImage, MaskImage>::New();
-    select->SetInput(relabel->GetOutput());
-    select->SetLowerThreshold(keep);
-    select->SetUpperThreshold(keep);
-    select->SetInsideValue(1);
-    select->SetOutsideValue(0);
-    select->Update();
-    MaskImage::Pointer label = select->GetOutput();
+    MaskImage::Pointer label = SelectComponent(relabel->GetOutput(), keep);
     this->UpdateProgress(0.85);
     if (this->GrowToEdge)
     {

@@ -29,11 +29,7 @@ vtkMRNavBloodFlowWaveform::vtkMRNavBloodFlowWaveform()
 
 double vtkMRNavBloodFlowWaveform::GetEffectiveHeartRate() const
 {
-  if (this->HeartRate > 0.0)
-  {
-    return this->HeartRate;
-  }
-  return this->Preset == TACHYCARDIA ? 130.0 : 70.0;
+  return mrnav::EffectiveHeartRate(static_cast<mrnav::FlowPreset>(this->Preset), this->HeartRate);
 }
 
 int vtkMRNavBloodFlowWaveform::RequestData(
@@ -80,8 +76,7 @@ int vtkMRNavBloodFlowWaveform::RequestData(
   }
   vtkFieldData* fd = output->GetFieldData();
   mrnav::AddFieldValue(fd, "Period", period);
-  mrnav::AddFieldValue(fd, "HeartRate",
-    this->Preset == NORMAL || this->Preset == TACHYCARDIA ? this->GetEffectiveHeartRate() : 0.0);
+  mrnav::AddFieldValue(fd, "HeartRate", this->GetEffectiveHeartRate());
   mrnav::AddFieldText(fd, "Preset", PresetNames[this->Preset]);
   return 1;
 }

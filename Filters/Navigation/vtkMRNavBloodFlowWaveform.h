@@ -49,7 +49,7 @@ public:
   vtkSetClampMacro(FlowUnit, int, 0, 2);
   vtkGetMacro(FlowUnit, int);
 
-  /// The heart rate in use (bpm): HeartRate, or the preset's own when it is 0.
+  /// The heart rate in use (bpm): HeartRate, or the preset's own when it is 0; 0 for Steady and Table.
   double GetEffectiveHeartRate() const;
 
 protected:

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <set>
 #include <string>
 
 vtkStandardNewMacro(vtkMRNavEnsembleStudy);
@@ -99,6 +100,11 @@ void vtkMRNavEnsembleStudy::AddMaxGradient(double g)
 void vtkMRNavEnsembleStudy::RemoveAllMaxGradients()
 {
   Clear(this, this->MaxGradients);
+}
+
+double vtkMRNavEnsembleStudy::FlowDuration() const
+{
+  return std::max(this->MaxTime, 1.0); // the presets' span: a run never outlasts MaxTime
 }
 
 int vtkMRNavEnsembleStudy::FillOutputPortInformation(int, vtkInformation* info)
@@ -184,12 +190,17 @@ int vtkMRNavEnsembleStudy::RequestData(
       ? mrnav::RandomScenarios(
           axes, static_cast<std::size_t>(this->NumberOfSamples), static_cast<unsigned>(this->RandomSeed))
       : mrnav::ScenarioGrid(axes);
+    // Everything a run could refuse, refused here, before any process runs anything: the
+    // options, and each pulsatile flow (its heart rate, and the samples MaxTime asks for).
+    std::set<std::pair<int, double>> flows;
     for (const auto& scenario : scenarios)
     {
-      mrnav::NavigationOptions options = base;
-      options.TrackingPeriod = scenario.TrackingPeriod;
-      options.Sphere.Radius = scenario.SphereRadius > 0.0 ? scenario.SphereRadius : base.Sphere.Radius;
-      mrnav::ValidateNavigationOptions(options, *path);
+      mrnav::ValidateNavigationOptions(mrnav::ScenarioOptions(base, scenario), *path);
+      const double heartRate = mrnav::EffectiveHeartRate(scenario.Flow, scenario.HeartRate);
+      if (heartRate > 0.0 && flows.insert({ static_cast<int>(scenario.Flow), heartRate }).second)
+      {
+        mrnav::MakeFlowWaveform(scenario.Flow, heartRate, this->MeanFlowRate, this->FlowDuration(), 0.005);
+      }
     }
   }
   catch (const std::exception& e)
@@ -202,22 +213,25 @@ int vtkMRNavEnsembleStudy::RequestData(
   constexpr std::size_t width = mrnav::ScenarioOutcome::Count + 1;
   const std::size_t n = scenarios.size();
   std::vector<double> mine(n * width, 0.0), all(n * width, 0.0);
-  std::string failure;
+  std::string failure; // this process's first failed run, with its scenario
   std::size_t done = 0;
   const std::size_t share = (n + processes - 1 - rank) / processes;
   for (std::size_t i = rank; i < n; i += processes)
   {
     try
     {
-      const auto values = mrnav::RunScenario(
-        *path, scenarios[i], base, *flowTable, this->MeanFlowRate, std::max(this->MaxTime, 1.0))
-                            .Values();
+      const auto values =
+        mrnav::RunScenario(*path, scenarios[i], base, *flowTable, this->MeanFlowRate, this->FlowDuration())
+          .Values();
       std::copy(values.begin(), values.end(), mine.begin() + i * width);
     }
     catch (const std::exception& e)
     {
       mine[i * width + width - 1] = 1.0;
-      failure = e.what();
+      if (failure.empty())
+      {
+        failure = "scenario " + std::to_string(i) + " failed: " + e.what();
+      }
     }
     this->UpdateProgress(static_cast<double>(++done) / std::max<std::size_t>(share, 1));
   }
@@ -234,8 +248,8 @@ int vtkMRNavEnsembleStudy::RequestData(
   {
     if (all[i * width + width - 1] != 0.0)
     {
-      vtkErrorMacro("EnsembleStudy: scenario "
-        << i << " failed" << (failure.empty() ? std::string(" on another process") : ": " + failure));
+      vtkErrorMacro("EnsembleStudy: "
+        << (failure.empty() ? "scenario " + std::to_string(i) + " failed on another process" : failure));
       return 1;
     }
   }
@@ -276,13 +290,12 @@ int vtkMRNavEnsembleStudy::RequestData(
     const auto o = mrnav::ScenarioOutcome::FromValues(&all[i * width]);
     scenarioId->InsertNextValue(static_cast<int>(i));
     flowName->InsertNextValue(FlowNames[static_cast<int>(s.Flow)]);
-    heartRate->InsertNextValue(s.Flow == mrnav::FlowPreset::Steady || s.Flow == mrnav::FlowPreset::Table
-        ? 0.0
-        : (s.HeartRate > 0.0 ? s.HeartRate : (s.Flow == mrnav::FlowPreset::Tachycardia ? 130.0 : 70.0)));
+    heartRate->InsertNextValue(mrnav::EffectiveHeartRate(s.Flow, s.HeartRate));
     period->InsertNextValue(s.TrackingPeriod);
     seed->InsertNextValue(static_cast<int>(s.NoiseSeed));
-    radius->InsertNextValue((s.SphereRadius > 0.0 ? s.SphereRadius : base.Sphere.Radius) * 1e3);
-    gradient->InsertNextValue((s.MaxGradient > 0.0 ? s.MaxGradient : base.MaxGradient.maxCoeff()) * 1e3);
+    const mrnav::NavigationOptions used = mrnav::ScenarioOptions(base, s);
+    radius->InsertNextValue(used.Sphere.Radius * 1e3);
+    gradient->InsertNextValue(used.MaxGradient.maxCoeff() * 1e3);
     reached->InsertNextValue(o.Reached ? 1 : 0);
     reason->InsertNextValue(mrnav::EndReasonName(o.Reason));
     timeToTarget->InsertNextValue(o.TimeToTarget);

@@ -75,6 +75,7 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  double FlowDuration() const;
 
   std::vector<int> Flows{ 0, 1, 2 };
   std::vector<double> HeartRates{ 0.0 }, TrackingPeriods{ 0.1, 0.2 };

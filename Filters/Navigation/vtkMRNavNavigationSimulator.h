@@ -12,7 +12,9 @@
  * and WallContact, and field data Reached, EndReason, EndExplanation, TimeToTarget, RMSError,
  * MaxError, WallContacts, CorridorViolations (with their times and abscissae), PeakGradient,
  * PeakSlewRate. Output 1: the same series as a table. Output 2: the sphere at the requested
- * time (time-aware), for ParaView's animation. The model is mrnav::SimulateNavigation.
+ * time (time-aware), for ParaView's animation. Output 3: the gradient waveform exactly, as its
+ * breakpoints (Time s, Gradient mT/m), for the DbDt Calculator. The model is
+ * mrnav::SimulateNavigation.
  */
 #ifndef vtkMRNavNavigationSimulator_h
 #define vtkMRNavNavigationSimulator_h

@@ -5,7 +5,7 @@
  * flow table (port 1) as inputs.
  *
  * Properties are in the GUI's units (mm, mT/m, ml/s, mPa s, kg/m3, A/m, m/s2, mm/s, 1/mm, s);
- * GetModelOptions() turns them into the SI options of the VTK-free core.
+ * FillModelOptions() turns them into the SI options of the VTK-free core.
  */
 #ifndef vtkMRNavSphereModel_h
 #define vtkMRNavSphereModel_h

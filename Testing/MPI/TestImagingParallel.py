@@ -1,10 +1,10 @@
 """mpiexec -n 2 pvbatch: the image filters on a distributed image. The Medical Image Reader gives
 each process a piece of the bundled phantom angiogram; the Vessel Segmentation asks for the whole
 image as ghost region and outputs each process's piece of the label, which together equal the
-one-process label voxel for voxel, with the same lumen surface; the Centerline Extraction gathers
+one-process label voxel for voxel, and their surfaces have the one-process surface's triangle
+count; the Centerline Extraction gathers
 the whole label and gives the one-process lines (Temporary/phantom-serial.npz, written by
 Python.ImageToCorridorPhantom)."""
-import os
 
 import numpy as np
 
@@ -15,7 +15,7 @@ mrnav.load_plugin()
 from paraview import simple  # noqa: E402
 
 mt.require_ranks(simple, 2)
-serial = np.load(os.path.join(os.getcwd(), "Temporary", "phantom-serial.npz"))
+serial = np.load(mt.shared_file("phantom-serial.npz"))
 tree = mt.read_vtp(mrnav.sample_path("phantom-centerline.vtp"))
 points, lines = mt.points(tree), mt.line_ids(tree)
 

@@ -18,6 +18,8 @@ out = simple.servermanager.Fetch(simple.CenterlineExtraction(Input=reader))
 points, radius = mt.points(out), mt.point_array(out, "MaximumInscribedSphereRadius")
 length = mt.cell_array(out, "Length")
 print(f"{len(points)} points, length {length.sum():.0f} mm, radius {radius.min():.2f}-{radius.max():.2f} mm")
+# Only a floor: the automatic ends join two distant arteries of the tree (385 mm measured), not two
+# voxels of one vessel.
 mt.check(len(points) > 100 and length.sum() > 50, "a long centerline through the vessel tree")
 
 dims = image.GetDimensions()

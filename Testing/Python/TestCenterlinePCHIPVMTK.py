@@ -6,9 +6,10 @@ input points, so values compare point for point (VMTK keeps the line's point ids
 
 Line 0 ends on a zero-length segment (its last two points coincide). VMTK keeps both and
 skips them in its finite differences, so its Frenet frame there is zero and its torsion one
-point before uses the skipped point's zero x''. MRNav drops the duplicate, so those three
-values (torsion at the third-last point, the frame at the second-last) are compared to MRNav's own
-definition instead: the frame copied from the neighbour, as at any line end.
+point before uses the skipped point's zero x''. MRNav drops the duplicate, so those values are
+left out of the comparison (the torsion at the third-last point, the frame at the second-last);
+the frame there is checked against MRNav's own definition instead: copied from the neighbour,
+as at any line end.
 """
 import numpy as np
 

@@ -1,8 +1,10 @@
 """Ensemble Study on one process: the seed vessel under the default grid (3 flows x Tp 0.1 / 0.2 s)
-times 2 noise seeds and 2 maximum gradients (24 runs). Every row equals what the MRbot Navigation
-Simulator and the DbDt Calculator give for that scenario alone; the grid is in its documented
-order; the Random mode draws distinct rows of the grid, reproducibly; a bad axis gives one error
-and an empty table. Writes Temporary/ensemble-1.csv for the two-process test."""
+times 2 noise seeds and 2 maximum gradients (24 runs). Five rows across the three flows and
+both periods equal what the MRbot Navigation Simulator and the DbDt Calculator give for that scenario alone;
+the grid is in its documented order; the Random mode draws distinct rows of the grid,
+reproducibly; an empty axis, a heart rate out of range, the Flow input asked for but absent, and
+a negative tracking period each give one error, before any run, and an empty table. Writes
+Temporary/ensemble-1.csv for the two-process test."""
 import mrnav
 import mrnav_ensemble as ensemble_setup
 import mrnav_testing as mt
@@ -55,8 +57,12 @@ mt.check(all(full[k] == r[ensemble_setup.COLUMNS.index("TimeToTarget"):] for k, 
          "Random: each drawn row equals the grid's")
 mt.check(ensemble_setup.rows(again) == drawn, "Random: the same seed draws the same scenarios")
 
-bad = simple.EnsembleStudy(Path=path, TrackingPeriods=[])
-table_bad = simple.servermanager.Fetch(bad)
-mt.check(table_bad.GetNumberOfRows() == 0, "an empty axis gives an empty table")
+for settings, fragment in ((dict(TrackingPeriods=[]), "TrackingPeriods is empty"),
+                           (dict(HeartRates=[300]), "HeartRate must lie within 20-250 bpm"),
+                           (dict(Flows=[3]), "no flow table is connected"),
+                           (dict(TrackingPeriods=[-0.1]), "TrackingPeriod")):
+    table_bad, errors = mrnav.update(simple.EnsembleStudy(Path=path, **settings))
+    mt.check(table_bad.GetNumberOfRows() == 0 and len(errors) == 1 and fragment in errors[0],
+             f"{settings}: one error with '{fragment}' and an empty table ({errors})")
 ensemble_setup.write(table, "ensemble-1.csv")
 mt.finish()

@@ -9,8 +9,6 @@ Centerline PCHIP -> Virtual Fixture Tube, compared with the known geometry:
 - the corridor surface lies inside the segmented lumen.
 It leaves the label, the surface's cell count and the centerline in Temporary/ for the
 two-process test (MPI.ImagingParallel)."""
-import os
-
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -84,9 +82,7 @@ corridor = simple.servermanager.Fetch(simple.VirtualFixtureTube(Input=resampled,
 inside = mt.probe(image, mt.points(corridor), "Label") > 0.5
 print(f"corridor: {inside.sum()} of {len(inside)} surface points inside the segmented lumen")
 mt.check(corridor.GetNumberOfPoints() > 1000 and inside.all(), "the corridor lies inside the lumen")
-folder = os.path.join(os.getcwd(), "Temporary")
-os.makedirs(folder, exist_ok=True)
-np.savez(os.path.join(folder, "phantom-serial.npz"), label=mt.point_array(image, "Label"),
+np.savez(mt.shared_file("phantom-serial.npz"), label=mt.point_array(image, "Label"),
          surface_cells=simple.servermanager.Fetch(segmentation, idx=1).GetNumberOfCells(),
          centerline=mt.points(simple.servermanager.Fetch(extraction)))
 mt.finish()

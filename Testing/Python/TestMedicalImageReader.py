@@ -4,7 +4,6 @@ reader; and damaged files — missing, truncated, an absurd header, an unknown t
 without DICOM — each give one error naming the file, an empty image and no crash."""
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 
@@ -59,6 +58,16 @@ with open(absurd, "w") as stream:
 unknown = os.path.join(work, "unknown.nrrd")
 with open(unknown, "w") as stream:
     stream.write("this is not an image\n")
+bad_size = os.path.join(work, "bad-size.mha")
+with open(bad_size, "wb") as stream:
+    stream.write(b"ObjectType = Image\nNDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\nCompressedData = True\n"
+                 b"CompressedDataSize = 99999999999999999999999\nElementDataFile = LOCAL\n" + bytes(64))
+four_d = os.path.join(work, "four-d.mhd")
+with open(four_d, "w") as stream:
+    stream.write("ObjectType = Image\nNDims = 4\nDimSize = 4 4 4 3\nElementType = MET_UCHAR\n"
+                 "ElementDataFile = four-d.raw\n")
+with open(os.path.join(work, "four-d.raw"), "wb") as stream:
+    stream.write(bytes(4 * 4 * 4 * 3))
 empty_folder = os.path.join(work, "no-dicom")
 os.makedirs(empty_folder)
 script = ("import sys; sys.path[:0] = {path!r}; import mrnav; mrnav.load_plugin(); from paraview import simple; "
@@ -66,9 +75,9 @@ script = ("import sys; sys.path[:0] = {path!r}; import mrnav; mrnav.load_plugin(
           "print('POINTS', r.GetDataInformation().GetNumberOfPoints())")
 for name, fragment in ((os.path.join(work, "missing.nii"), "does not exist"), (truncated, "is truncated"),
                        (absurd, "not a plausible image"), (unknown, "is not a NIfTI, NRRD, MetaImage or DICOM"),
-                       (empty_folder, "holds no DICOM series")):
-    run = subprocess.run([shutil.which("pvpython"), "-c", script.format(path=sys.path[:3], name=name)],
-                         capture_output=True, text=True, timeout=120)
+                       (empty_folder, "holds no DICOM series"), (bad_size, "is not a byte count"),
+                       (four_d, "has 4 dimensions")):
+    run = mt.pvpython("-c", script.format(path=sys.path[:3], name=name), timeout=120)
     errors = run.stderr.count("MedicalImageReader:")
     mt.check(run.returncode == 0 and "POINTS 0" in run.stdout and errors == 1 and fragment in run.stderr,
              f"{os.path.basename(name)}: one error with '{fragment}', empty, no crash "

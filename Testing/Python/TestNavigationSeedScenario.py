@@ -47,7 +47,7 @@ run = simple.servermanager.Fetch(simple.MRbotNavigationSimulator(
     Path=straight, ControllerMode="OpenLoop", ConstantGradient=[10, 0, 0], Gravity=[0, 0, 0], FlowProfile="Plug",
     MaxTime=1.0))
 R, rho, mu = 0.3e-3, 1025.0, 3.5e-3
-force = 4 / 3 * math.pi * R ** 3 * 1.9496e6 * 0.010
+force = 4 / 3 * math.pi * R ** 3 * 1.9496e6 * 0.010  # permendur's saturation, mu0 M = 2.45 T
 area = math.pi * R ** 2
 
 

@@ -25,7 +25,9 @@ for preset in ("Steady", "Normal", "Tachycardia"):
         if mode == "Normal":
             mt.check(compliant == 1 and margin >= 0, f"{preset}: no normal-mode violation with SafetyMode Normal")
             mt.check(mt.field(trajectory, "Reached") == 1, f"{preset}: still reaches the target")
-            mt.check(mt.field(safety, "Ramps") > 100, f"{preset}: the waveform has its ramps")
+            # a ramp per axis at (nearly) every 0.1 s gradient update of a ~20 s navigation
+            updates = mt.field(trajectory, "TimeToTarget") / 0.1
+            mt.check(mt.field(safety, "Ramps") > updates, f"{preset}: the waveform has its ramps")
         elif preset != "Steady":
             mt.check(compliant == 0, f"{preset}: without it the 200 T/m/s ramps exceed normal mode")
 

@@ -4,12 +4,10 @@ filters give for the same scenario, recomputed here."""
 import csv
 import os
 import shutil
-import subprocess
 import tempfile
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
 
 import mrnav
 import mrnav_testing as mt
@@ -22,20 +20,13 @@ def rows(path):
 
 
 folder = os.path.join(tempfile.mkdtemp(prefix="mrnav-figures-"), "out")
-run = subprocess.run([shutil.which("pvpython"), "-m", "mrnav.figures", "--output", folder],
-                     capture_output=True, text=True, timeout=600)
+run = mt.pvpython("-m", "mrnav.figures", "--output", folder)
 mt.check(run.returncode == 0, f"mrnav.figures exits 0: {run.stderr[-1500:]}")
 for flow in ("steady", "normal", "tachycardia"):
     for name in ("navigation", "dbdt"):
         picture = os.path.join(folder, f"{flow}-{name}.png")
-        reader = vtkPNGReader()
-        reader.SetFileName(picture)
-        reader.Update()
-        image = reader.GetOutput()
-        spread = max(np.ptp(vtk_to_numpy(image.GetPointData().GetScalars())[:, c]) for c in range(3)) \
-            if image.GetNumberOfPoints() else 0
-        mt.check(os.path.getsize(picture) > 10000 and image.GetDimensions()[0] >= 700 and spread > 100,
-              f"{picture} is a real picture")
+        size, spread = mt.picture(picture)
+        mt.check(os.path.getsize(picture) > 10000 and size[0] >= 700 and spread > 100, f"{picture} is a real picture")
     for table in ("flow", "gradients", "dbdt"):
         mt.check(len(rows(os.path.join(folder, f"{flow}-{table}.csv"))) > 10, f"{flow}-{table}.csv has rows")
 

@@ -6,7 +6,6 @@ is the verdict."""
 import json
 import os
 import shutil
-import subprocess
 import tempfile
 
 import numpy as np
@@ -17,9 +16,8 @@ image = mt.require_data("vmtk-aorta", "aorta.mha")
 reference = mt.read_vtp(mt.require_data("vmtk-aorta", "reference", "test_vmtkcenterlines_test_idlist_centerlines.vtp"))
 work = tempfile.mkdtemp(prefix="mrnav-study-aorta-")
 output = os.path.join(work, "aorta")
-run = subprocess.run([shutil.which("pvpython"), "-m", "mrnav.study", "--image", image, "--start=-222.1,-175.9,21.7",
-                      "--target=-234.4,-101.3,29.0", "--target=-210.2,-103.0,31.7", "--output", output],
-                     capture_output=True, text=True, timeout=900)
+run = mt.pvpython("-m", "mrnav.study", "--image", image, "--start=-222.1,-175.9,21.7", "--target=-234.4,-101.3,29.0",
+                  "--target=-210.2,-103.0,31.7", "--output", output, timeout=500)
 print(run.stdout[-1500:])
 mt.check(run.returncode in (0, 1), f"the study completes (exit {run.returncode}): {run.stderr[-1500:]}")
 with open(os.path.join(output, "study.json")) as stream:
@@ -31,14 +29,7 @@ print(f"line lengths {np.round(ours, 1)} mm, VMTK's {np.round(vmtk_lengths, 1)} 
 mt.check(len(ours) == 2 and np.allclose(ours, vmtk_lengths, rtol=0.1), "two lines as long as VMTK's (10 %)")
 scenarios, verdict = study["scenarios"], study["verdict"]
 mt.check(len(scenarios) == 12, "2 lines x 3 flows x 2 tracking periods")
-failures = [r for r in scenarios if not r["Reached"] or r["WallContacts"]]
-blocked = [line for line in study["lines"] if not line["navigability"]["Navigable"] or not line["navigability"]["Fits"]]
-unsafe = [r for r in scenarios if r["CompliantNormal"] != "yes"]
-mt.check(verdict["navigable"] == (not failures and not blocked) and verdict["safe"] == (not unsafe),
-         "the verdict follows from the lines and scenarios")
-mt.check(len(verdict["reasons"]) >= len(failures) + len(unsafe) and (verdict["navigable"] and verdict["safe"]
-                                                                     or verdict["reasons"]), "with its reasons")
-mt.check(run.returncode == (0 if verdict["navigable"] and verdict["safe"] else 1), "the exit status is the verdict")
+mt.check_verdict(study, run.returncode)
 print(f"aorta verdict: navigable {verdict['navigable']}, safe {verdict['safe']}, {len(verdict['reasons'])} reason(s)")
 shutil.rmtree(work, ignore_errors=True)
 mt.finish()

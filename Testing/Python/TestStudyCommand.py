@@ -8,19 +8,16 @@ import csv
 import json
 import os
 import shutil
-import subprocess
 import tempfile
 
 import numpy as np
-from vtkmodules.vtkIOImage import vtkPNGReader
 
 import mrnav
 import mrnav_testing as mt
 
 
 def study(*arguments):
-    return subprocess.run([shutil.which("pvpython"), "-m", "mrnav.study", *arguments],
-                          capture_output=True, text=True, timeout=600)
+    return mt.pvpython("-m", "mrnav.study", *arguments)
 
 
 work = tempfile.mkdtemp(prefix="mrnav-study-test-")
@@ -36,16 +33,8 @@ mt.check(sorted(os.listdir(os.path.join(output, "figures"))) == ["line-0", "line
 mt.check(not [f for f in os.listdir(work) if ".partial-" in f], "no partial folder left behind")
 
 for picture, size in (("view.png", (1200, 800)), ("curvature.png", (800, 600))):
-    path = os.path.join(output, picture)
-    with open(path, "rb") as stream:
-        mt.check(stream.read(8) == b"\x89PNG\r\n\x1a\n", f"{picture} is a PNG")
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    dims = reader.GetOutput().GetDimensions()[:2]
-    mt.check(tuple(dims) == size, f"{picture} is {size[0]}x{size[1]} (got {dims})")
-    scalars = reader.GetOutput().GetPointData().GetScalars()
-    spread = max(scalars.GetRange(c)[1] - scalars.GetRange(c)[0] for c in range(3))
+    dims, spread = mt.picture(os.path.join(output, picture))
+    mt.check(dims == size, f"{picture} is a {size[0]}x{size[1]} PNG (got {dims})")
     mt.check(spread > 50, f"{picture} is not a blank image")
 
 path = mt.read_vtp(os.path.join(output, "path.vtp"))
@@ -65,18 +54,13 @@ with open(os.path.join(output, "study.json")) as stream:
 lengths = mt.cell_array(path, "Length")
 mt.check(len(result["lines"]) == 2 and np.allclose([l["length_mm"] for l in result["lines"]], lengths),
          "study.json's lengths equal the Length cell array")
+# make_phantom.py: a 70 mm trunk (by its y abscissa; its bends add a few mm) and 55 mm branches.
 mt.check(120 < lengths.min() and lengths.max() < 135, f"phantom lines are 120-135 mm long ({lengths})")
 scenarios = result["scenarios"]
 mt.check(len(scenarios) == 12 and all(r["SafetyMode"] == "Normal" for r in scenarios),
          "twelve scenarios (2 lines x 3 flows x 2 Tp), ramps planned in normal mode")
 verdict = result["verdict"]
-mt.check(verdict["safe"] == all(r["CompliantNormal"] == "yes" for r in scenarios), "safe iff every scenario complies")
-blocked = [line["navigability"]["Navigable"] == 0 for line in result["lines"]]
-mt.check(verdict["navigable"] == (not any(blocked) and all(r["Reached"] and not r["WallContacts"] for r in scenarios)),
-         "navigable iff every line is navigable and every run arrives without touching the wall")
-mt.check(len(verdict["reasons"]) == sum(blocked) + sum(1 for r in scenarios if not r["Reached"] or r["WallContacts"])
-         + sum(1 for r in scenarios if r["CompliantNormal"] != "yes"), "one reason per failure")
-mt.check(run.returncode == (0 if verdict["navigable"] and verdict["safe"] else 1), "the exit status is the verdict")
+mt.check_verdict(result, run.returncode)
 # At 1 ml/s the phantom's narrow branches need more than 40 mT/m to hold the sphere back.
 mt.check(not verdict["navigable"] and "need more than the maximum gradient" in verdict["reasons"][0],
          f"the phantom is not navigable at 40 mT/m, and says why ({verdict['reasons'][:1]})")
@@ -109,6 +93,18 @@ mt.check(run.returncode == 0 and seed_verdict["navigable"] and seed_verdict["saf
 phantom = mrnav.sample_path("phantom-mra.mha")
 inlet = ["--image", phantom, "--start=0,1,0"]
 outlet = "--target=12.2,122,16.6"
+not_a_folder = os.path.join(work, "a-file")
+open(not_a_folder, "w").close()
+
+
+def study_file(name, content):
+    path = os.path.join(work, name)
+    with open(path, "w") as stream:
+        json.dump(content, stream)
+    return ["--study", path]
+
+
+good = {"image": phantom, "start": [0, 1, 0], "targets": [[12.2, 122, 16.6]]}
 for arguments, fragment in ((["--image", os.path.join(work, "missing.nii.gz"), "--start=0,0,0", "--target=1,1,1"],
                              "does not exist"),
                             (["--study", os.path.join(work, "missing.json")], "does not exist"),
@@ -116,7 +112,13 @@ for arguments, fragment in ((["--image", os.path.join(work, "missing.nii.gz"), "
                             (["--image", phantom, "--start=-30,20,20", outlet], "is not in a vessel"),
                             (inlet + ["--target=1,2"], "not three comma-separated numbers"),
                             (inlet + [outlet, "--step-length", "-1"], "greater than 0"),
-                            (inlet + [outlet, "--output", "/proc/mrnav/out"], "cannot write the output folder")):
+                            (inlet + [outlet, "--output", os.path.join(not_a_folder, "out")],
+                             "cannot write the output folder"),
+                            (study_file("empty.json", {}), "nothing to plan"),
+                            (study_file("typed.json", dict(good, tracking_periods=0.1)), "must be a non-empty list"),
+                            (study_file("infinite.json", dict(good, step_length=1e999)), "must be a finite number"),
+                            (study_file("typo.json", dict(good, target=[1, 2, 3])), "unknown key 'target'"),
+                            (study_file("mode.json", dict(good, safety_mode="Off")), "unknown safety mode")):
     bad_output = arguments[-1] if "--output" in arguments else os.path.join(work, "bad")
     run = study(*arguments) if "--output" in arguments else study(*arguments, "--output", bad_output)
     message = run.stderr.strip().splitlines()

@@ -2,8 +2,8 @@
 spacing, the lumen is bright (1000) and the background dark (100) as documented, the true
 centerlines are two lines from the inlet to each outlet with the documented radii; Vessel
 Segmentation and Centerline Extraction (from the true inlet to both true outlets) recover the
-centerlines within one voxel (mean) and the trunk's radius within 20 %; a too-small size gives
-one error and an empty image."""
+centerlines within one voxel (mean) and the trunk's radius within 20 %; without noise the two
+levels are exact; a too-small size or an infinite noise gives one error and an empty image."""
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -40,6 +40,13 @@ print(f"extracted: {found.GetNumberOfLines()} lines, mean distance {error.mean()
 mt.check(found.GetNumberOfLines() == 2 and error.mean() < 0.5, "the centerlines within one voxel (mean)")
 mt.check(abs(ratio - 1) < 0.2, "the trunk's radius within 20 %")
 
-bad = simple.servermanager.Fetch(simple.SyntheticAngiogram(Dimensions=[4, 80, 60]))
-mt.check(bad.GetNumberOfPoints() == 0, "fewer than 8 voxels: an empty image")
+bad, errors = mrnav.update(simple.SyntheticAngiogram(Dimensions=[4, 80, 60]))
+mt.check(bad.GetNumberOfPoints() == 0 and len(errors) == 1 and "at least 8 voxels" in errors[0],
+         f"fewer than 8 voxels: one error and an empty image ({errors})")
+bad, errors = mrnav.update(simple.SyntheticAngiogram(Noise=float("inf")))
+mt.check(bad.GetNumberOfPoints() == 0 and len(errors) == 1 and "finite" in errors[0],
+         f"infinite noise: one error and an empty image ({errors})")
+quiet = simple.servermanager.Fetch(simple.SyntheticAngiogram(Dimensions=[16, 16, 16], Noise=0))
+levels = mt.point_array(quiet, "Intensity")
+mt.check(levels.min() == 100 and levels.max() == 1000, "without noise: exactly the background and lumen levels")
 mt.finish()

@@ -4,7 +4,9 @@ unscaled, bright) the vesselness equals VMTK's reference to 1e-5; with the filte
 the label covers at least 95 % of the vessel segment VMTK's level sets found
 (aorta-final-levelset.mha, negative inside), without swelling past it: within that segment's
 slab (the level set stops at two cuts across the aorta) the label's voxels outside the level set
-are under 20 % of its volume. Without GrowToEdge the label is the vesselness core (85 %)."""
+are under 20 % of its volume (a one-voxel shell around this segment is 38 %, so the bound
+says the growth stops at the wall). Without GrowToEdge the label is the vesselness core, which
+falls short of 95 % (85 % measured)."""
 import numpy as np
 from scipy import ndimage
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -43,15 +45,18 @@ cuts = np.flatnonzero(segment.any(axis=(0, 2)))  # the y-range the level set spa
 slab = np.zeros_like(segment)
 slab[:, cuts[0] + 2:cuts[-1] - 1, :] = True
 near = (ndimage.binary_dilation(segment, iterations=6) & slab).ravel()
+coverage = {}
 for grow in (0, 1):
     segmentation = simple.VesselSegmentation(Input=image, GrowToEdge=grow)
     label = vtk_to_numpy(simple.servermanager.Fetch(segmentation).GetPointData().GetArray("Label")) > 0
     covered = label[inside].mean()
     extra = (label & near & ~inside).sum() / (inside & near).sum()
+    coverage[grow] = covered
     print(f"GrowToEdge {grow}: covers {covered:.1%} of VMTK's level-set segment ({inside.sum()} voxels); "
           f"{extra:.1%} more outside it within its slab")
-mt.check(covered >= 0.95, "the default label covers at least 95 % of VMTK's segment")
+mt.check(covered >= 0.95, "the default label covers at least 95 % of VMTK's segment (the issue's aim)")
 mt.check(extra < 0.2, "and swells less than 20 % past it")
+mt.check(coverage[0] < 0.95 <= coverage[1], "the vesselness core alone falls short of 95 %: the growth is what reaches it")
 surface = simple.servermanager.Fetch(segmentation, idx=1)
 mt.check(surface.GetNumberOfPoints() > 1000, "a lumen surface")
 mt.finish()

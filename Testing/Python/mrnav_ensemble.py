@@ -2,20 +2,14 @@
 grid (three flows x Tp 0.1 / 0.2 s) times two noise seeds with 0.2 mm tracking noise, and two
 maximum gradients; written as CSV (every column, full precision) so that runs compare exactly."""
 import csv
-import os
 
 import mrnav
+import mrnav_testing as mt
 
 COLUMNS = ["Scenario", "Flow", "HeartRate", "TrackingPeriod", "NoiseSeed", "SphereRadius", "MaxGradient", "Reached",
            "EndReason", "TimeToTarget", "RMSError", "MaxError", "WallContacts", "CorridorViolations", "PeakGradient",
            "PeakSlewRate", "PeakDbDt", "WorstMarginNormal", "CompliantNormal"]
 SETTINGS = dict(NoiseSeeds=[1, 2], TrackingNoise=0.2, MaxGradients=[40, 60], Gravity=[0, 0, 0], SafetyMode="Normal")
-
-
-def result_file(name):
-    folder = os.path.join(os.getcwd(), "Temporary")
-    os.makedirs(folder, exist_ok=True)
-    return os.path.join(folder, name)
 
 
 def run(simple):
@@ -34,12 +28,12 @@ def rows(table):
 
 
 def write(table, name):
-    with open(result_file(name), "w", newline="") as stream:
+    with open(mt.shared_file(name), "w", newline="") as stream:
         writer = csv.writer(stream)
         writer.writerow(COLUMNS)
         writer.writerows(rows(table))
 
 
 def read(name):
-    with open(result_file(name)) as stream:
+    with open(mt.shared_file(name)) as stream:
         return list(csv.reader(stream))[1:]

@@ -19,6 +19,36 @@ def skip(message):
     sys.exit(SKIP)
 
 
+def shared_file(name):
+    """A file the tests of one run hand to each other (e.g. the serial result an MPI test compares
+    with), in CTest's Temporary folder."""
+    folder = os.path.join(os.getcwd(), "Temporary")
+    os.makedirs(folder, exist_ok=True)
+    return os.path.join(folder, name)
+
+
+def pvpython(*arguments, timeout=300):
+    """Runs pvpython with these arguments (e.g. "-m", "mrnav.study", ...), output captured."""
+    import shutil
+    import subprocess
+    return subprocess.run([shutil.which("pvpython"), *arguments], capture_output=True, text=True, timeout=timeout)
+
+
+def picture(path):
+    """(width, height) of a PNG file and the largest spread of a colour channel (0: blank or not
+    a PNG)."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    reader = vtkPNGReader()
+    if not os.path.isfile(path) or not reader.CanReadFile(path):
+        return (0, 0), 0
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    scalars = image.GetPointData().GetScalars()
+    spread = max(scalars.GetRange(c)[1] - scalars.GetRange(c)[0] for c in range(3)) if scalars else 0
+    return tuple(image.GetDimensions()[:2]), spread
+
+
 def require_data(*relative):
     path = os.path.join(mrnav.data_dir(), *relative)
     if not os.path.exists(path):
@@ -115,6 +145,23 @@ def require_ranks(simple, ranks):
     got = simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()
     if got != ranks:
         raise SystemExit(f"expected {ranks} MPI ranks, got {got}: run under mpiexec -n {ranks} pvbatch")
+
+
+def check_verdict(study, returncode):
+    """A study.json's verdict against its own lines and scenarios, recounted here: one reason per
+    line that does not fit, cannot levitate or is not navigable, per run that does not arrive or
+    touches the wall, and per run outside the IEC mode; and the exit status that says it."""
+    lines, scenarios, verdict = study["lines"], study["scenarios"], study["verdict"]
+    mode = verdict["iec_mode"]
+    unnavigable = sum((not l["navigability"]["Fits"]) + (not l["navigability"]["CanLevitate"]
+                                                        or not l["navigability"]["Navigable"]) for l in lines)
+    unnavigable += sum(1 for r in scenarios if not r["Reached"] or r["WallContacts"])
+    unsafe = sum(1 for r in scenarios if r[f"Compliant{mode}"] != "yes")
+    check(verdict["navigable"] == (unnavigable == 0) and verdict["safe"] == (unsafe == 0),
+          "navigable iff every line fits and is navigable and every run arrives without touching the wall; "
+          f"safe iff every run keeps within IEC {mode} mode")
+    check(len(verdict["reasons"]) == unnavigable + unsafe, f"one reason per failure ({len(verdict['reasons'])})")
+    check(returncode == (0 if verdict["navigable"] and verdict["safe"] else 1), "the exit status is the verdict")
 
 
 def check(ok, what):

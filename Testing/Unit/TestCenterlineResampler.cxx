@@ -105,6 +105,9 @@ TEST(CenterlineResampler, SmoothHelixCurvatureAndTorsion)
     std::cout << "seed " << seed << ": curvature error median " << Percentile(curvature, 50) << ", p99 "
               << Percentile(curvature, 99) << "; torsion median " << Percentile(torsion, 50) << ", p99 "
               << Percentile(torsion, 99) << "\n";
+    // Measured: curvature median 0.07-0.08 %, p99 0.7-0.8 %; torsion median 0.17 %, p99 0.9 %.
+    // The bounds leave about 10x headroom for the seeds' spread, and sit far below SeedPCHIP's
+    // > 10 % median (next test).
     EXPECT_LT(Percentile(curvature, 50), 0.01) << "seed " << seed;
     EXPECT_LT(Percentile(curvature, 99), 0.05) << "seed " << seed;
     EXPECT_LT(Percentile(torsion, 50), 0.03) << "seed " << seed;

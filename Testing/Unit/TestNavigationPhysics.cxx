@@ -182,8 +182,10 @@ TEST(SpherePhysics, SeedConstantsAndForces)
   const SphereProperties s;
   EXPECT_NEAR(s.Volume(), 1.131e-10, 1e-13);                // physics notes
   EXPECT_NEAR(s.MagneticMoment() * 0.040 * 1e6, 8.8, 0.05); // 8.8 uN at 40 mT/m
+  // Carreau with Cho & Kensey's (1991) blood parameters: 27 mPa s at 1/s, 4.7 at 100/s.
   EXPECT_NEAR(CarreauViscosity(1.0) * 1e3, 27.0, 0.5);
   EXPECT_NEAR(CarreauViscosity(100.0) * 1e3, 4.7, 0.1);
+  // Schiller-Naumann, 24/Re (1 + 0.15 Re^0.687): 3.0 at Re 16, 1.1 at Re 100 (physics notes).
   EXPECT_NEAR(SchillerNaumannCd(16.0), 3.0, 0.1);
   EXPECT_NEAR(SchillerNaumannCd(100.0), 1.1, 0.05);
   EXPECT_DOUBLE_EQ(SchillerNaumannCd(2000.0), 0.44);

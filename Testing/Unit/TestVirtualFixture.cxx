@@ -49,15 +49,19 @@ TEST(VirtualFixture, ConeTakesTheSphereOfLeastPowerDistance)
 
 TEST(VirtualFixture, SampleWalksXFastest)
 {
+  // A tube along z through (0, 0) sampled on x in {0, 1, 2}, y in {0, 1}, z in {5, 6}: f is
+  // x^2 + y^2 - 1, so the order of x and y shows in the values, and z (inside the segment) does not.
   const std::vector<double> xyz = { 0, 0, 0, 0, 0, 10 }, radius = { 1, 1 };
   TubeFunction f;
   f.AddLine(xyz.data(), radius.data(), 2);
-  const double origin[3] = { -1, -1, 5 }, spacing[3] = { 1, 1, 1 };
-  const int dims[3] = { 3, 3, 1 };
-  std::vector<double> values(9);
+  const double origin[3] = { 0, 0, 5 }, spacing[3] = { 1, 1, 1 };
+  const int dims[3] = { 3, 2, 2 };
+  std::vector<double> values(12);
   f.Sample(origin, spacing, dims, values.data());
-  EXPECT_NEAR(values[4], -1.0, 1e-12); // the centre voxel is on the axis
-  EXPECT_NEAR(values[1], 0.0, 1e-12);  // (0, -1): on the wall
-  EXPECT_NEAR(values[0], 1.0, 1e-12);  // (-1, -1): sqrt(2) from the axis
+  const double expected[6] = { -1, 0, 3, 0, 1, 4 }; // (x, y) = (0,0) (1,0) (2,0) (0,1) (1,1) (2,1)
+  for (int i = 0; i < 12; ++i)
+  {
+    EXPECT_NEAR(values[i], expected[i % 6], 1e-12) << "voxel " << i;
+  }
 }
 } // namespace

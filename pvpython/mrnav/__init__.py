@@ -8,8 +8,9 @@
 import glob
 import os
 
-PLUGIN_NAME = "MRNav"
 _loaded = None
+# The checkout this package sits in: pvpython/mrnav/__init__.py -> the project's root.
+SOURCE_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def plugin_path():
@@ -24,8 +25,7 @@ def plugin_path():
     candidates = []
     for folder in filter(None, os.environ.get("PV_PLUGIN_PATH", "").split(os.pathsep)):
         candidates += [os.path.join(folder, "MRNav.so"), os.path.join(folder, "MRNav", "MRNav.so")]
-    source_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    candidates += sorted(glob.glob(os.path.join(source_root, "build", "lib", "paraview-*",
+    candidates += sorted(glob.glob(os.path.join(SOURCE_ROOT, "build", "lib", "paraview-*",
                                                 "plugins", "MRNav", "MRNav.so")))
     for candidate in candidates:
         if os.path.isfile(candidate):
@@ -50,11 +50,29 @@ def load_plugin():
 
 def data_dir():
     """The shared validation data: $MRNAV_DATA_DIR, default ../shared/data beside the checkout."""
-    source_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    return os.environ.get("MRNAV_DATA_DIR", os.path.join(os.path.dirname(source_root), "shared", "data"))
+    return os.environ.get("MRNAV_DATA_DIR", os.path.join(os.path.dirname(SOURCE_ROOT), "shared", "data"))
 
 
 def sample_path(name):
     """A file of the project's own Data/ folder."""
-    source_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    return os.path.join(source_root, "Data", name)
+    return os.path.join(SOURCE_ROOT, "Data", name)
+
+
+def update(proxy):
+    """Updates a pipeline stage of this process (pvpython's built-in session) and returns its
+    output and the error messages its filter reported, each as the filter's own sentence (VTK's
+    file, line and object prefix dropped); the errors are not printed."""
+    from vtkmodules.vtkCommonCore import vtkCommand
+    algorithm = proxy.GetClientSideObject()
+    errors = []
+
+    def record(caller, event, message=None):
+        text = (message or "").strip().splitlines()[-1:] or [""]
+        errors.append(text[0].split("): ", 1)[-1])  # drop "Class (0x...): "
+    record.CallDataType = 13  # VTK_STRING: the observer receives the message
+    tag = algorithm.AddObserver(vtkCommand.ErrorEvent, record)
+    try:
+        proxy.UpdatePipeline()
+    finally:
+        algorithm.RemoveObserver(tag)
+    return algorithm.GetOutputDataObject(0), errors

@@ -34,7 +34,8 @@ def _field(data, name):
     return data.GetFieldData().GetAbstractArray(name).GetValue(0)
 
 
-def _write(path, header, rows):
+def write_csv(path, header, rows):
+    """A CSV table: the header, then the rows, floats to 12 significant digits."""
     with open(path, "w", newline="") as stream:
         writer = csv.writer(stream)
         writer.writerow(header)
@@ -79,11 +80,11 @@ def write_figures(folder, path_data, results, waveforms, safety_mode="None", pat
     curvature = vtk_to_numpy(path_data.GetPointData().GetArray("Curvature"))[ids]
     flows = [flow for flow in FLOWS if flow in waveforms]
     periods = sorted({tp for (_, tp) in results})
-    _write(os.path.join(folder, "curvature.csv"), ["Abscissa_mm", "Curvature_per_mm"], zip(abscissa, curvature))
+    write_csv(os.path.join(folder, "curvature.csv"), ["Abscissa_mm", "Curvature_per_mm"], zip(abscissa, curvature))
     summary = []
     for flow in flows:
         time, rate = _column(waveforms[flow], "Time"), _column(waveforms[flow], "FlowRate")
-        _write(os.path.join(folder, f"{flow.lower()}-flow.csv"), ["Time_s", "FlowRate_ml_per_s"], zip(time, rate))
+        write_csv(os.path.join(folder, f"{flow.lower()}-flow.csv"), ["Time_s", "FlowRate_ml_per_s"], zip(time, rate))
         figure, axes = pyplot.subplots(5, 1, figsize=(9, 12))
         axes[0].plot(abscissa, curvature, color="black")
         axes[0].set_xlabel("abscissa along the path (mm)")
@@ -124,18 +125,20 @@ def write_figures(folder, path_data, results, waveforms, safety_mode="None", pat
             figure_.tight_layout()
             figure_.savefig(os.path.join(folder, f"{flow.lower()}-{name}.png"), dpi=80)
             pyplot.close(figure_)
-        _write(os.path.join(folder, f"{flow.lower()}-gradients.csv"),
+        write_csv(os.path.join(folder, f"{flow.lower()}-gradients.csv"),
                ["TrackingPeriod_s", "Time_s", "Gx_mT_per_m", "Gy_mT_per_m", "Gz_mT_per_m"], gradient_rows)
-        _write(os.path.join(folder, f"{flow.lower()}-dbdt.csv"),
+        write_csv(os.path.join(folder, f"{flow.lower()}-dbdt.csv"),
                ["TrackingPeriod_s", "Time_s", "DbDtX_T_per_s", "DbDtY_T_per_s", "DbDtZ_T_per_s"], dbdt_rows)
-    _write(os.path.join(folder, "safety-summary.csv"), SUMMARY_COLUMNS, summary)
-    write_report(os.path.join(folder, "report.html"), summary, flows)
+    write_csv(os.path.join(folder, "safety-summary.csv"), SUMMARY_COLUMNS, summary)
+    write_report(os.path.join(folder, "report.html"), summary, flows, periods)
     return summary
 
 
-def write_report(path, summary, flows=FLOWS):
+def write_report(path, summary, flows=FLOWS, periods=TRACKING_PERIODS):
     """A page with the safety summary and the figures, for a person to read."""
     import html
+    colours = "; ".join(f"Tp {tp * 1e3:.0f} ms: {COLOURS[tp][4:] if tp in COLOURS else 'see the legends'}"
+                        for tp in periods)
     head = "".join(f"<th>{html.escape(c)}</th>" for c in SUMMARY_COLUMNS)
     body = "".join("<tr>" + "".join(f"<td>{html.escape(f'{v:.4g}' if isinstance(v, float) else str(v))}</td>"
                                     for v in row) + "</tr>" for row in summary)
@@ -147,7 +150,7 @@ def write_report(path, summary, flows=FLOWS):
                      "padding:2px 4px}img{max-width:48%;vertical-align:top}</style></head><body>"
                      "<h1>Navigation and gradient safety</h1><p>dB/dt at 0.5 m (seed eq (14)) against IEC "
                      "60601-2-33: normal mode 0.8 x 20 T/s (1 + 0.36 ms / t), first level 1.0 x 20 T/s (1 + "
-                     f"0.36 ms / t). Blue: Tp 100 ms, red: Tp 200 ms.</p><table><tr>{head}</tr>{body}</table>"
+                     f"0.36 ms / t). {colours}.</p><table><tr>{head}</tr>{body}</table>"
                      f"{pictures}</body></html>\n")
 
 

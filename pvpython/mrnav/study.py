@@ -18,11 +18,12 @@ Written into the output folder:
 
 The folder is written under a temporary name and renamed when complete, so a failed run never
 leaves a folder that looks finished. Exit status: 0 navigable and safe, 1 not navigable or not
-safe (the reasons are in study.json and on stdout), 2 bad input (one sentence on stderr).
+safe (the reasons are in study.json and on stdout), 2 bad input (one sentence on stderr), 3 the
+study itself failed (its error on stderr).
 """
 import argparse
-import csv
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -31,8 +32,9 @@ import tempfile
 
 import mrnav
 
-NAVIGABLE_AND_SAFE, NOT_NAVIGABLE_OR_UNSAFE, BAD_INPUT = 0, 1, 2
+NAVIGABLE_AND_SAFE, NOT_NAVIGABLE_OR_UNSAFE, BAD_INPUT, FAILED = 0, 1, 2, 3
 CURVATURE_METHODS = ("Smooth", "SeedPCHIP", "Discrete")
+SAFETY_MODES = ("None", "Normal", "FirstLevel")
 SUPINE_GRAVITY = (0.0, 9.81, 0.0)  # m/s^2: a supine patient's posterior, +y in LPS
 
 
@@ -75,7 +77,7 @@ def parse_arguments(argv):
     parser.add_argument("--sphere-radius", type=float, help="mm (default 0.3, the seed's sphere)")
     parser.add_argument("--gravity", type=point, metavar="GX,GY,GZ",
                         help="m/s^2 in the image frame (default 0,9.81,0: a supine patient, LPS)")
-    parser.add_argument("--safety-mode", choices=("None", "Normal", "FirstLevel"),
+    parser.add_argument("--safety-mode", choices=SAFETY_MODES,
                         help="IEC 60601-2-33 mode the gradient ramps are planned in (default Normal)")
     parser.add_argument("--step-length", type=float, help="resampling step in mm (default 0.1)")
     parser.add_argument("--curvature-method", choices=CURVATURE_METHODS, help="default Smooth")
@@ -97,6 +99,47 @@ def parse_arguments(argv):
     return options
 
 
+def _number(value, what):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise StudyError(f"{what} must be a finite number, not {value!r}.")
+    return float(value)
+
+
+def _point(value, what):
+    if not isinstance(value, list) or len(value) != 3:
+        raise StudyError(f"{what} must be three numbers [x, y, z], not {value!r}.")
+    return [_number(v, what) for v in value]
+
+
+def _list(value, what, item):
+    if not isinstance(value, list) or not value:
+        raise StudyError(f"{what} must be a non-empty list, not {value!r}.")
+    return [item(v, what) for v in value]
+
+
+def _text(value, what):
+    if not isinstance(value, str) or not value:
+        raise StudyError(f"{what} must be a text, not {value!r}.")
+    return value
+
+
+def _count(value, what):
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+        raise StudyError(f"{what} must be a whole number >= 0, not {value!r}.")
+    return value
+
+
+# What a study file may hold: its key, the option it fills, and how its value is read.
+STUDY_KEYS = {
+    "image": ("image", _text), "centerline": ("centerline", _text), "start": ("start", _point),
+    "targets": ("target", lambda v, w: _list(v, w, _point)), "flows": ("flows", lambda v, w: _list(v, w, _text)),
+    "tracking_periods": ("tracking_periods", lambda v, w: _list(v, w, _number)),
+    "sphere_radius": ("sphere_radius", _number), "gravity": ("gravity", _point), "safety_mode": ("safety_mode", _text),
+    "step_length": ("step_length", _number), "curvature_method": ("curvature_method", _text),
+    "smoothing_iterations": ("smoothing_iterations", _count), "description": (None, _text),
+}
+
+
 def load_study_file(options):
     """Fills the options a study file gives and the command line does not (paths relative to it)."""
     if not os.path.isfile(options.study):
@@ -108,18 +151,18 @@ def load_study_file(options):
         raise StudyError(f"cannot read the study file {options.study} ({error}); it must be JSON.")
     if not isinstance(study, dict):
         raise StudyError(f"the study file {options.study} must hold a JSON object with image, start and targets.")
+    unknown = sorted(set(study) - set(STUDY_KEYS))
+    if unknown:
+        raise StudyError(f"the study file {options.study} has the unknown key {unknown[0]!r}; "
+                         f"the keys are {', '.join(STUDY_KEYS)}.")
     folder = os.path.dirname(os.path.abspath(options.study))
-    for key in ("image", "centerline"):
-        if getattr(options, key) is None and study.get(key):
-            setattr(options, key, os.path.join(folder, study[key]))
-    if options.start is None and "start" in study:
-        options.start = study["start"]
-    if options.target is None and "targets" in study:
-        options.target = study["targets"]
-    for key in ("flows", "tracking_periods", "sphere_radius", "gravity", "safety_mode", "step_length",
-                "curvature_method", "smoothing_iterations"):
-        if getattr(options, key) is None and key in study:
-            setattr(options, key, study[key])
+    for key, value in study.items():
+        option, read = STUDY_KEYS[key]
+        value = read(value, f"{key} in {options.study}")
+        if key in ("image", "centerline"):
+            value = os.path.join(folder, value)
+        if option and getattr(options, option) is None:
+            setattr(options, option, value)
 
 
 def progress(step, total, message):
@@ -161,28 +204,35 @@ def ensure_display(argv):
 
 
 def check_inputs(options):
+    """Every input checked before anything runs (the command line's and a study file's alike)."""
     from mrnav import figures
+    if not (options.image or options.centerline):
+        raise StudyError("nothing to plan: give --image (with --start and --target) or --centerline.")
     if options.image:
         if not os.path.exists(options.image):
             raise StudyError(f"the image {options.image} does not exist; pass --image FILE (or a DICOM folder).")
         if options.start is None or not options.target:
             raise StudyError("an image needs a start point and at least one target: --start=X,Y,Z --target=X,Y,Z.")
         for p in [options.start] + list(options.target):
-            if not (isinstance(p, list) and len(p) == 3 and all(isinstance(v, (int, float)) for v in p)):
-                raise StudyError(f"the point {p} is not three numbers (mm).")
+            _point(p, "a start or target point (mm)")
     elif not os.path.isfile(options.centerline):
         raise StudyError(f"the centerline file {options.centerline} does not exist; pass --centerline FILE.vtp.")
     elif not options.centerline.lower().endswith(".vtp"):
         raise StudyError(f"{options.centerline} is not a .vtp polydata file; convert it or pass another.")
-    if not (options.step_length > 0):
+    if not (_number(options.step_length, "--step-length") > 0):
         raise StudyError(f"--step-length {options.step_length} must be a length in mm greater than 0.")
-    if not (options.sphere_radius > 0):
+    if not (_number(options.sphere_radius, "--sphere-radius") > 0):
         raise StudyError(f"--sphere-radius {options.sphere_radius} must be a radius in mm greater than 0.")
-    if not all(tp > 0 for tp in options.tracking_periods):
+    if not all(tp > 0 for tp in _list(options.tracking_periods, "--tracking-periods", _number)):
         raise StudyError(f"--tracking-periods {options.tracking_periods} must all be greater than 0 s.")
-    unknown = [f for f in options.flows if f not in figures.FLOWS]
-    if unknown:
-        raise StudyError(f"unknown flow preset {unknown[0]}; choose among {', '.join(figures.FLOWS)}.")
+    _point(options.gravity, "--gravity (m/s^2)")
+    _count(options.smoothing_iterations, "--smoothing-iterations")
+    for what, given, choices in (("flow preset", _list(options.flows, "--flows", _text), figures.FLOWS),
+                                 ("safety mode", [options.safety_mode], SAFETY_MODES),
+                                 ("curvature method", [options.curvature_method], CURVATURE_METHODS)):
+        unknown = [g for g in given if g not in choices]
+        if unknown:
+            raise StudyError(f"unknown {what} {unknown[0]!r}; choose among {', '.join(choices)}.")
     parent = os.path.dirname(os.path.abspath(options.output))
     if not os.path.isdir(parent) or not os.access(parent, os.W_OK):
         raise StudyError(f"cannot write the output folder {options.output}: {parent} is not a writable folder.")
@@ -190,24 +240,12 @@ def check_inputs(options):
 
 def update(proxy, what):
     """Updates a pipeline stage; a VTK error of the filter becomes the study's one sentence."""
-    from vtkmodules.vtkCommonCore import vtkCommand
-    algorithm = proxy.GetClientSideObject()
-    errors = []
-
-    def record(caller, event, message=None):
-        errors.append(message or "")
-    record.CallDataType = 13  # VTK_STRING: the observer receives the message
-    tag = algorithm.AddObserver(vtkCommand.ErrorEvent, record)
-    try:
-        proxy.UpdatePipeline()
-    finally:
-        algorithm.RemoveObserver(tag)
+    data, errors = mrnav.update(proxy)
     if errors:
-        text = errors[0].strip().splitlines()[-1]
-        text = text.split("): ", 1)[-1]  # drop VTK's "Class (0x...)" prefix
-        text = text.split(": ", 1)[-1] if text.split(": ", 1)[0].isidentifier() else text
+        text = errors[0]
+        text = text.split(": ", 1)[-1] if text.split(": ", 1)[0].isidentifier() else text  # "Filter: ..."
         raise StudyError(f"{what}: {text.rstrip('.')}.")
-    return algorithm.GetOutputDataObject(0)
+    return data
 
 
 def check_point_in_image(image, point, name):
@@ -219,15 +257,6 @@ def check_point_in_image(image, point, name):
         raise StudyError(f"the {name} ({', '.join(f'{v:g}' for v in point)}) mm lies outside the image "
                          f"(voxel {', '.join(f'{v:.0f}' for v in ijk)} of {dims[0]} x {dims[1]} x {dims[2]}, origin "
                          f"{', '.join(f'{v:g}' for v in origin)} mm); give it in the image's LPS frame.")
-
-
-def write_csv(path, table):
-    with open(path, "w", newline="") as stream:
-        writer = csv.writer(stream)
-        writer.writerow(["Line", "Abscissa_mm", "X_mm", "Y_mm", "Z_mm", "Radius_mm", "Curvature_per_mm",
-                         "Torsion_per_mm"])
-        for row in table:
-            writer.writerow([row[0]] + [f"{v:.12g}" for v in row[1:]])
 
 
 def plot_curvature(path, lines):
@@ -252,7 +281,8 @@ def plot_curvature(path, lines):
 
 
 def plan_path(options, steps):
-    """The stages up to the resampled path; returns (path proxy, vessel surface proxy or None)."""
+    """The stages up to the resampled path; returns the path proxy, its data, the vessel surface
+    (None from a centerline) and the name of the radius array."""
     from paraview import simple
     if options.centerline:
         progress(1, steps, f"reading {options.centerline}")
@@ -279,7 +309,8 @@ def plan_path(options, steps):
         update(centerline, "no path through the vessel")
     progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
     arrays = centerline.PointData.keys()
-    radius_name = next((n for n in ("MaximumInscribedSphereRadius", "Radius") if n in arrays), "None")
+    # the filters' own order (mrnavRadiusArray.h): Radius, else MaximumInscribedSphereRadius
+    radius_name = next((n for n in ("Radius", "MaximumInscribedSphereRadius") if n in arrays), "None")
     path = simple.CenterlinePCHIPResample(registrationName="Path", Input=centerline, StepLength=options.step_length,
                                           CurvatureMethod=options.curvature_method,
                                           SmoothingIterations=options.smoothing_iterations,
@@ -287,7 +318,7 @@ def plan_path(options, steps):
     data = update(path, "the centerline cannot be resampled")
     if data.GetNumberOfPoints() == 0:
         raise StudyError("the centerline holds no usable line; check that it has polylines of two distinct points.")
-    return path, surface, radius_name
+    return path, data, surface, radius_name
 
 
 def write_geometry(folder, data, radius_name):
@@ -322,7 +353,9 @@ def write_geometry(folder, data, radius_name):
                       "length_mm": float(length[index]), "tortuosity": float(tortuosity[index])})
         for j, i in enumerate(ids):
             table.append((index, abscissa[i], *points[i], line_radius[j], curvature[i], torsion[i]))
-    write_csv(os.path.join(folder, "centerline-geometry.csv"), table)
+    from mrnav.figures import write_csv
+    write_csv(os.path.join(folder, "centerline-geometry.csv"), ["Line", "Abscissa_mm", "X_mm", "Y_mm", "Z_mm",
+                                                               "Radius_mm", "Curvature_per_mm", "Torsion_per_mm"], table)
     plot_curvature(os.path.join(folder, "curvature.png"), lines)
     return lines
 
@@ -422,8 +455,7 @@ def run(options, folder):
     from mrnav import figures
 
     steps = 9
-    path, surface, radius_name = plan_path(options, steps)
-    data = servermanager.Fetch(path)
+    path, data, surface, radius_name = plan_path(options, steps)
     progress(5, steps, "writing path.vtp, centerline-geometry.csv and curvature.png")
     lines = write_geometry(folder, data, radius_name)
 
@@ -492,6 +524,12 @@ def main(argv=None):
     except (StudyError, FileNotFoundError) as error:
         print(f"mrnav.study: {error}", file=sys.stderr)
         return BAD_INPUT
+    except Exception as error:  # a failure of the study itself, not a verdict: say so, and exit 3
+        import traceback
+        traceback.print_exc()
+        print(f"mrnav.study: the study failed ({type(error).__name__}: {error}); no output was written.",
+              file=sys.stderr)
+        return FAILED
     print(f"Study written to {output}")
     print(f"Navigable: {'yes' if outcome['navigable'] else 'no'}; safe ({outcome['iec_mode']} mode): "
           f"{'yes' if outcome['safe'] else 'no'}")

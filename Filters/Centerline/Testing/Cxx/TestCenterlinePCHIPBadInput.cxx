@@ -94,14 +94,14 @@ int TestCenterlinePCHIPBadInput(int, char*[])
   vectorRadius->GetPointData()->AddArray(radius3);
   ok &= ExpectError("radius with 3 components", vectorRadius, "it must have one");
 
-  vtkSmartPointer<vtkPolyData> negativeRadius = MakeLine({ 0, 0, 0, 1, 0, 0 });
+  vtkSmartPointer<vtkPolyData> nanRadius = MakeLine({ 0, 0, 0, 1, 0, 0 });
   vtkNew<vtkDoubleArray> radius;
   radius->SetName("MaximumInscribedSphereRadius");
   radius->SetNumberOfTuples(2);
   radius->SetValue(0, 1.0);
   radius->SetValue(1, NAN);
-  negativeRadius->GetPointData()->AddArray(radius);
-  ok &= ExpectError("NaN radius", negativeRadius, "Line 0: point 1 has radius nan");
+  nanRadius->GetPointData()->AddArray(radius);
+  ok &= ExpectError("NaN radius", nanRadius, "Line 0: point 1 has radius nan");
 
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

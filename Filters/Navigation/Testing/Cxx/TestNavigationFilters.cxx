@@ -105,6 +105,7 @@ void TestOpenLoopTerminalVelocityThroughVTK()
   const double pi = 3.14159265358979323846;
   const double volume = 4.0 / 3.0 * pi * std::pow(0.3e-3, 3);
   const double expected =
+    // permendur's saturation magnetisation, mu0 M = 2.45 T
     1e3 * (1e-6 / (pi * 25e-6) + volume * 1.9496e6 * 0.010 / (6 * pi * 3.5e-3 * 0.3e-3));
   vtkDataArray* v = path->GetPointData()->GetArray("Velocity");
   MRNavCheck(v && std::abs(v->GetComponent(v->GetNumberOfTuples() - 1, 0) / expected - 1.0) < 0.01,
