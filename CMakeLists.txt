@@ -53,9 +53,11 @@ if (MRNAV_BUILD_TESTING)
   enable_testing()
 endif ()
 
-# The VTK-free numerical core, and the imaging algorithms (ITK, no VTK).
+# The VTK-free numerical core, the imaging algorithms (ITK, no VTK) and the image header checks
+# (neither).
 add_subdirectory(Filters/Core)
 add_subdirectory(Filters/Imaging/Algorithms)
+add_subdirectory(Filters/Imaging/Headers)
 
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"

@@ -66,6 +66,7 @@ set_tests_properties(MPI.ImagingParallel PROPERTIES FIXTURES_REQUIRED phantom_se
 
 # The study's output folder rule needs no ParaView: plain Python, quick.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_subdirectory(Fuzz)
 add_test(NAME Unit.StudyOutputFolder COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestStudyOutput.py")
 set_tests_properties(Unit.StudyOutputFolder PROPERTIES LABELS unit ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/pvpython")
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The tests: installs what is missing, builds, and runs every test layer with CTest
-# (labels unit, filters, python, mpi, gui, validation). Extra arguments go to ctest.
+# (labels unit, filters, fuzz, python, mpi, gui, validation). Extra arguments go to ctest.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 mrnav_install
 mrnav_build

@@ -1,5 +1,6 @@
 #include "vtkMRNavMedicalImageReader.h"
 
+#include "ImageHeaders.h"
 #include "mrnavITKBridge.h"
 
 #include "itkGDCMImageIO.h"
@@ -21,9 +22,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -85,156 +84,62 @@ std::vector<std::string> ImageFiles(const std::string& name)
   return { name };
 }
 
-// MetaImage's reader reports a short data block only on the console and returns what it read;
-// so the block's length is checked against the header before reading (LOCAL or a raw file).
-std::string Trim(const std::string& text)
+bool EndsWith(const std::string& name, const char* tail)
 {
-  const std::size_t first = text.find_first_not_of(" \t\r");
-  const std::size_t last = text.find_last_not_of(" \t\r");
-  return first == std::string::npos ? "" : text.substr(first, last - first + 1);
+  const std::string lower = itksys::SystemTools::LowerCase(name);
+  return lower.size() >= std::strlen(tail) &&
+    lower.compare(lower.size() - std::strlen(tail), std::string::npos, tail) == 0;
 }
 
-void CheckMetaImageData(const std::string& name, itk::ImageIOBase* io)
+// MetaImage's reader reports a short or damaged data block only on the console and returns what
+// it read: so the header is checked, and the block's length (LOCAL or a raw file) and, when
+// compressed, what it inflates to, against the `expected` bytes.
+void CheckMetaImage(const std::string& name, unsigned long long expected)
 {
-  const std::string extension =
-    itksys::SystemTools::LowerCase(itksys::SystemTools::GetFilenameLastExtension(name));
-  if (extension != ".mha" && extension != ".mhd")
-  {
-    return;
-  }
   std::ifstream stream(name, std::ios::binary);
-  std::string line, dataFile;
-  unsigned long long compressedSize = 0;
-  bool compressed = false;
-  while (std::getline(stream, line))
-  {
-    const std::size_t equals = line.find('=');
-    const std::string key = Trim(line.substr(0, equals));
-    const std::string value = equals == std::string::npos ? "" : Trim(line.substr(equals + 1));
-    if (key == "CompressedData")
-    {
-      compressed = value == "True" || value == "true";
-    }
-    else if (key == "CompressedDataSize")
-    {
-      try
-      {
-        compressedSize = std::stoull(value);
-      }
-      catch (const std::exception&)
-      {
-        throw std::invalid_argument(
-          name + ": its header's CompressedDataSize, '" + value + "', is not a byte count.");
-      }
-    }
-    else if (key == "ElementDataFile")
-    {
-      dataFile = value;
-      break;
-    }
-  }
+  const mrnav::headers::MetaImageLayout layout = mrnav::headers::ReadMetaImageHeader(stream, name);
+  std::ifstream detached;
   unsigned long long available = 0;
-  if (dataFile == "LOCAL")
+  if (layout.DataFile == "LOCAL")
   {
-    const auto here = static_cast<unsigned long long>(stream.tellg());
-    available = itksys::SystemTools::FileLength(name) - here;
+    available = itksys::SystemTools::FileLength(name) - static_cast<unsigned long long>(stream.tellg());
   }
-  else if (!dataFile.empty() && dataFile.find('%') == std::string::npos && dataFile != "LIST")
+  else if (!layout.DataFile.empty() && layout.DataFile.find('%') == std::string::npos &&
+    layout.DataFile != "LIST")
   {
     const std::string raw =
-      itksys::SystemTools::CollapseFullPath(dataFile, itksys::SystemTools::GetFilenamePath(name));
+      itksys::SystemTools::CollapseFullPath(layout.DataFile, itksys::SystemTools::GetFilenamePath(name));
     if (!itksys::SystemTools::FileExists(raw))
     {
       throw std::invalid_argument("the data file " + raw + " of " + name + " is missing.");
     }
     available = itksys::SystemTools::FileLength(raw);
+    detached.open(raw, std::ios::binary);
   }
   else
   {
     return; // a list of slice files: ITK checks them
   }
-  const unsigned long long expected =
-    compressed && compressedSize ? compressedSize : io->GetImageSizeInBytes();
-  if (available < expected)
+  const unsigned long long declared =
+    layout.Compressed && layout.CompressedSize ? layout.CompressedSize : expected;
+  if (available < declared)
   {
     throw std::invalid_argument(name + " is truncated: its image data holds " + std::to_string(available) +
-      " of the " + std::to_string(expected) + " bytes its header declares.");
+      " of the " + std::to_string(declared) + " bytes its header declares.");
   }
-  if (compressed)
+  if (layout.Compressed)
   {
-    // MetaIO reports data that does not inflate only on its console, and returns zeros or
-    // garbage: so it is inflated here first (into a scratch buffer), and must give exactly the
-    // bytes the header declares.
-    std::ifstream rawStream;
-    if (dataFile != "LOCAL")
-    {
-      rawStream.open(
-        itksys::SystemTools::CollapseFullPath(dataFile, itksys::SystemTools::GetFilenamePath(name)),
-        std::ios::binary);
-    }
-    std::istream& data = dataFile == "LOCAL" ? static_cast<std::istream&>(stream) : rawStream;
-    z_stream z{};
-    inflateInit2(&z, 47); // zlib or gzip header, as MetaIO reads them
-    std::vector<unsigned char> in(1 << 16), out(1 << 18);
-    unsigned long long left = compressedSize ? compressedSize : available;
-    int status = Z_OK;
-    while (status == Z_OK && left > 0)
-    {
-      data.read(reinterpret_cast<char*>(in.data()),
-        static_cast<std::streamsize>(std::min<unsigned long long>(left, in.size())));
-      const auto got = static_cast<unsigned long long>(data.gcount());
-      if (got == 0)
-      {
-        break;
-      }
-      left -= got;
-      z.next_in = in.data();
-      z.avail_in = static_cast<uInt>(got);
-      do
-      {
-        z.next_out = out.data();
-        z.avail_out = static_cast<uInt>(out.size());
-        status = inflate(&z, Z_NO_FLUSH);
-      } while (status == Z_OK && z.avail_out == 0);
-    }
-    const unsigned long long inflated = z.total_out;
-    inflateEnd(&z);
-    if (status != Z_STREAM_END || inflated != io->GetImageSizeInBytes())
-    {
-      throw std::invalid_argument(name + ": its compressed image data " +
-        (status == Z_STREAM_END || status == Z_OK || status == Z_BUF_ERROR
-            ? "inflates to " + std::to_string(inflated) + " of the " +
-              std::to_string(io->GetImageSizeInBytes()) + " bytes its header declares"
-            : std::string("is not zlib data (or is corrupt)")) +
-        "; the file is damaged.");
-    }
+    mrnav::headers::CheckInflatesTo(detached.is_open() ? detached : stream,
+      layout.CompressedSize ? layout.CompressedSize : available, expected, name);
   }
 }
 
-// ITK hands a NIfTI header's orientation to vnl, which aborts the process on a non-finite sform
-// and loops for ever in its SVD on an absurd one (a few flipped bytes): so the NIfTI-1 header is
-// read and checked here first, and refused with the field that is wrong.
-// Where a single-file NIfTI-1 keeps its voxels, from its header.
-struct NiftiLayout
+// The first 348 bytes of a NIfTI-1 header (.nii, .nii.gz, .hdr), checked; other files pass.
+mrnav::headers::NiftiLayout CheckNiftiHeader(const std::string& name)
 {
-  bool SingleFile = false; ///< .nii or .nii.gz (not .hdr/.img, not NIfTI-2)
-  bool Swap = false;
-  int Datatype = 0;
-  double VoxOffset = 0.0;
-};
-
-NiftiLayout CheckNiftiHeader(const std::string& name)
-{
-  const std::string lower = itksys::SystemTools::LowerCase(name);
-  auto endsWith = [&](const char* tail)
+  if (!(EndsWith(name, ".nii") || EndsWith(name, ".nii.gz") || EndsWith(name, ".hdr")))
   {
-    return lower.size() >= std::strlen(tail) &&
-      lower.compare(lower.size() - std::strlen(tail), std::string::npos, tail) == 0;
-  };
-  NiftiLayout layout;
-  if (!(endsWith(".nii") || endsWith(".nii.gz") || endsWith(".hdr")))
-  {
-    return layout;
+    return {};
   }
   unsigned char header[348] = {};
   gzFile file = gzopen(name.c_str(), "rb"); // reads plain files as they are
@@ -243,125 +148,34 @@ NiftiLayout CheckNiftiHeader(const std::string& name)
   {
     gzclose(file);
   }
-  if (got != static_cast<int>(sizeof(header)))
-  {
-    throw std::invalid_argument(name + " is too short for a NIfTI header (" +
-      std::to_string(std::max(got, 0)) + " of 348 bytes; a corrupt .gz reads short too).");
-  }
-  std::int32_t size;
-  std::memcpy(&size, header, 4);
-  if (size == 540 || size == 0x1C020000)
-  {
-    return layout; // NIfTI-2: its header is left to ITK
-  }
-  const bool swap = size != 348;
-  // A field's bytes in this machine's order.
-  auto bytesAt = [&](std::size_t offset, std::size_t bytes)
-  {
-    std::array<unsigned char, 4> b{};
-    std::memcpy(b.data(), header + offset, bytes);
-    if (swap)
-    {
-      std::reverse(b.begin(), b.begin() + bytes);
-    }
-    return b;
-  };
-  auto real = [&](std::size_t offset)
-  {
-    float f;
-    std::memcpy(&f, bytesAt(offset, 4).data(), 4);
-    return static_cast<double>(f);
-  };
-  auto shortInt = [&](std::size_t offset)
-  {
-    std::int16_t v;
-    std::memcpy(&v, bytesAt(offset, 2).data(), 2);
-    return static_cast<int>(v);
-  };
-  if (swap)
-  {
-    std::int32_t swapped;
-    std::memcpy(&swapped, bytesAt(0, 4).data(), 4);
-    if (swapped != 348)
-    {
-      throw std::invalid_argument(name + ": its header's sizeof_hdr is " + std::to_string(size) +
-        ", not 348; it is not a NIfTI-1 file (or its header is corrupt).");
-    }
-  }
-  auto refuse = [&](const std::string& field, const std::string& why)
-  {
-    throw std::invalid_argument(name + ": the NIfTI header's " + field + " " + why +
-      "; the header is corrupt (fix it, or set its sform_code and qform_code as the data allow).");
-  };
-  const int dims = shortInt(40);
-  if (dims < 1 || dims > 7)
-  {
-    refuse("dim[0]", "is " + std::to_string(dims) + ", not 1 to 7");
-  }
-  for (int d = 1; d <= std::min(dims, 3); ++d)
-  {
-    const double spacing = real(76 + 4 * d);
-    if (!std::isfinite(spacing) || spacing == 0.0 || std::abs(spacing) > 1e6)
-    {
-      refuse("pixdim[" + std::to_string(d) + "]", "is " + std::to_string(spacing) + " mm, not a voxel size");
-    }
-  }
-  constexpr double farthest = 1e7; // mm: 10 km, far beyond any scanner's field of view
-  if (shortInt(254) > 0)           // sform_code
-  {
-    double m[3][4];
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        m[r][c] = real(280 + 16 * r + 4 * c);
-        if (!std::isfinite(m[r][c]) || std::abs(m[r][c]) > farthest)
-        {
-          refuse(std::string("srow_") + "xyz"[r] + "[" + std::to_string(c) + "]",
-            "is " + std::to_string(m[r][c]) +
-              (std::isfinite(m[r][c]) ? " mm, beyond any image" : ", not a number"));
-        }
-      }
-    }
-    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    if (!(std::abs(det) > 1e-12))
-    {
-      refuse("sform", "is singular (its 3 x 3 part has no volume)");
-    }
-  }
-  if (shortInt(252) > 0) // qform_code
-  {
-    const double b = real(256), c = real(260), d = real(264);
-    if (!std::isfinite(b) || !std::isfinite(c) || !std::isfinite(d) || b * b + c * c + d * d > 1.0 + 1e-5)
-    {
-      refuse("qform quaternion (quatern_b, c, d)", "is not a rotation");
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      const double offset = real(268 + 4 * k);
-      if (!std::isfinite(offset) || std::abs(offset) > farthest)
-      {
-        refuse(std::string("qoffset_") + "xyz"[k], "is " + std::to_string(offset) + ", beyond any image");
-      }
-    }
-  }
-  layout.SingleFile = !endsWith(".hdr");
-  layout.Swap = swap;
-  layout.Datatype = shortInt(70);
-  layout.VoxOffset = real(108);
+  mrnav::headers::NiftiLayout layout =
+    mrnav::headers::CheckNiftiHeader(header, static_cast<std::size_t>(std::max(got, 0)), name);
+  layout.Nifti1 = layout.Nifti1 && !EndsWith(name, ".hdr"); // voxels in the file itself
   return layout;
+}
+
+// The text headers of NRRD and MetaImage files, checked; other files pass.
+void CheckTextHeader(const std::string& name)
+{
+  std::ifstream stream(name, std::ios::binary);
+  if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
+  {
+    mrnav::headers::CheckNrrdHeader(stream, name);
+  }
+  else if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
+  {
+    mrnav::headers::ReadMetaImageHeader(stream, name);
+  }
 }
 
 // ITK's NIfTI reader (nifti1_io) sets NaN and infinite float voxels to 0 without a word: they are
 // counted here from the file itself, so that the reader can say so.
 std::size_t CountNonFiniteNiftiVoxels(const std::string& name)
 {
-  const NiftiLayout layout = CheckNiftiHeader(name);
-  const std::size_t bytes = layout.Datatype == 16 ? 4 : (layout.Datatype == 64 ? 8 : 0);
-  if (!layout.SingleFile || bytes == 0 || !(layout.VoxOffset >= 348.0))
+  const mrnav::headers::NiftiLayout layout = CheckNiftiHeader(name);
+  if (!layout.Nifti1 || !(layout.VoxOffset >= 348.0))
   {
-    return 0; // integer voxels are always finite
+    return 0;
   }
   gzFile file = gzopen(name.c_str(), "rb");
   if (!file)
@@ -371,42 +185,28 @@ std::size_t CountNonFiniteNiftiVoxels(const std::string& name)
   std::size_t count = 0;
   if (gzseek(file, static_cast<z_off_t>(layout.VoxOffset), SEEK_SET) >= 0)
   {
-    std::vector<unsigned char> chunk(bytes << 18);
+    std::vector<unsigned char> chunk(1 << 21); // a multiple of every voxel size
     int got;
     while ((got = gzread(file, chunk.data(), static_cast<unsigned>(chunk.size()))) > 0)
     {
-      for (std::size_t at = 0; at + bytes <= static_cast<std::size_t>(got); at += bytes)
-      {
-        unsigned char* v = chunk.data() + at;
-        if (layout.Swap)
-        {
-          std::reverse(v, v + bytes);
-        }
-        double value;
-        if (bytes == 4)
-        {
-          float f;
-          std::memcpy(&f, v, 4);
-          value = f;
-        }
-        else
-        {
-          std::memcpy(&value, v, 8);
-        }
-        count += std::isfinite(value) ? 0 : 1;
-      }
+      count += mrnav::headers::CountNonFiniteVoxels(
+        chunk.data(), static_cast<std::size_t>(got), layout.Datatype, layout.Swap);
     }
   }
   gzclose(file);
   return count;
 }
 
-// A reader of the files whose output information (not pixels) is read and checked.
-itk::ImageSource<FloatImage>::Pointer OpenImage(const std::string& name)
+// A reader of the files whose output information (not pixels) is read and checked; the
+// headers' warnings go to `warnings` (if given).
+itk::ImageSource<FloatImage>::Pointer OpenImage(
+  const std::string& name, std::vector<std::string>* warnings = nullptr)
 {
   RegisterImageIO();
   const std::vector<std::string> files = ImageFiles(name);
   itk::ImageSource<FloatImage>::Pointer reader;
+  int componentBytes = sizeof(float);
+  double compressedBytes = 0.0;
   if (files.size() > 1)
   {
     auto series = itk::ImageSeriesReader<FloatImage>::New();
@@ -416,7 +216,13 @@ itk::ImageSource<FloatImage>::Pointer OpenImage(const std::string& name)
   }
   else
   {
-    CheckNiftiHeader(name); // before ITK looks at it
+    // Before ITK looks at them.
+    const mrnav::headers::NiftiLayout nifti = CheckNiftiHeader(name);
+    if (warnings)
+    {
+      warnings->insert(warnings->end(), nifti.Warnings.begin(), nifti.Warnings.end());
+    }
+    CheckTextHeader(name);
     itk::ImageIOBase::Pointer io =
       itk::ImageIOFactory::CreateImageIO(name.c_str(), itk::IOFileModeEnum::ReadMode);
     if (!io)
@@ -436,9 +242,13 @@ itk::ImageSource<FloatImage>::Pointer OpenImage(const std::string& name)
     {
       voxels *= double(io->GetDimensions(d));
     }
-    if (voxels <= vtkMRNavMedicalImageReader::MaximumVoxels)
+    componentBytes = static_cast<int>(io->GetComponentSize() * io->GetNumberOfComponents());
+    if (voxels <= vtkMRNavMedicalImageReader::MaximumVoxels &&
+      (EndsWith(name, ".mha") || EndsWith(name, ".mhd")))
     {
-      CheckMetaImageData(name, io);
+      mrnav::headers::CheckMemoryBudget(voxels, componentBytes, 0.0, name); // before inflating
+      CheckMetaImage(name, io->GetImageSizeInBytes());
+      compressedBytes = double(itksys::SystemTools::FileLength(name));
     }
     auto single = itk::ImageFileReader<FloatImage>::New();
     single->SetFileName(name);
@@ -446,7 +256,8 @@ itk::ImageSource<FloatImage>::Pointer OpenImage(const std::string& name)
     reader = single;
   }
   reader->UpdateOutputInformation();
-  const auto size = reader->GetOutput()->GetLargestPossibleRegion().GetSize();
+  FloatImage* image = reader->GetOutput();
+  const auto size = image->GetLargestPossibleRegion().GetSize();
   const double voxels = double(size[0]) * double(size[1]) * double(size[2]);
   if (voxels > vtkMRNavMedicalImageReader::MaximumVoxels || voxels < 1)
   {
@@ -455,6 +266,18 @@ itk::ImageSource<FloatImage>::Pointer OpenImage(const std::string& name)
       << " voxels: not a plausible image (at most 2e9 voxels); is the header damaged?";
     throw std::invalid_argument(s.str());
   }
+  double spacing[3], origin[3], direction[9];
+  for (int r = 0; r < 3; ++r)
+  {
+    spacing[r] = image->GetSpacing()[r];
+    origin[r] = image->GetOrigin()[r];
+    for (int c = 0; c < 3; ++c)
+    {
+      direction[3 * r + c] = image->GetDirection()(r, c);
+    }
+  }
+  mrnav::headers::CheckFrame(spacing, origin, direction, name);
+  mrnav::headers::CheckMemoryBudget(voxels, componentBytes, compressedBytes, name);
   return reader;
 }
 
@@ -499,7 +322,12 @@ int vtkMRNavMedicalImageReader::RequestInformation(
   this->InformationError.clear();
   try
   {
-    auto reader = OpenImage(this->FileName);
+    std::vector<std::string> warnings;
+    auto reader = OpenImage(this->FileName, &warnings);
+    for (const std::string& warning : warnings)
+    {
+      vtkWarningMacro("MedicalImageReader: " << warning);
+    }
     FloatImage* image = reader->GetOutput();
     const auto size = image->GetLargestPossibleRegion().GetSize();
     const int extent[6] = { 0, int(size[0]) - 1, 0, int(size[1]) - 1, 0, int(size[2]) - 1 };

@@ -120,6 +120,122 @@ for what, path, fragment in (("junk instead of zlib data", metaimage("junk", byt
     mt.check(run.returncode == 0 and len(errors) == 1 and fragment in errors[0] and "POINTS 0" in run.stdout,
              f"{what}: one error naming '{fragment}', an empty output (exit {run.returncode}, {errors})")
 
+# The checks that come before ITK for every format, and after it on the frame ITK read: these
+# are refused or warned about without any abort, so they share one process (markers on stderr
+# tell which message came from which file).
+BATCH = ("import sys; sys.path[:0] = {path!r}; import mrnav; mrnav.load_plugin(); from paraview import simple\n"
+         "for name in {names!r}:\n"
+         "    sys.stderr.write('FILE ' + name + '\\n'); sys.stderr.flush()\n"
+         "    r = simple.MedicalImageReader(FileName=name); r.UpdatePipeline(); i = r.GetDataInformation()\n"
+         "    sys.stderr.write('POINTS %d BOUNDS %s\\n' % (i.GetNumberOfPoints(), i.GetBounds())); sys.stderr.flush()\n"
+         "    simple.Delete(r)\n")
+
+
+def read_many(paths, env=None):
+    """{path: (points, bounds, messages)} from one process that reads each file in turn."""
+    run = mt.pvpython("-c", BATCH.format(path=sys.path[:3], names=paths), timeout=120, env=env)
+    mt.check(run.returncode == 0, f"the batch of {len(paths)} files ends normally ({run.returncode}, {run.stderr[-500:]})")
+    results, current = {}, None
+    for line in run.stderr.splitlines():
+        if line.startswith("FILE "):
+            current = line[5:]
+            results[current] = [None, None, []]
+        elif current and line.startswith("POINTS "):
+            points, bounds = line[7:].split(" BOUNDS ")
+            results[current][:2] = int(points), bounds
+        elif current and "MedicalImageReader:" in line:
+            results[current][2].append(line)
+    return results
+
+
+def nrrd(name, fields, data=True):
+    lines = ["NRRD0004", "type: float", "dimension: 3", "sizes: 6 5 4", "encoding: raw", "endian: little"] + fields
+    path = os.path.join(work, name + ".nrrd")
+    with open(path, "wb") as stream:
+        stream.write(("\n".join(lines) + "\n\n").encode() + (np.arange(120, dtype="<f4").tobytes() if data else b""))
+    return path
+
+
+def plain_metaimage(name, **fields):
+    f = dict(NDims="3", DimSize="6 5 4", ElementSpacing="0.5 0.6 0.7", Offset="-10 20 5",
+             TransformMatrix="1 0 0 0 1 0 0 0 1", ElementType="MET_FLOAT")
+    f.update(fields)
+    path = os.path.join(work, name + ".mha")
+    header = "ObjectType = Image\n" + "".join(f"{k} = {v}\n" for k, v in f.items()) + "ElementDataFile = LOCAL\n"
+    with open(path, "wb") as stream:
+        stream.write(header.encode() + np.arange(120, dtype="<f4").tobytes())
+    return path
+
+
+space = "space: left-posterior-superior"  # before the space directions and origin, as NRRD wants
+frame = "space directions: (0.5,0,0) (0,0.6,0) (0,0,0.7)"
+refused = [  # (what, path, the fragment its one error must hold)
+    ("an unknown sform_code", nifti("sform-code", sform_code=9), "sform_code"),
+    ("a negative qform_code", nifti("qform-code", qform_code=-2), "qform_code"),
+    ("a NRRD space direction with NaN", nrrd("nan-direction", [space, "space directions: (nan,0,0) (0,0.6,0) (0,0,0.7)",
+                                                               "space origin: (0,0,0)"]), "space directions"),
+    ("a NRRD zero space direction", nrrd("zero-direction", [space, "space directions: (0.5,0,0) (0,0,0) (0,0,0.7)"]),
+     "zero vector"),
+    ("singular NRRD space directions", nrrd("singular-directions",
+                                            [space, "space directions: (0.5,0,0) (1,0,0) (0,0,0.7)"]), "singular"),
+    ("an infinite NRRD space origin", nrrd("inf-origin", [space, frame, "space origin: (0,inf,0)"]), "space origin"),
+    ("NRRD sizes that miss an axis", nrrd("short-sizes", ["sizes: 6 5"]), "sizes"),
+    ("a zero NRRD spacing", nrrd("zero-spacing", ["spacings: 0.5 0 0.7"]), "voxel size of 0"),
+    ("a MetaImage NaN spacing", plain_metaimage("nan-spacing", ElementSpacing="0.5 nan 0.7"), "ElementSpacing"),
+    ("a MetaImage NaN direction", plain_metaimage("nan-direction", TransformMatrix="1 0 0 0 nan 0 0 0 1"),
+     "TransformMatrix"),
+    ("a singular MetaImage direction", plain_metaimage("singular-direction", TransformMatrix="1 0 0 1 0 0 0 0 1"),
+     "singular"),
+    ("a sheared MetaImage direction", plain_metaimage("sheared-direction", TransformMatrix="1 0 0 0 1 0 0 0.5 1"),
+     "not a rotation"),
+    ("a negative MetaImage size", plain_metaimage("negative-size", DimSize="6 -5 4"), "DimSize"),
+    ("an absurd MetaImage offset", plain_metaimage("absurd-offset", Offset="0 1e38 0"), "Offset"),
+    ("a MetaImage header that never ends", os.path.join(work, "endless.mha"), "does not end"),
+]
+with open(refused[-1][1], "wb") as stream:
+    stream.write(b"ObjectType = Image\nNDims = 3\n" + b"Comment = " + b"x" * 100000 + b"\n")
+warned = [  # (what, path, the fragment its one warning must hold)
+    ("a qform and sform that disagree", nifti("disagree", qoffset=[0.0, 0.0, 0.0]), "the sform is used"),
+    ("neither qform nor sform", nifti("no-form", qform_code=0, sform_code=0), "neither a qform nor an sform"),
+]
+sound = [nifti("sound-batch"), nrrd("sound", [space, frame, "space origin: (-10,20,5)"]),
+         plain_metaimage("sound")]
+start = time.perf_counter()
+results = read_many([p for _, p, _ in refused + warned] + sound)
+seconds = time.perf_counter() - start
+for what, path, fragment in refused:
+    points, _, messages = results.get(path, (None, None, []))
+    mt.check(points == 0 and len(messages) == 1 and fragment in messages[0],
+             f"{what}: one error naming '{fragment}' and an empty output ({points}, {messages})")
+for what, path, fragment in warned:
+    points, _, messages = results.get(path, (None, None, []))
+    mt.check(points == 120 and len(messages) == 1 and fragment in messages[0],
+             f"{what}: read, with one warning saying '{fragment}' ({points}, {messages})")
+for path in sound:
+    points, bounds, messages = results.get(path, (None, None, []))
+    mt.check(points == 120 and not messages, f"a sound {os.path.splitext(path)[1]} reads silently ({points}, {messages})")
+mt.check(results[warned[0][1]][1] == results[sound[0]][1],
+         f"where qform and sform disagree, the image lies where its sform says, as ITK reads it "
+         f"({results[warned[0][1]][1]} vs {results[sound[0]][1]})")
+mt.check(seconds < 10 + 2 * len(results), f"{len(results)} files checked in {seconds:.1f} s")
+
+# A memory budget for what an image takes once read: an 800^3 float MetaImage (a few hundred
+# bytes of zlib data would inflate to 2 GB, and reading it took 4.3 GB) is refused before any
+# inflating when the budget (MRNAV_MEMORY_BUDGET_GB) is 1 GB; a small image still reads.
+huge = os.path.join(work, "huge.mha")
+with open(huge, "wb") as stream:
+    block = zlib.compress(b"\0" * 1000)
+    stream.write(("ObjectType = Image\nNDims = 3\nDimSize = 800 800 800\nElementType = MET_FLOAT\n"
+                  f"CompressedData = True\nCompressedDataSize = {len(block)}\nElementDataFile = LOCAL\n").encode()
+                 + block)
+start = time.perf_counter()
+results = read_many([huge, sound[2]], env=dict(os.environ, MRNAV_MEMORY_BUDGET_GB="1"))
+points, _, messages = results.get(huge, (None, None, []))
+mt.check(points == 0 and len(messages) == 1 and "memory budget of 1 GB" in messages[0] and
+         "MRNAV_MEMORY_BUDGET_GB" in messages[0] and time.perf_counter() - start < 20,
+         f"an 800^3 image beyond a 1 GB budget is refused, naming the budget and its variable ({points}, {messages})")
+mt.check(results.get(sound[2], [None])[0] == 120, "a small image reads within the same budget")
+
 import shutil  # noqa: E402
 shutil.rmtree(work, ignore_errors=True)
 mt.finish()
