@@ -46,6 +46,9 @@ using mrnav::LumenLevel;
 using mrnav::MaskImage;
 using mrnav::SelectComponent;
 using HessianImage = itk::Image<itk::SymmetricSecondRankTensor<float, 3>, 3>;
+// Below this the structure found is indistinguishable from noise (measured on the synthetic
+// families and noise-only images in Python.BadInputCatalogue; a TOF angiogram gives far more).
+constexpr double LeastContrastToNoise = 2.0;
 
 } // namespace
 
@@ -186,7 +189,7 @@ int vtkMRNavVesselSegmentation::RequestData(
     }
     auto calculator = itk::MinimumMaximumImageCalculator<FloatImage>::New();
     calculator->SetImage(vesselness->GetOutput());
-    calculator->ComputeMaximum();
+    calculator->Compute();
     if (!(calculator->GetMaximum() > threshold))
     {
       std::ostringstream s;
@@ -228,6 +231,17 @@ int vtkMRNavVesselSegmentation::RequestData(
       }
     }
     MaskImage::Pointer label = SelectComponent(relabel->GetOutput(), keep);
+    // A plausible label from an image without a vessel (noise, a blank scan): the structure
+    // found barely stands out from the rest.
+    const double contrast = (this->BrightVessels ? 1.0 : -1.0) * mrnav::ContrastToNoise(image, label);
+    if (!(contrast >= LeastContrastToNoise))
+    {
+      vtkWarningMacro("VesselSegmentation: the structure found stands out from the rest of the image by a "
+        << "contrast-to-noise ratio of only " << contrast << " (vesselness " << calculator->GetMinimum() << " to "
+        << calculator->GetMaximum() << ", threshold " << threshold << "): the image may hold no vessel, only "
+        << "noise, or a vessel too faint in its noise for a reliable wall; check the image, BrightVessels and the "
+        << "sigmas against the vessels' size.");
+    }
     this->UpdateProgress(0.85);
     double lumen = 1.0, background = 0.0;
     if (this->GrowToEdge)

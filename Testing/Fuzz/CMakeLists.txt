@@ -2,6 +2,12 @@
 # for the reader's header checks and the flow-waveform parser, built from the same sources as the
 # plugin. Each CTest seeds its corpus from Data/ and MRNAV_DATA_DIR, replays the kept regression
 # inputs (Regressions/<target>/) and runs 10^5 executions (run_fuzzer.py).
+
+# The study file is read in Python: a seeded mutation fuzzer of its own (no ParaView needed).
+add_test(NAME Fuzz.StudyFile COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_study_file.py" 100000)
+set_tests_properties(Fuzz.StudyFile PROPERTIES LABELS fuzz TIMEOUT 600
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/pvpython")
+
 find_program(MRNAV_CLANGXX NAMES clang++ clang++-14)
 if (NOT MRNAV_CLANGXX)
   message(WARNING "clang++ not found: the fuzz tests are left out (apt-get install clang libclang-rt-14-dev).")

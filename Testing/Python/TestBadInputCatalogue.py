@@ -5,7 +5,7 @@ the Virtual Fixture Tube, a tube beyond 1 GB, a negative or NaN MeanFlowRate in 
 the Navigability Map, a negative CostPower in the Centerline Extraction, 10 000 sigma steps in the
 Vessel Segmentation, an unknown ScannerProfile, a negative FlowFraction and a PredictionHorizon
 longer than MaxTime in the navigation filters, a simulator error inside the figures, a Vessel
-Segmentation of an image with no contrast or with NaN voxels, and a Centerline Extraction fed the
+Segmentation of an image with no contrast or with NaN voxels (errors) or of noise only (a warning), and a Centerline Extraction fed the
 raw angiogram, a label with no background or a label of one voxel."""
 import os
 import tempfile
@@ -114,6 +114,28 @@ for what, value, fragment in (("an all-zero image", lambda i: 0.0, "no contrast 
                                "holds 18 NaN or infinite voxels of 1728")):
     expect_error(f"{what} into the Vessel Segmentation",
                  simple.VesselSegmentation(Input=image_of(value, vtkFloatArray, "Intensity")), fragment)
+# Images that hold no vessel give a plausible label all the same: the segmentation warns, with
+# the contrast-to-noise ratio of what it found and the vesselness range; the bundled phantom and
+# a synthetic angiogram at its default noise do not warn. (Smoothed noise on a small image holds
+# blobs that do stand out, and is not warned about.)
+import numpy as np  # noqa: E402
+
+noise = np.random.default_rng(3)
+for what, voxels in (("Gaussian noise", noise.normal(100.0, 30.0, 12 ** 3)),
+                     ("uniform noise", noise.uniform(0.0, 1000.0, 12 ** 3)),
+                     ("sparse bright dots", 1000.0 * (noise.random(12 ** 3) < 0.01))):
+    warnings = []
+    data, errors = mrnav.update(simple.VesselSegmentation(Input=image_of(lambda i: voxels[i], vtkFloatArray,
+                                                                         "Intensity")), warnings)
+    mt.check(not errors and len(warnings) == 1 and "contrast-to-noise ratio of only" in warnings[0] and
+             "vesselness" in warnings[0], f"{what} into the Vessel Segmentation: one warning that it holds no vessel "
+             f"({errors}, {warnings})")
+for what, image in (("the bundled phantom", simple.MedicalImageReader(FileName=mrnav.sample_path("phantom-mra.mha"))),
+                    ("a synthetic angiogram", angiogram)):
+    warnings = []
+    data, errors = mrnav.update(simple.VesselSegmentation(Input=image), warnings)
+    mt.check(not errors and not warnings and data.GetNumberOfPoints() > 0,
+             f"{what} segments without a warning ({errors}, {warnings})")
 expect_error("the raw angiogram into the Centerline Extraction", simple.CenterlineExtraction(Input=angiogram),
              "is not a label of 0 and 1")
 expect_error("a label with no background", simple.CenterlineExtraction(Input=image_of(lambda i: 1)),

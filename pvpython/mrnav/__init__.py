@@ -72,21 +72,27 @@ def update_or_raise(proxy, what):
     return data
 
 
-def update(proxy):
+def update(proxy, warnings=None):
     """Updates a pipeline stage of this process (pvpython's built-in session) and returns its
     output and the error messages its filter reported, each as the filter's own sentence (VTK's
-    file, line and object prefix dropped); the errors are not printed."""
+    file, line and object prefix dropped); the errors are not printed. With a list `warnings`,
+    the filter's warnings are appended to it the same way (and not printed either)."""
     from vtkmodules.vtkCommonCore import vtkCommand
     algorithm = proxy.GetClientSideObject()
     errors = []
 
-    def record(caller, event, message=None):
-        text = (message or "").strip().splitlines()[-1:] or [""]
-        errors.append(text[0].split("): ", 1)[-1])  # drop "Class (0x...): "
-    record.CallDataType = 13  # VTK_STRING: the observer receives the message
-    tag = algorithm.AddObserver(vtkCommand.ErrorEvent, record)
+    def recorder(messages):
+        def record(caller, event, message=None):
+            text = (message or "").strip().splitlines()[-1:] or [""]
+            messages.append(text[0].split("): ", 1)[-1])  # drop "Class (0x...): "
+        record.CallDataType = 13  # VTK_STRING: the observer receives the message
+        return record
+    tags = [algorithm.AddObserver(vtkCommand.ErrorEvent, recorder(errors))]
+    if warnings is not None:
+        tags.append(algorithm.AddObserver(vtkCommand.WarningEvent, recorder(warnings)))
     try:
         proxy.UpdatePipeline()
     finally:
-        algorithm.RemoveObserver(tag)
+        for tag in tags:
+            algorithm.RemoveObserver(tag)
     return algorithm.GetOutputDataObject(0), errors

@@ -101,6 +101,37 @@ MaskImage::Pointer GrowToLumenEdge(
   return SelectComponent(components->GetOutput(), keep);
 }
 
+double ContrastToNoise(FloatImage* image, MaskImage* label)
+{
+  const float* values = image->GetBufferPointer();
+  const unsigned char* inside = label->GetBufferPointer();
+  const std::size_t count = image->GetBufferedRegion().GetNumberOfPixels();
+  const double in = StridedMedian(values, count, [&](std::size_t i) { return inside[i] != 0; });
+  std::vector<float> rest;
+  const std::size_t stride = std::max<std::size_t>(1, count / 1000000);
+  for (std::size_t i = 0; i < count; i += stride)
+  {
+    if (!inside[i])
+    {
+      rest.push_back(values[i]);
+    }
+  }
+  if (rest.empty() || !std::isfinite(in))
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const auto middle = rest.begin() + rest.size() / 2;
+  std::nth_element(rest.begin(), middle, rest.end());
+  const double out = *middle;
+  for (float& v : rest)
+  {
+    v = std::abs(v - static_cast<float>(out));
+  }
+  std::nth_element(rest.begin(), middle, rest.end());
+  const double spread = 1.4826 * *middle;
+  return spread > 0.0 ? (in - out) / spread : (in == out ? 0.0 : std::copysign(HUGE_VAL, in - out));
+}
+
 FloatImage::Pointer LumenLevel(FloatImage* image, MaskImage* label, double lumen, double background)
 {
   auto map = itk::SignedMaurerDistanceMapImageFilter<MaskImage, FloatImage>::New();

@@ -51,6 +51,12 @@ MaskImage::Pointer SelectComponent(LabelImage* components, unsigned int keep);
 MaskImage::Pointer GrowToLumenEdge(
   FloatImage* image, MaskImage* core, double fraction, double growth, double& lumen, double& background);
 
+/// How far the voxels of `label` stand out from the rest of the image: the difference of the two
+/// medians over the rest's robust standard deviation (1.4826 times its median absolute
+/// deviation), from strided samples; positive when the label is brighter. A vessel in an
+/// angiogram stands out by several; a "vessel" found in noise by about one.
+double ContrastToNoise(FloatImage* image, MaskImage* label);
+
 /// The lumen level for a sub-voxel wall: the intensity, blurred by half a voxel, scaled to 0 at
 /// the background around the vessel (a shell 2-4 voxels outside the label, else `background`)
 /// and 1 at `lumen`, in the label's boundary band; 1 deeper inside, 0 beyond.
