@@ -74,7 +74,7 @@ script = ("import sys; sys.path[:0] = {path!r}; import mrnav; mrnav.load_plugin(
           "r = simple.MedicalImageReader(FileName={name!r}); r.UpdatePipeline(); "
           "print('POINTS', r.GetDataInformation().GetNumberOfPoints())")
 for name, fragment in ((os.path.join(work, "missing.nii"), "does not exist"), (truncated, "is truncated"),
-                       (absurd, "not a plausible image"), (unknown, "is not a NIfTI, NRRD, MetaImage or DICOM"),
+                       (absurd, "not a plausible image"), (unknown, "it is not a NRRD file"),
                        (empty_folder, "holds no DICOM series"), (bad_size, "is not a byte count"),
                        (four_d, "has 4 dimensions")):
     run = mt.pvpython("-c", script.format(path=sys.path[:3], name=name), timeout=120)

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -395,8 +396,8 @@ MetaImageLayout ReadMetaImageHeader(std::istream& stream, const std::string& nam
     }
     else if (key == "CompressedDataSize")
     {
-      const std::vector<double> n = Numbers(value, key, 1e18, name);
-      if (n.size() != 1 || !(n[0] >= 0) || n[0] != std::floor(n[0]))
+      const std::vector<double> n = Numbers(value, key, std::numeric_limits<double>::max(), name);
+      if (n.size() != 1 || !(n[0] >= 0 && n[0] <= 1e18) || n[0] != std::floor(n[0]))
       {
         throw std::invalid_argument(
           name + ": its header's CompressedDataSize, '" + value + "', is not a byte count.");
