@@ -438,14 +438,23 @@ private:
     this->Q.diagonal().array() += 1e-6 * this->Q.diagonal().mean() + 1e-30;
     // Projected Gauss-Seidel on the step within the box and the trust region.
     Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3 * MaxHorizon> step = Eigen::VectorXd::Zero(n);
+    // Until no command moves by more than 1e-9 T/m (a millionth of a mT/m): a few sweeps, where
+    // a fixed thirty took a fifth of the simulator's time.
     for (int sweep = 0; sweep < 30; ++sweep)
     {
+      double moved = 0.0;
       for (int i = 0; i < n; ++i)
       {
         const double g = this->Plan[i / 3][i % 3];
         const double residual = this->B[i] + this->Q.row(i).dot(step) - this->Q(i, i) * step[i];
-        step[i] = std::clamp(-residual / this->Q(i, i), std::max(-limit[i % 3] - g, -TrustRadius),
+        const double next = std::clamp(-residual / this->Q(i, i), std::max(-limit[i % 3] - g, -TrustRadius),
           std::min(limit[i % 3] - g, TrustRadius));
+        moved = std::max(moved, std::abs(next - step[i]));
+        step[i] = next;
+      }
+      if (moved < 1e-9)
+      {
+        break;
       }
     }
     for (int p = 0; p < H; ++p)

@@ -81,8 +81,11 @@ double TerminalSlip(DragModel model, double seedCd, double density, double visco
   auto excess = [&](double slip)
   { return DragCoefficient(model, seedCd, density, viscosity, radius, slip, wallFactor) * slip - force; };
   // Drag grows monotonically with slip for every law: bracket, then the Illinois variant of
-  // regula falsi (a dozen evaluations where bisection takes fifty).
-  double low = 0.0, high = 1e-6, fLow = -force, fHigh = excess(high);
+  // regula falsi (a dozen evaluations where bisection takes fifty). The bracket starts at the
+  // Stokes slip, which Schiller-Naumann's drag (Stokes' and more) never lets the sphere reach.
+  const double stokesSlip = force / (6.0 * Pi * viscosity * radius * wallFactor);
+  double low = 0.0, high = std::isfinite(stokesSlip) && stokesSlip > 0.0 ? stokesSlip : 1e-6;
+  double fLow = -force, fHigh = excess(high);
   while (fHigh < 0.0 && high < 1e6)
   {
     low = high;
