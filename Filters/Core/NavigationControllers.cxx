@@ -339,10 +339,13 @@ private:
   // positions at the SamplesPerPeriod sample times of each period to `samples` (if given).
   // `remember`: the prediction of the sphere itself, inside the lumen and kept in History.
   // Otherwise the roll-out is the optimiser's: it passes through the wall (so that a sphere
-  // pressed against it still shows which way the gradient moves it) and, with `sensitivity`,
-  // carries the derivatives of the samples by the commands along (the tangent model: the drag
-  // linearised about the slip, its secant across it and its slope along it; the flow's change with
-  // position left out), one row triple per sample.
+  // pressed against it still shows which way the gradient moves it), meeting there the blood of
+  // the nearest place inside the lumen it can reach (not the still fluid beyond the wall, where a
+  // sphere braked against the flow would seem to shoot upstream), and, with `sensitivity`,
+  // carries the derivatives of the samples by the commands along, one row triple per sample: the
+  // tangent model, the drag linearised about the slip (its secant across it, its slope along it)
+  // and the blood turning with the path as the sphere moves along it. The blood's change across
+  // the lumen is left out: with it the suite's clean share fell from 81 % to 62 %.
   State Roll(State s, double t, const Vector3* commands, int periods, Vector3* samples, bool remember,
     Eigen::MatrixXd* sensitivity = nullptr)
   {
@@ -365,7 +368,18 @@ private:
         // The share of this sub-step within the push window: the mean force over it.
         const double share = std::clamp((this->Push - k * h) / h, 0.0, 1.0);
         const double time = t + (p * this->SubSteps + k) * h;
-        const Vector3 u = this->Model.BloodVelocity(this->Flow.At(time), here, s.X);
+        const double flowRate = this->Flow.At(time);
+        Vector3 inLumen = s.X; // where the optimiser's sphere meets the blood (below)
+        if (!remember)
+        {
+          const Vector3 offset = this->Path.AxisOffset(here, s.X);
+          const double r = offset.norm(), limit = here.Radius - this->Model.SphereRadius();
+          if (r > limit && limit > 0.0)
+          {
+            inLumen -= (r - limit) / r * offset;
+          }
+        }
+        const Vector3 u = this->Model.BloodVelocity(flowRate, here, inLumen);
         const Vector3 w = u - s.V;
         const double slip = w.norm();
         // The drag linearised about the current slip (its secant), taken implicitly.
@@ -381,9 +395,16 @@ private:
             : c; // d(c |w|) / d|w| by a forward difference
           const double b = h * (slope - c) * inverseMass;
           dv.middleCols<3>(3 * p).diagonal().array() += h * inverseMass * share * this->Model.Moment();
+          // The blood turns with the path as the sphere moves along it: d(drag) = D du with
+          // du = turn dx, D = c I + (slope - c) w^ w^T.
+          const Eigen::Matrix3d turn =
+            this->Model.BloodVelocityTurn(flowRate, here, this->Path.NormalAt(here.Segment), inLumen);
+          const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3 * MaxHorizon> du = turn * dx;
+          dv += (h * inverseMass * c) * du;
           if (slip > 1e-9)
           {
             const Vector3 direction = w / slip;
+            dv += (h * inverseMass * (slope - c)) * direction * (direction.transpose() * du);
             dv -= (b / (a + b)) * direction * (direction.transpose() * dv);
           }
           dv /= a;

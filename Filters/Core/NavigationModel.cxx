@@ -142,6 +142,16 @@ Vector3 NavigationPath::NormalAt(std::size_t i) const
   return turn.norm() > 1e-12 ? Vector3(turn.normalized()) : Vector3::Zero();
 }
 
+Vector3 NavigationPath::AxisOffset(const Location& l, const Vector3& x) const
+{
+  Vector3 offset = x - l.Point;
+  if (l.Abscissa > 0.0 && l.Abscissa < this->Length())
+  {
+    offset -= offset.dot(l.Tangent) * l.Tangent;
+  }
+  return offset;
+}
+
 const char* ScannerProfileName(ScannerProfile profile)
 {
   switch (profile)
@@ -261,6 +271,13 @@ Vector3 NavigationModel::BloodVelocity(
   return Vector3(this->O.FlowDirection * mean * factor * l.Tangent);
 }
 
+Eigen::Matrix3d NavigationModel::BloodVelocityTurn(
+  double flowRate, const NavigationPath::Location& l, const Vector3& normal, const Vector3& x) const
+{
+  const Vector3 u = this->BloodVelocity(flowRate, l, x);
+  return l.Curvature * u.dot(l.Tangent) * normal * l.Tangent.transpose();
+}
+
 double NavigationModel::Viscosity(double slip) const
 {
   return this->O.CarreauBlood ? CarreauViscosity(slip / this->Rs) : this->O.BloodViscosity;
@@ -328,14 +345,8 @@ std::string NavigationModel::LevitationShortfall(const Vector3& maxGradient) con
 NavigationModel::WallContact NavigationModel::ConstrainToLumen(
   const NavigationPath& path, Vector3& x, Vector3& v, NavigationPath::Location& here) const
 {
-  // Inside the path the offset is measured across the local tangent; beyond its ends the end
-  // point itself is the nearest, so the lumen closes there in a half sphere.
   here = path.Locate(x, here.Segment);
-  Vector3 radial = x - here.Point;
-  if (here.Abscissa > 0.0 && here.Abscissa < path.Length())
-  {
-    radial -= radial.dot(here.Tangent) * here.Tangent;
-  }
+  const Vector3 radial = path.AxisOffset(here, x);
   WallContact c;
   c.Offset = radial.norm();
   c.Limit = here.Radius - this->Rs;

@@ -54,6 +54,9 @@ public:
   Vector3 TangentAt(std::size_t i) const;
   /// The principal normal at point i from the turn of the tangent (zero on straight parts).
   Vector3 NormalAt(std::size_t i) const;
+  /// The offset of x from the axis at its nearest location l: across the tangent inside the
+  /// path; from the end point itself beyond its ends, where the lumen closes in a half sphere.
+  Vector3 AxisOffset(const Location& l, const Vector3& x) const;
 
 private:
   /// Squared distance from x to segment k, and the segment parameter t in [0, 1] of the foot.
@@ -153,6 +156,11 @@ public:
 
   /// Blood velocity (m/s) at x, near the path location l, for a flow rate in ml/s.
   Vector3 BloodVelocity(double flowRate, const NavigationPath::Location& l, const Vector3& x) const;
+  /// How BloodVelocity turns as x moves along the path (1/s): the blood follows the tangent,
+  /// which turns at the curvature towards the path's normal `normal`; a d BloodVelocity / d x
+  /// with its change across the lumen left out.
+  Eigen::Matrix3d BloodVelocityTurn(
+    double flowRate, const NavigationPath::Location& l, const Vector3& normal, const Vector3& x) const;
   /// Blood velocity on the axis of a lumen of radius R (m) for a flow rate in ml/s, along +tangent.
   double AxialVelocity(double flowRate, double lumenRadius) const;
   /// Drag (N) for the slip w = u - v in a lumen of radius R (m).
