@@ -14,15 +14,22 @@ int main(int argc, char** argv)
   using namespace mrnav::suite;
   const std::vector<SuiteController> controllers = { SuiteController::Predictive, SuiteController::SeedPID,
     SuiteController::Feedforward };
-  const std::vector<SuiteCase> cases = MakeCases(AllGeometries(), { 1, 2, 3 },
-    { FlowPreset::Steady, FlowPreset::Normal, FlowPreset::Tachycardia }, { 0.05, 0.1, 0.2, 0.3 },
-    { 0.0, 0.1e-3, 0.3e-3 });
+  const std::vector<FlowPreset> flows = { FlowPreset::Steady, FlowPreset::Normal, FlowPreset::Tachycardia };
+  std::vector<SuiteCase> cases =
+    MakeCases(AllGeometries(), { 1, 2, 3 }, flows, { 0.05, 0.1, 0.2, 0.3 }, { 0.0, 0.1e-3, 0.3e-3 });
+  const std::size_t main = cases.size();
+  // The supine family on the high-gradient insert, reported on its own.
+  for (SuiteCase c : MakeCases(AllGeometries(), { 1, 2, 3 }, flows, { 0.1, 0.2 }, { 0.0, 0.1e-3 }))
+  {
+    c.SupineOnInsert = true;
+    cases.push_back(c);
+  }
   std::FILE* csv = argc > 1 ? std::fopen(argv[1], "w") : nullptr;
   if (csv)
   {
     std::fprintf(csv,
       "controller,geometry,seed,flow,mean_flow,tracking_period,noise_mm,clean,reached,"
-      "wall_contacts,violations,rms_mm,max_mm,time_s,peak_gradient_mTm,peak_dbdt_Ts\n");
+      "wall_contacts,violations,rms_mm,max_mm,time_s,peak_gradient_mTm,peak_dbdt_Ts,family\n");
   }
   struct Tally
   {
@@ -34,6 +41,7 @@ int main(int argc, char** argv)
   std::map<std::tuple<int, int, int>, Tally> byGeometry; // (controller, geometry, tp ms)
   std::map<int, int> cleanAtSteadyCurved02, steadyCurved02;
   std::map<int, int> baselineCleanMissed; // Feedforward clean but this controller not
+  std::map<int, int> cleanSupine, supine, baselineCleanMissedSupine;
   for (const SuiteCase& c : cases)
   {
     bool baselineClean = false;
@@ -48,6 +56,25 @@ int main(int argc, char** argv)
     }
     for (const SuiteRun& r : runs)
     {
+      if (c.SupineOnInsert)
+      {
+        const int k = static_cast<int>(r.Controller);
+        ++supine[k];
+        cleanSupine[k] += r.Clean;
+        baselineCleanMissedSupine[k] += baselineClean && !r.Clean;
+      }
+      if (csv)
+      {
+        std::fprintf(csv, "%s,%s,%u,%d,%.3f,%.3f,%.2f,%d,%d,%d,%d,%.4f,%.4f,%.3f,%.2f,%.2f,%s\n",
+          ControllerName(r.Controller), GeometryName(c.Shape), c.Seed, static_cast<int>(c.Flow), c.MeanFlow,
+          c.TrackingPeriod, c.TrackingNoise * 1e3, r.Clean, r.Reached, r.WallContacts, r.Violations,
+          r.RMSError * 1e3, r.MaxError * 1e3, r.TimeToTarget, r.PeakGradient * 1e3, r.PeakDbDt,
+          c.SupineOnInsert ? "supine-insert" : "main");
+      }
+      if (c.SupineOnInsert)
+      {
+        continue;
+      }
       const int k = static_cast<int>(r.Controller),
                 tp = static_cast<int>(std::lround(c.TrackingPeriod * 1e3));
       for (Tally* t :
@@ -69,13 +96,6 @@ int main(int argc, char** argv)
         cleanAtSteadyCurved02[k] += r.Clean;
       }
       baselineCleanMissed[k] += baselineClean && !r.Clean;
-      if (csv)
-      {
-        std::fprintf(csv, "%s,%s,%u,%d,%.3f,%.3f,%.2f,%d,%d,%d,%d,%.4f,%.4f,%.3f,%.2f,%.2f\n",
-          ControllerName(r.Controller), GeometryName(c.Shape), c.Seed, static_cast<int>(c.Flow), c.MeanFlow,
-          c.TrackingPeriod, c.TrackingNoise * 1e3, r.Clean, r.Reached, r.WallContacts, r.Violations,
-          r.RMSError * 1e3, r.MaxError * 1e3, r.TimeToTarget, r.PeakGradient * 1e3, r.PeakDbDt);
-      }
     }
   }
   if (csv)
@@ -83,8 +103,9 @@ int main(int argc, char** argv)
     std::fclose(csv);
   }
   std::printf(
-    "# %zu cases x %zu controllers (6 geometries x 3 seeds x 3 flows x 4 tracking periods x 3 noises)\n",
-    cases.size(), controllers.size());
+    "# %zu cases x %zu controllers (6 geometries x 3 seeds x 3 flows x 4 tracking periods x 3 noises); "
+    "and %zu supine on the insert (Tp 0.1, 0.2 s; noise 0, 0.1 mm)\n",
+    main, controllers.size(), cases.size() - main);
   std::printf("# %-12s %-16s %6s %8s %9s %8s %8s %10s %10s\n", "controller", "geometry", "Tp", "clean",
     "RMS mm", "max mm", "time s", "peak mT/m", "dB/dt T/s");
   for (const auto& [key, t] : byGeometry)
@@ -115,6 +136,8 @@ int main(int argc, char** argv)
     std::printf("%s_mean_time_s %.6g\n", name, t.Reached ? t.Time / t.Reached : 0.0);
     std::printf("%s_peak_dbdt %.6g\n", name, t.DbDt);
     std::printf("%s_baseline_clean_missed %d\n", name, baselineCleanMissed[k]);
+    std::printf("%s_clean_share_supine_insert %.6g\n", name, double(cleanSupine[k]) / supine[k]);
+    std::printf("%s_baseline_clean_missed_supine_insert %d\n", name, baselineCleanMissedSupine[k]);
   }
   return 0;
 }

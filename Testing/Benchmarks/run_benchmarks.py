@@ -114,6 +114,11 @@ def controllers(build):
               "baseline's and more", f"SeedPID {results['seed_pid_clean_share']:.0%}, feedforward "
               f"{results['feedforward_clean_share']:.0%}; baseline-clean cases missed "
               f"{int(results['predictive_baseline_clean_missed'])}")
+    summarise("Controller suite", "clean, supine on the insert (216 cases)",
+              f"{results['predictive_clean_share_supine_insert']:.0%}", "baseline's and more",
+              f"SeedPID {results['seed_pid_clean_share_supine_insert']:.0%}, feedforward "
+              f"{results['feedforward_clean_share_supine_insert']:.0%}; baseline-clean cases missed "
+              f"{int(results['predictive_baseline_clean_missed_supine_insert'])}")
     summarise("Controller suite", "clean, steady flow, curved, Tp 0.2 s",
               f"{results['predictive_clean_share_steady_curved_tp200']:.0%}", "90 %",
               f"SeedPID {results['seed_pid_clean_share_steady_curved_tp200']:.0%}, feedforward "

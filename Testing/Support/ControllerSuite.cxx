@@ -253,6 +253,11 @@ SuiteRun Run(const SuiteCase& c, SuiteController controller)
         MakeFlowWaveform(c.Flow, heartRate, c.MeanFlow, PresetPeriod(c.Flow, heartRate, 1.0), 0.005));
   NavigationOptions o; // the seed's sphere and scanner, gravity off as in the seed
   o.Gravity = Vector3::Zero();
+  if (c.SupineOnInsert)
+  {
+    o.Gravity = Vector3(0.0, 9.81, 0.0);
+    ApplyScannerProfile(ScannerProfile::HighGradientInsert, o);
+  }
   o.TrackingPeriod = c.TrackingPeriod;
   o.TrackingNoise = c.TrackingNoise;
   o.NoiseSeed = c.Seed;

@@ -44,6 +44,9 @@ struct SuiteCase
   double MeanFlow = 0.5;       ///< ml/s
   double TrackingPeriod = 0.1; ///< s
   double TrackingNoise = 0.0;  ///< m
+  /// The supine family: gravity (0, 9.81, 0) m/s2 in the scanner frame (the path is turned at
+  /// random in it) and the HighGradientInsert profile; else gravity off and the seed's scanner.
+  bool SupineOnInsert = false;
 };
 
 /// Every combination of the lists, with the mean flow drawn from the seed.
