@@ -93,8 +93,9 @@ bool EndsWith(const std::string& name, const char* tail)
 
 // MetaImage's reader reports a short or damaged data block only on the console and returns what
 // it read: so the header is checked, and the block's length (LOCAL or a raw file) and, when
-// compressed, what it inflates to, against the `expected` bytes.
-void CheckMetaImage(const std::string& name, unsigned long long expected)
+// compressed, what it inflates to, against the `expected` bytes. Returns the bytes of compressed
+// data (0 when uncompressed), which MetaIO holds while it inflates them.
+unsigned long long CheckMetaImage(const std::string& name, unsigned long long expected)
 {
   std::ifstream stream(name, std::ios::binary);
   const mrnav::headers::MetaImageLayout layout = mrnav::headers::ReadMetaImageHeader(stream, name);
@@ -118,7 +119,7 @@ void CheckMetaImage(const std::string& name, unsigned long long expected)
   }
   else
   {
-    return; // a list of slice files: ITK checks them
+    return 0; // a list of slice files: ITK checks them
   }
   const unsigned long long declared =
     layout.Compressed && layout.CompressedSize ? layout.CompressedSize : expected;
@@ -131,7 +132,9 @@ void CheckMetaImage(const std::string& name, unsigned long long expected)
   {
     mrnav::headers::CheckInflatesTo(detached.is_open() ? detached : stream,
       layout.CompressedSize ? layout.CompressedSize : available, expected, name);
+    return layout.CompressedSize ? layout.CompressedSize : available;
   }
+  return 0;
 }
 
 // The first 348 bytes of a NIfTI-1 header (.nii, .nii.gz, .hdr), checked; other files pass.
@@ -247,8 +250,7 @@ itk::ImageSource<FloatImage>::Pointer OpenImage(
       (EndsWith(name, ".mha") || EndsWith(name, ".mhd")))
     {
       mrnav::headers::CheckMemoryBudget(voxels, componentBytes, 0.0, name); // before inflating
-      CheckMetaImage(name, io->GetImageSizeInBytes());
-      compressedBytes = double(itksys::SystemTools::FileLength(name));
+      compressedBytes = double(CheckMetaImage(name, io->GetImageSizeInBytes()));
     }
     auto single = itk::ImageFileReader<FloatImage>::New();
     single->SetFileName(name);
