@@ -19,6 +19,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <string>
 
 namespace mrnav
 {
@@ -120,7 +121,16 @@ inline void RequestedPiece(vtkInformation* output, const int whole[6], int piece
   translator->GetExtent(piece);
 }
 
-/// Forwards an ITK filter's progress to a VTK algorithm, scaled into [start, start + span].
+/// One sentence for an ITK exception: that ParaView's abort stopped the filter (ProgressReporter's
+/// ProcessAborted), or what ITK says.
+inline std::string ITKFailure(const itk::ExceptionObject& e)
+{
+  return dynamic_cast<const itk::ProcessAborted*>(&e) ? std::string("aborted; the output is empty.")
+                                                      : std::string("ITK failed: ") + e.GetDescription();
+}
+
+/// Forwards an ITK filter's progress to a VTK algorithm, scaled into [start, start + span], and
+/// the algorithm's abort (ParaView's) to the filter.
 inline void ForwardProgress(itk::ProcessObject* filter, vtkAlgorithm* algorithm, double start, double span)
 {
   auto forward = itk::CStyleCommand::New();
@@ -138,6 +148,10 @@ inline void ForwardProgress(itk::ProcessObject* filter, vtkAlgorithm* algorithm,
     {
       auto* t = static_cast<Target*>(data);
       t->Algorithm->UpdateProgress(t->Start + t->Span * t->Filter->GetProgress());
+      if (t->Algorithm->GetAbortExecute())
+      {
+        t->Filter->AbortGenerateDataOn(); // ParaView's abort: ITK stops with ProcessAborted
+      }
     });
   forward->SetClientDataDeleteCallback([](void* data) { delete static_cast<Target*>(data); });
   filter->AddObserver(itk::ProgressEvent(), forward);

@@ -283,7 +283,7 @@ int vtkMRNavCenterlineExtraction::RequestData(
   catch (const itk::ExceptionObject& e)
   {
     output->Initialize();
-    vtkErrorMacro("CenterlineExtraction: ITK failed: " << e.GetDescription());
+    vtkErrorMacro("CenterlineExtraction: " << mrnav::ITKFailure(e));
   }
   catch (const std::exception& e)
   {

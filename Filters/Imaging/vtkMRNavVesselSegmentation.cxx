@@ -287,7 +287,7 @@ int vtkMRNavVesselSegmentation::RequestData(
   catch (const itk::ExceptionObject& e)
   {
     output->Initialize();
-    vtkErrorMacro("VesselSegmentation: ITK failed: " << e.GetDescription());
+    vtkErrorMacro("VesselSegmentation: " << mrnav::ITKFailure(e));
     return 1;
   }
   catch (const std::exception& e)

@@ -218,6 +218,16 @@ int vtkMRNavEnsembleStudy::RequestData(
   const std::size_t share = (n + processes - 1 - rank) / processes;
   for (std::size_t i = rank; i < n; i += processes)
   {
+    if (this->GetAbortExecute()) // ParaView's abort: skip the rest, but reach the reduction
+    {
+      mine[i * width + width - 1] = 1.0;
+      if (failure.empty())
+      {
+        failure = "aborted after " + std::to_string(done) + " of this process's " + std::to_string(share) +
+          " scenarios; the table is empty";
+      }
+      continue;
+    }
     try
     {
       const auto values =

@@ -135,8 +135,29 @@ bool vtkMRNavNavigationSimulator::Simulate(vtkInformationVector** inputVector)
     this->FillNavigationOptions(o);
     const mrnav::NavigationPath path = mrnav::ReadNavigationPath(this, pathData, this->PathIndex);
     const mrnav::PeriodicFlow flow = mrnav::ReadFlow(flowTable, this->MeanFlowRate);
-    this->Result = std::make_unique<mrnav::NavigationResult>(
-      mrnav::SimulateNavigation(path, flow, o, [this](double f) { this->UpdateProgress(f); }));
+    // ParaView's abort (vtkAlgorithm::AbortExecute) ends the navigation at the next progress step.
+    struct Aborted
+    {
+      double Fraction;
+    };
+    try
+    {
+      this->Result = std::make_unique<mrnav::NavigationResult>(mrnav::SimulateNavigation(path, flow, o,
+        [this](double f)
+        {
+          this->UpdateProgress(f);
+          if (this->GetAbortExecute())
+          {
+            throw Aborted{ f };
+          }
+        }));
+    }
+    catch (const Aborted& a)
+    {
+      vtkWarningMacro("MRbotNavigationSimulator: aborted at " << std::lround(100.0 * a.Fraction)
+                                                              << " % of MaxTime; the outputs are empty.");
+      return false;
+    }
   }
   catch (const std::exception& e)
   {

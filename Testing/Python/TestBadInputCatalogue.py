@@ -6,7 +6,8 @@ the Navigability Map, a negative CostPower in the Centerline Extraction, 10 000 
 Vessel Segmentation, an unknown ScannerProfile, a negative FlowFraction and a PredictionHorizon
 longer than MaxTime in the navigation filters, a simulator error inside the figures, a Vessel
 Segmentation of an image with no contrast or with NaN voxels (errors) or of noise only (a warning), and a Centerline Extraction fed the
-raw angiogram, a label with no background or a label of one voxel."""
+raw angiogram, a label with no background or a label of one voxel; and ParaView's abort of a
+navigation, a segmentation and an Ensemble Study."""
 import os
 import tempfile
 import time
@@ -142,6 +143,32 @@ expect_error("a label with no background", simple.CenterlineExtraction(Input=ima
              "has no background voxel")
 expect_error("a one-voxel label", simple.CenterlineExtraction(Input=image_of(lambda i: int(i == 942))),
              "holds 1 lumen voxels, too few")
+# ParaView's abort (vtkAlgorithm::AbortExecute, set here from a progress observer as a client
+# would) ends long work at its next progress step, with an empty output and one message.
+from vtkmodules.vtkCommonCore import vtkCommand  # noqa: E402
+
+
+def aborted(what, proxy, fragment):
+    def stop(caller, event):
+        if caller.GetProgress() > 0.0:
+            caller.SetAbortExecute(1)
+    proxy.GetClientSideObject().AddObserver(vtkCommand.ProgressEvent, stop)
+    warnings, start = [], time.perf_counter()
+    data, errors = mrnav.update(proxy, warnings)
+    seconds = time.perf_counter() - start
+    points = data.GetNumberOfPoints() if hasattr(data, "GetNumberOfPoints") else data.GetNumberOfRows()
+    messages = errors + warnings
+    mt.check(points == 0 and len(messages) == 1 and fragment in messages[0] and seconds < 5,
+             f"{what}: aborted at its first progress step, an empty output, one message naming '{fragment}' "
+             f"({messages}, {points} points, {seconds:.1f} s)")
+
+
+aborted("a 1000 s navigation", simple.MRbotNavigationSimulator(
+    Path=path, ControllerMode="OpenLoop", ConstantGradient=[0, 0, 0], MeanFlowRate=0.0, Gravity=[0, 0, 0],
+    MaxTime=1000.0, StallTime=1000.0), "aborted at 1 % of MaxTime")
+aborted("a Vessel Segmentation", simple.VesselSegmentation(Input=simple.SyntheticAngiogram()), "aborted; the output is empty")
+aborted("an Ensemble Study", simple.EnsembleStudy(Path=path), "aborted after")
+
 import shutil  # noqa: E402
 shutil.rmtree(work, ignore_errors=True)
 mt.finish()
