@@ -27,3 +27,8 @@ gtest_discover_tests(MRNavControllerSuiteTests PROPERTIES LABELS unit DISCOVERY_
 add_executable(MRNavImagingAlgorithmsTests TestImagingAlgorithms.cxx TestLumenWall.cxx)
 target_link_libraries(MRNavImagingAlgorithmsTests PRIVATE MRNavImagingAlgorithms GTest::gtest GTest::gtest_main)
 gtest_discover_tests(MRNavImagingAlgorithmsTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The image header checks (plain C++ and zlib) on headers built in memory.
+add_executable(MRNavImageHeadersTests TestImageHeaders.cxx)
+target_link_libraries(MRNavImageHeadersTests PRIVATE MRNavImageHeaders GTest::gtest GTest::gtest_main)
+gtest_discover_tests(MRNavImageHeadersTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
