@@ -129,6 +129,18 @@ inline std::string ITKFailure(const itk::ExceptionObject& e)
                                                       : std::string("ITK failed: ") + e.GetDescription();
 }
 
+/// The warning for a point property that is set while the switch that uses it is off (empty when
+/// the point is at its default, the origin): set from pvpython alone it would silently do nothing.
+inline std::string IgnoredPoint(const char* point, const double p[3], const char* use)
+{
+  if (p[0] == 0.0 && p[1] == 0.0 && p[2] == 0.0)
+  {
+    return "";
+  }
+  return std::string(point) + " (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
+    std::to_string(p[2]) + ") is ignored while " + use + " is 0; set " + use + " to 1 to use it.";
+}
+
 /// Forwards an ITK filter's progress to a VTK algorithm, scaled into [start, start + span], and
 /// the algorithm's abort (ParaView's) to the filter.
 inline void ForwardProgress(itk::ProcessObject* filter, vtkAlgorithm* algorithm, double start, double span)

@@ -185,6 +185,12 @@ int vtkMRNavCenterlineExtraction::RequestData(
       v[i] = d[i] > 0 ? static_cast<float>(std::max(std::pow(d[i] / largest, this->CostPower), 1e-6)) : 0.0f;
     }
 
+    const std::string ignored =
+      this->UseSourcePoint ? "" : mrnav::IgnoredPoint("SourcePoint", this->SourcePoint, "UseSourcePoint");
+    if (!ignored.empty())
+    {
+      vtkWarningMacro("CenterlineExtraction: " << ignored);
+    }
     const Index source = this->UseSourcePoint ? Snap(distance, this->SourcePoint, "source point")
                                               : Farthest(March(speed, deepest), distance);
     this->UpdateProgress(0.4);

@@ -212,6 +212,12 @@ int vtkMRNavVesselSegmentation::RequestData(
     relabel->SetInput(components->GetOutput());
     relabel->Update();
     unsigned int keep = 1;
+    const std::string ignored =
+      this->UseSeedPoint ? "" : mrnav::IgnoredPoint("SeedPoint", this->SeedPoint, "UseSeedPoint");
+    if (!ignored.empty())
+    {
+      vtkWarningMacro("VesselSegmentation: " << ignored);
+    }
     if (this->UseSeedPoint)
     {
       FloatImage::PointType point;

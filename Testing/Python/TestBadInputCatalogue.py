@@ -143,6 +143,18 @@ expect_error("a label with no background", simple.CenterlineExtraction(Input=ima
              "has no background voxel")
 expect_error("a one-voxel label", simple.CenterlineExtraction(Input=image_of(lambda i: int(i == 942))),
              "holds 1 lumen voxels, too few")
+# A point set while the switch that uses it is off would silently do nothing: each filter warns.
+for what, proxy, fragment in (
+        ("a Source Point without Use Source Point", simple.CenterlineExtraction(
+            Input=simple.VesselSegmentation(Input=angiogram), SourcePoint=[1.0, 2.0, 3.0]),
+         "SourcePoint (1.000000, 2.000000, 3.000000) is ignored while UseSourcePoint is 0"),
+        ("a Seed Point without Use Seed Point", simple.VesselSegmentation(Input=angiogram, SeedPoint=[1.0, 2.0, 3.0]),
+         "SeedPoint (1.000000, 2.000000, 3.000000) is ignored while UseSeedPoint is 0")):
+    warnings = []
+    data, errors = mrnav.update(proxy, warnings)
+    mt.check(not errors and any(fragment in w for w in warnings) and data.GetNumberOfPoints() > 0,
+             f"{what}: the filter runs and warns that the point is ignored ({errors}, {warnings})")
+
 # ParaView's abort (vtkAlgorithm::AbortExecute, set here from a progress observer as a client
 # would) ends long work at its next progress step, with an empty output and one message.
 from vtkmodules.vtkCommonCore import vtkCommand  # noqa: E402
