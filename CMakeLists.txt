@@ -1,6 +1,9 @@
 cmake_minimum_required(VERSION 3.16)
+# The version is written once, in the Python package (pvpython/mrnav/version.py).
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/pvpython/mrnav/version.py" mrnav_version_line REGEX "^VERSION = ")
+string(REGEX REPLACE "^VERSION = \"([0-9.]+)\".*" "\\1" mrnav_version "${mrnav_version_line}")
 # C is needed too: ITK's HDF5 probe compiles C.
-project(MRNav VERSION 0.1.0 LANGUAGES C CXX)
+project(MRNav VERSION ${mrnav_version} LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

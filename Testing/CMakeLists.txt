@@ -70,6 +70,11 @@ add_subdirectory(Fuzz)
 add_test(NAME Unit.StudyOutputFolder COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestStudyOutput.py")
 set_tests_properties(Unit.StudyOutputFolder PROPERTIES LABELS unit ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/pvpython")
 
+# The version is written once (pvpython/mrnav/version.py) and the project is built with it.
+add_test(NAME Unit.VersionOnce
+  COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckVersionOnce.cmake")
+set_tests_properties(Unit.VersionOnce PROPERTIES LABELS unit)
+
 # The VTK-free core must stay free of VTK and ITK (as TTK checks its base layer).
 add_test(NAME Unit.CoreIsVTKFree
   COMMAND "${CMAKE_COMMAND}" -DCORE_DIR=${PROJECT_SOURCE_DIR}/Filters/Core

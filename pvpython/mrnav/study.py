@@ -42,8 +42,8 @@ import sys
 
 import mrnav
 from mrnav.output import Output, OutputRefused
+from mrnav.version import VERSION
 
-VERSION = "0.1.0"
 NAVIGABLE_AND_SAFE, NOT_NAVIGABLE_OR_UNSAFE, BAD_INPUT, FAILED = 0, 1, 2, 3
 CURVATURE_METHODS = ("Smooth", "SeedPCHIP", "Discrete")
 SMOOTHING_METHODS = ("Automatic", "None", "Laplacian", "Spline")

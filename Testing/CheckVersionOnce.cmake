@@ -1,0 +1,25 @@
+# Fails when MRNav's version (pvpython/mrnav/version.py) is written anywhere else in the sources:
+# the project, the plugin, study.json and the output marker all take it from there.
+file(STRINGS "${SOURCE_DIR}/pvpython/mrnav/version.py" line REGEX "^VERSION = ")
+string(REGEX REPLACE "^VERSION = \"([0-9.]+)\".*" "\\1" version "${line}")
+if (NOT version MATCHES "^[0-9]+\\.[0-9]+\\.[0-9]+$")
+  message(FATAL_ERROR "pvpython/mrnav/version.py holds no VERSION = \"X.Y.Z\" line")
+endif ()
+file(GLOB_RECURSE files RELATIVE "${SOURCE_DIR}"
+  "${SOURCE_DIR}/*.txt" "${SOURCE_DIR}/*.cmake" "${SOURCE_DIR}/*.py" "${SOURCE_DIR}/*.cxx" "${SOURCE_DIR}/*.h"
+  "${SOURCE_DIR}/*.xml" "${SOURCE_DIR}/*.json" "${SOURCE_DIR}/*.md" "${SOURCE_DIR}/*.plugin" "${SOURCE_DIR}/*.sh")
+set(others "")
+foreach (file IN LISTS files)
+  if (file MATCHES "^(build|\\.git)" OR file STREQUAL "pvpython/mrnav/version.py")
+    continue ()
+  endif ()
+  file(READ "${SOURCE_DIR}/${file}" text)
+  string(FIND "${text}" "${version}" at)
+  if (NOT at EQUAL -1)
+    string(APPEND others "  ${file}\n")
+  endif ()
+endforeach ()
+if (others)
+  message(FATAL_ERROR "The version ${version} is written outside pvpython/mrnav/version.py:\n${others}")
+endif ()
+message(STATUS "version ${version} written once")
