@@ -70,6 +70,10 @@ add_subdirectory(Fuzz)
 add_test(NAME Unit.StudyOutputFolder COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestStudyOutput.py")
 set_tests_properties(Unit.StudyOutputFolder PROPERTIES LABELS unit ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/pvpython")
 
+# The navigation defaults agree between the proxies' XML and the core (plain Python, text only).
+add_test(NAME Unit.NavigationDefaults COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestNavigationDefaults.py")
+set_tests_properties(Unit.NavigationDefaults PROPERTIES LABELS unit)
+
 # The version is written once (pvpython/mrnav/version.py) and the project is built with it.
 add_test(NAME Unit.VersionOnce
   COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckVersionOnce.cmake")

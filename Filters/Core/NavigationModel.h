@@ -114,7 +114,7 @@ struct NavigationOptions
   Vector3 ConstantGradient = Vector3::Zero(); ///< T/m, OpenLoop
   double Kr = 0.7, Kp = 2.0, Ki = 1.0, Kd = 0.01;
   double TimeStep = 1e-4;       ///< s
-  double MaxTime = 300.0;       ///< s
+  double MaxTime = 120.0;       ///< s (the filters' default too)
   double StallTime = 10.0;      ///< s without 0.1 mm of progress ends the run
   double SafetyMargin = 0.1e-3; ///< m between the corridor and the lumen less the sphere
   int OutputEvery = 100;        ///< steps between recorded samples
