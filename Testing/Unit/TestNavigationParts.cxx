@@ -70,6 +70,38 @@ TEST(NavigationModel, TheLumenConstraintProjectsAndDropsOnlyTheOutwardVelocity)
   EXPECT_EQ(inward, Vector3(0.0, -2e-3, 0.0)) << "a velocity away from the wall is kept";
 }
 
+TEST(NavigationModel, TheBloodTurnsWithTheCurvatureOfThePath)
+{
+  // A circle of radius 10 mm in the x-y plane, 0.05 mm apart: curvature 0.1 /mm.
+  std::vector<double> xyz, radius, curvature;
+  for (int i = 0; i <= 600; ++i)
+  {
+    const double a = i * 0.05 / 10.0;
+    xyz.insert(xyz.end(), { 10.0 * std::cos(a), 10.0 * std::sin(a), 0.0 });
+    radius.push_back(2.0);
+    curvature.push_back(0.1);
+  }
+  const NavigationPath path(xyz.data(), radius.data(), curvature.data(), radius.size());
+  NavigationOptions o;
+  o.Profile = FlowProfile::Plug;
+  const NavigationModel model(o);
+  const double flow = 1.0, speed = flow * 1e-6 / (3.14159265358979323846 * 4e-6); // m/s
+  const NavigationPath::Location here = path.At(0.015, 0);
+  const Eigen::Matrix3d turn = model.BloodVelocityTurn(flow, here, path.NormalAt(here.Segment), here.Point);
+  // Closed form: moving along by ds turns the blood by speed * kappa * ds towards the centre.
+  const Vector3 along = turn * here.Tangent;
+  EXPECT_NEAR(along.norm(), speed * 100.0, 1e-3 * speed * 100.0);
+  EXPECT_NEAR(along.normalized().dot(-here.Point.normalized()), 1.0, 1e-3);
+  // And the rule itself, by a difference 0.1 mm along the path (its error: half the turn, 0.5 %).
+  const NavigationPath::Location ahead = path.At(0.0151, here.Segment);
+  const Vector3 change =
+    model.BloodVelocity(flow, ahead, ahead.Point) - model.BloodVelocity(flow, here, here.Point);
+  EXPECT_NEAR((change / 1e-4 - along).norm(), 0.0, 0.01 * along.norm());
+  // Across the lumen the blood does not turn (that part is left out of the rule); a chord of the
+  // polyline is square to the radius within half its 0.3 degrees.
+  EXPECT_NEAR((turn * here.Point.normalized()).norm(), 0.0, 0.005 * along.norm());
+}
+
 TEST(GradientRamp, SlewLimitedAndSafeRampsTakeTheirPlannedTime)
 {
   NavigationOptions o;
