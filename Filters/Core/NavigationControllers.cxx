@@ -368,7 +368,6 @@ private:
         // The share of this sub-step within the push window: the mean force over it.
         const double share = std::clamp((this->Push - k * h) / h, 0.0, 1.0);
         const double time = t + (p * this->SubSteps + k) * h;
-        const double flowRate = this->Flow.At(time);
         Vector3 inLumen = s.X; // where the optimiser's sphere meets the blood (below)
         if (!remember)
         {
@@ -379,7 +378,7 @@ private:
             inLumen -= (r - limit) / r * offset;
           }
         }
-        const Vector3 u = this->Model.BloodVelocity(flowRate, here, inLumen);
+        const Vector3 u = this->Model.BloodVelocity(this->Flow.At(time), here, inLumen);
         const Vector3 w = u - s.V;
         const double slip = w.norm();
         // The drag linearised about the current slip (its secant), taken implicitly.
@@ -398,7 +397,7 @@ private:
           // The blood turns with the path as the sphere moves along it: d(drag) = D du with
           // du = turn dx, D = c I + (slope - c) w^ w^T.
           const Eigen::Matrix3d turn =
-            this->Model.BloodVelocityTurn(flowRate, here, this->Path.NormalAt(here.Segment), inLumen);
+            this->Model.BloodVelocityTurn(here, this->Path.NormalAt(here.Segment), u);
           const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3 * MaxHorizon> du = turn * dx;
           dv += (h * inverseMass * c) * du;
           if (slip > 1e-9)

@@ -272,9 +272,8 @@ Vector3 NavigationModel::BloodVelocity(
 }
 
 Eigen::Matrix3d NavigationModel::BloodVelocityTurn(
-  double flowRate, const NavigationPath::Location& l, const Vector3& normal, const Vector3& x) const
+  const NavigationPath::Location& l, const Vector3& normal, const Vector3& u) const
 {
-  const Vector3 u = this->BloodVelocity(flowRate, l, x);
   return l.Curvature * u.dot(l.Tangent) * normal * l.Tangent.transpose();
 }
 

@@ -156,11 +156,11 @@ public:
 
   /// Blood velocity (m/s) at x, near the path location l, for a flow rate in ml/s.
   Vector3 BloodVelocity(double flowRate, const NavigationPath::Location& l, const Vector3& x) const;
-  /// How BloodVelocity turns as x moves along the path (1/s): the blood follows the tangent,
-  /// which turns at the curvature towards the path's normal `normal`; a d BloodVelocity / d x
-  /// with its change across the lumen left out.
+  /// How the blood velocity u (BloodVelocity at l) turns as the point moves along the path (1/s):
+  /// the blood follows the tangent, which turns at the curvature towards the path's normal
+  /// `normal`; a d BloodVelocity / d x with its change across the lumen left out.
   Eigen::Matrix3d BloodVelocityTurn(
-    double flowRate, const NavigationPath::Location& l, const Vector3& normal, const Vector3& x) const;
+    const NavigationPath::Location& l, const Vector3& normal, const Vector3& u) const;
   /// Blood velocity on the axis of a lumen of radius R (m) for a flow rate in ml/s, along +tangent.
   double AxialVelocity(double flowRate, double lumenRadius) const;
   /// Drag (N) for the slip w = u - v in a lumen of radius R (m).

@@ -243,12 +243,11 @@ int vtkMRNavVesselSegmentation::RequestData(
     if (!(contrast >= LeastContrastToNoise))
     {
       vtkWarningMacro("VesselSegmentation: the structure found stands out from the rest of the image by a "
-        << "contrast-to-noise ratio of only " << contrast << " (vesselness " << calculator->GetMinimum()
-        << " to " << calculator->GetMaximum() << ", threshold " << threshold
-        << "): the image may hold no vessel, only "
-        << "noise, or a vessel too faint in its noise for a reliable wall; check the image, BrightVessels "
-           "and the "
-        << "sigmas against the vessels' size.");
+                      "contrast-to-noise ratio of only "
+        << contrast << " (vesselness " << calculator->GetMinimum() << " to " << calculator->GetMaximum()
+        << ", threshold " << threshold
+        << "): the image may hold no vessel, only noise, or a vessel too faint in its noise for a reliable "
+           "wall; check the image, BrightVessels and the sigmas against the vessels' size.");
     }
     this->UpdateProgress(0.85);
     double lumen = 1.0, background = 0.0;

@@ -56,13 +56,6 @@ int main(int argc, char** argv)
     }
     for (const SuiteRun& r : runs)
     {
-      if (c.SupineOnInsert)
-      {
-        const int k = static_cast<int>(r.Controller);
-        ++supine[k];
-        cleanSupine[k] += r.Clean;
-        baselineCleanMissedSupine[k] += baselineClean && !r.Clean;
-      }
       if (csv)
       {
         std::fprintf(csv, "%s,%s,%u,%d,%.3f,%.3f,%.2f,%d,%d,%d,%d,%.4f,%.4f,%.3f,%.2f,%.2f,%s\n",
@@ -73,6 +66,10 @@ int main(int argc, char** argv)
       }
       if (c.SupineOnInsert)
       {
+        const int k = static_cast<int>(r.Controller);
+        ++supine[k];
+        cleanSupine[k] += r.Clean;
+        baselineCleanMissedSupine[k] += baselineClean && !r.Clean;
         continue;
       }
       const int k = static_cast<int>(r.Controller),

@@ -191,8 +191,11 @@ refused = [  # (what, path, the fragment its one error must hold)
     ("a negative MetaImage size", plain_metaimage("negative-size", DimSize="6 -5 4"), "DimSize"),
     ("an absurd MetaImage offset", plain_metaimage("absurd-offset", Offset="0 1e38 0"), "Offset"),
     ("a MetaImage header that never ends", os.path.join(work, "endless.mha"), "does not end"),
+    ("a LOCAL MetaImage with no data and no last newline", os.path.join(work, "no-data.mha"), "is truncated"),
 ]
 with open(refused[-1][1], "wb") as stream:
+    stream.write(b"ObjectType = Image\nNDims = 3\nDimSize = 6 5 4\nElementType = MET_FLOAT\nElementDataFile = LOCAL")
+with open(refused[-2][1], "wb") as stream:
     stream.write(b"ObjectType = Image\nNDims = 3\n" + b"Comment = " + b"x" * 100000 + b"\n")
 warned = [  # (what, path, the fragment its one warning must hold)
     ("a qform and sform that disagree", nifti("disagree", qoffset=[0.0, 0.0, 0.0]), "the sform is used"),

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <limits>
@@ -156,6 +157,14 @@ TEST(ImageHeaders, MetaImageFieldsAndInflation)
   EXPECT_NE(ErrorOf([&] { read("NDims = 3\nDimSize = 4 -4 4\nElementDataFile = LOCAL\n"); }).find("DimSize"),
     std::string::npos);
   EXPECT_NE(ErrorOf([&] { read(head); }).find("no ElementDataFile"), std::string::npos);
+  EXPECT_NE(
+    ErrorOf([&] { read("NDims = 2.5\nElementDataFile = LOCAL\n"); }).find("not a number of dimensions"),
+    std::string::npos);
+  // A header whose last line has no newline leaves the stream at its end, not failed: the reader
+  // measures the data after it from there.
+  std::istringstream last(head + "ElementDataFile = LOCAL");
+  ReadMetaImageHeader(last, "test.mha");
+  EXPECT_EQ(static_cast<std::size_t>(last.tellg()), head.size() + 23);
   // 64 zero bytes, zlib-compressed (by zlib.compress(bytes(64)) in Python).
   const unsigned char zeros[] = { 0x78, 0x9c, 0x63, 0x60, 0xa0, 0x0c, 0x00, 0x00, 0x00, 0x40, 0x00, 0x01 };
   auto inflate = [&](unsigned long long expected)
@@ -179,6 +188,14 @@ TEST(ImageHeaders, FrameAndMemoryBudget)
   EXPECT_NE(
     ErrorOf([&] { CheckFrame(spacing, far, identity, "test"); }).find("beyond any image"), std::string::npos);
   EXPECT_GT(MemoryBudget(), 0.0);
+  for (const char* bad : { "lots", "-1", "0", "inf", "8GB" })
+  {
+    setenv("MRNAV_MEMORY_BUDGET_GB", bad, 1);
+    EXPECT_NE(ErrorOf([] { MemoryBudget(); }).find("MRNAV_MEMORY_BUDGET_GB is '"), std::string::npos) << bad;
+  }
+  setenv("MRNAV_MEMORY_BUDGET_GB", "2", 1);
+  EXPECT_DOUBLE_EQ(MemoryBudget(), 2e9);
+  unsetenv("MRNAV_MEMORY_BUDGET_GB");
   EXPECT_EQ(ErrorOf([] { CheckMemoryBudget(1e6, 4, 0.0, "small"); }), "");
   EXPECT_NE(ErrorOf([] { CheckMemoryBudget(1e15, 4, 0.0, "huge"); }).find("MRNAV_MEMORY_BUDGET_GB"),
     std::string::npos);

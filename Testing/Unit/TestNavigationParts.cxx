@@ -87,7 +87,8 @@ TEST(NavigationModel, TheBloodTurnsWithTheCurvatureOfThePath)
   const NavigationModel model(o);
   const double flow = 1.0, speed = flow * 1e-6 / (3.14159265358979323846 * 4e-6); // m/s
   const NavigationPath::Location here = path.At(0.015, 0);
-  const Eigen::Matrix3d turn = model.BloodVelocityTurn(flow, here, path.NormalAt(here.Segment), here.Point);
+  const Eigen::Matrix3d turn =
+    model.BloodVelocityTurn(here, path.NormalAt(here.Segment), model.BloodVelocity(flow, here, here.Point));
   // Closed form: moving along by ds turns the blood by speed * kappa * ds towards the centre.
   const Vector3 along = turn * here.Tangent;
   EXPECT_NEAR(along.norm(), speed * 100.0, 1e-3 * speed * 100.0);

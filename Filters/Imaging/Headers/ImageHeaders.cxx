@@ -70,6 +70,7 @@ public:
       }
       line += c;
     }
+    this->Stream.clear(); // a last line without a newline: the stream stays at the end, not failed
     return !line.empty();
   }
 
@@ -104,6 +105,18 @@ std::vector<double> Numbers(const std::string& value, const std::string& field, 
     numbers.push_back(v);
   }
   return numbers;
+}
+
+// The one whole number of a header value, within [lowest, highest]; `what` says what it must be.
+double WholeNumber(const std::string& value, const std::string& field, double lowest, double highest,
+  const char* what, const std::string& name)
+{
+  const std::vector<double> n = Numbers(value, field, std::numeric_limits<double>::max(), name);
+  if (n.size() != 1 || !(n[0] >= lowest && n[0] <= highest) || n[0] != std::floor(n[0]))
+  {
+    throw std::invalid_argument(name + ": its header's " + field + ", '" + value + "', is not " + what + ".");
+  }
+  return n[0];
 }
 
 void CheckSizes(
@@ -357,13 +370,8 @@ MetaImageLayout ReadMetaImageHeader(std::istream& stream, const std::string& nam
     const std::string value = equals == std::string::npos ? "" : Trim(line.substr(equals + 1));
     if (key == "NDims")
     {
-      const std::vector<double> n = Numbers(value, key, 16, name);
-      if (n.size() != 1 || !(n[0] >= 1) || n[0] != std::floor(n[0]))
-      {
-        throw std::invalid_argument(
-          name + ": its header's NDims, '" + value + "', is not a number of dimensions (1 to 16).");
-      }
-      dims = static_cast<std::size_t>(n[0]);
+      dims =
+        static_cast<std::size_t>(WholeNumber(value, key, 1, 16, "a number of dimensions (1 to 16)", name));
     }
     else if (key == "DimSize")
     {
@@ -396,13 +404,8 @@ MetaImageLayout ReadMetaImageHeader(std::istream& stream, const std::string& nam
     }
     else if (key == "CompressedDataSize")
     {
-      const std::vector<double> n = Numbers(value, key, std::numeric_limits<double>::max(), name);
-      if (n.size() != 1 || !(n[0] >= 0 && n[0] <= 1e18) || n[0] != std::floor(n[0]))
-      {
-        throw std::invalid_argument(
-          name + ": its header's CompressedDataSize, '" + value + "', is not a byte count.");
-      }
-      layout.CompressedSize = static_cast<unsigned long long>(n[0]);
+      layout.CompressedSize =
+        static_cast<unsigned long long>(WholeNumber(value, key, 0, 1e18, "a byte count", name));
     }
     else if (key == "ElementDataFile")
     {
@@ -479,12 +482,8 @@ void CheckNrrdHeader(std::istream& stream, const std::string& name)
     const std::string field = line.substr(0, colon), value = line.substr(colon + 2);
     if (field == "dimension")
     {
-      const std::vector<double> n = Numbers(value, field, 16, name);
-      if (n.size() != 1 || !(n[0] >= 1) || n[0] != std::floor(n[0]))
-      {
-        throw std::invalid_argument(name + ": its header's dimension, '" + value + "', is not 1 to 16.");
-      }
-      dims = static_cast<std::size_t>(n[0]);
+      dims =
+        static_cast<std::size_t>(WholeNumber(value, field, 1, 16, "a number of dimensions (1 to 16)", name));
     }
     else if (field == "sizes")
     {
@@ -580,10 +579,13 @@ double MemoryBudget()
   {
     char* end = nullptr;
     const double gigabytes = std::strtod(text, &end);
-    if (end != text && *end == '\0' && gigabytes > 0.0 && std::isfinite(gigabytes))
+    if (end == text || *end != '\0' || !(gigabytes > 0.0) || !std::isfinite(gigabytes))
     {
-      return gigabytes * 1e9;
+      throw std::invalid_argument(std::string("MRNAV_MEMORY_BUDGET_GB is '") + text +
+        "', not a number of gigabytes > 0; set it to one (e.g. 16) or unset it for half of this machine's "
+        "memory.");
     }
+    return gigabytes * 1e9;
   }
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
   return pages > 0 && page > 0 ? 0.5 * double(pages) * double(page) : 8.0 * 1073741824.0;

@@ -70,7 +70,7 @@ void CheckFrame(
   const double spacing[3], const double origin[3], const double direction[9], const std::string& name);
 
 /// Bytes: the memory budget of one image read (MRNAV_MEMORY_BUDGET_GB, else half of this machine's
-/// memory, else 8 GiB when that is unknown).
+/// memory, else 8 GiB when that is unknown); a variable that is no positive number is refused.
 double MemoryBudget();
 
 /// Refuses an image whose reading would take more than MemoryBudget(): `voxels` voxels of
