@@ -2,10 +2,11 @@
 // a summary per geometry and tracking period, and a CSV of every run for run_benchmarks.py's
 // figure. Prints "name value" lines for run_benchmarks.py after the table.
 //
-//     BenchmarkControllers [runs.csv]
+//     BenchmarkControllers [runs.csv [seed...]]   (seeds 1 2 3 unless given)
 #include "ControllerSuite.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 int main(int argc, char** argv)
@@ -15,11 +16,20 @@ int main(int argc, char** argv)
   const std::vector<SuiteController> controllers = { SuiteController::Predictive, SuiteController::SeedPID,
     SuiteController::Feedforward };
   const std::vector<FlowPreset> flows = { FlowPreset::Steady, FlowPreset::Normal, FlowPreset::Tachycardia };
+  std::vector<unsigned> seeds;
+  for (int i = 2; i < argc; ++i)
+  {
+    seeds.push_back(static_cast<unsigned>(std::strtoul(argv[i], nullptr, 10)));
+  }
+  if (seeds.empty())
+  {
+    seeds = { 1, 2, 3 };
+  }
   std::vector<SuiteCase> cases =
-    MakeCases(AllGeometries(), { 1, 2, 3 }, flows, { 0.05, 0.1, 0.2, 0.3 }, { 0.0, 0.1e-3, 0.3e-3 });
+    MakeCases(AllGeometries(), seeds, flows, { 0.05, 0.1, 0.2, 0.3 }, { 0.0, 0.1e-3, 0.3e-3 });
   const std::size_t main = cases.size();
   // The supine family on the high-gradient insert, reported on its own.
-  for (SuiteCase c : MakeCases(AllGeometries(), { 1, 2, 3 }, flows, { 0.1, 0.2 }, { 0.0, 0.1e-3 }))
+  for (SuiteCase c : MakeCases(AllGeometries(), seeds, flows, { 0.1, 0.2 }, { 0.0, 0.1e-3 }))
   {
     c.SupineOnInsert = true;
     cases.push_back(c);
@@ -100,9 +110,9 @@ int main(int argc, char** argv)
     std::fclose(csv);
   }
   std::printf(
-    "# %zu cases x %zu controllers (6 geometries x 3 seeds x 3 flows x 4 tracking periods x 3 noises); "
+    "# %zu cases x %zu controllers (6 geometries x %zu seeds x 3 flows x 4 tracking periods x 3 noises); "
     "and %zu supine on the insert (Tp 0.1, 0.2 s; noise 0, 0.1 mm)\n",
-    main, controllers.size(), cases.size() - main);
+    main, controllers.size(), seeds.size(), cases.size() - main);
   std::printf("# %-12s %-16s %6s %8s %9s %8s %8s %10s %10s\n", "controller", "geometry", "Tp", "clean",
     "RMS mm", "max mm", "time s", "peak mT/m", "dB/dt T/s");
   for (const auto& [key, t] : byGeometry)
