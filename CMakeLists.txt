@@ -12,6 +12,11 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
 
+# Installed where Debian's ParaView keeps its own plugins (/usr/lib/<multiarch>/paraview-5.11/plugins),
+# so that ParaView finds MRNav by name; the Debian package is built from this install (README: Install).
+if (CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(CMAKE_INSTALL_PREFIX "/usr" CACHE PATH "Install prefix (Debian's, as the package)" FORCE)
+endif ()
 include(GNUInstallDirs)
 # ParaView plugins are shared modules; their VTK modules shared libraries beside them.
 set(BUILD_SHARED_LIBS ON)
@@ -56,6 +61,9 @@ if (MRNAV_BUILD_TESTING)
   enable_testing()
 endif ()
 
+# Where the plugin, its modules and its MRNav.plugins.xml go, in the build tree and installed.
+set(MRNAV_PLUGINS_DIR "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+
 # The VTK-free numerical core, the imaging algorithms (ITK, no VTK) and the image header checks
 # (neither).
 add_subdirectory(Filters/Core)
@@ -70,10 +78,20 @@ paraview_plugin_scan(
 paraview_plugin_build(
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+  LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins" # MRNAV_PLUGINS_DIR
   PLUGINS ${plugins}
-  AUTOLOAD ${plugins})
+  AUTOLOAD ${plugins}
+  # MRNav.plugins.xml: the list PV_PLUGIN_CONFIG_FILE names for loading MRNav at start-up.
+  PLUGINS_FILE_NAME "MRNav.plugins.xml"
+  PLUGINS_COMPONENT runtime
+  TARGET_COMPONENT runtime # the component of MRNav.plugins.xml
+  INSTALL_HEADERS OFF)
+
+# The mrnav Python package, the mrnav-study command, the sample data and the documentation.
+add_subdirectory(pvpython)
 
 if (MRNAV_BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()
+
+include(Plugin/Package.cmake)

@@ -91,10 +91,15 @@ set(CenterlinePCHIPMenu_USES_DIRECT_DATA ON)
 set(StudyToolbar_USES_DIRECT_DATA ON)
 paraview_add_client_tests(
   LOAD_PLUGIN MRNav
-  PLUGIN_PATH "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/MRNav"
+  PLUGIN_PATH "${CMAKE_BINARY_DIR}/${MRNAV_PLUGINS_DIR}/MRNav"
   BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
   TEST_SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/XML/CenterlinePCHIPMenu.xml" "${CMAKE_CURRENT_SOURCE_DIR}/XML/StudyToolbar.xml")
 set_tests_properties(pv.CenterlinePCHIPMenu pv.StudyToolbar PROPERTIES LABELS gui TIMEOUT 300)
+
+# package: the Debian package, built with CPack and installed with apt-get into a clean Debian 12
+# root, where mrnav-study, a plain pvpython script and the GUI run (needs root; skipped without).
+add_test(NAME Package.CleanRoot COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Package/test_package.sh" "${CMAKE_BINARY_DIR}")
+set_tests_properties(Package.CleanRoot PROPERTIES LABELS package TIMEOUT 1800 SKIP_RETURN_CODE 125 RUN_SERIAL ON)
 
 # The C++ sources follow .clang-format (as TTK's CI checks its own).
 find_program(MRNAV_CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)

@@ -12,7 +12,7 @@ MRNAV_PACKAGES=(
   libqt5opengl5-dev libglew-dev libxml2-dev libhdf5-dev libnetcdf-dev libboost-dev libfreetype-dev
   libutfcpp-dev libdouble-conversion-dev libexpat1-dev liblzma-dev zlib1g-dev libpython3-dev
   xvfb xauth ninja-build cmake g++ make libgtest-dev clang-format
-  python3-scipy python3-numpy python3-matplotlib ccache clang libclang-rt-14-dev
+  python3-scipy python3-numpy python3-matplotlib ccache clang libclang-rt-14-dev debootstrap
 )
 
 mrnav_install() {

@@ -7,7 +7,8 @@ mrnav_install
 mrnav_build
 mrnav_start_display
 export PYTHONPATH="$MRNAV_SOURCE/pvpython${PYTHONPATH:+:$PYTHONPATH}"
-export PV_PLUGIN_PATH="$MRNAV_BUILD/lib/paraview-5.11/plugins/MRNav${PV_PLUGIN_PATH:+:$PV_PLUGIN_PATH}"
+plugin=$(find "$MRNAV_BUILD/lib" -path '*/plugins/MRNav/MRNav.so' -print -quit)
+export PV_PLUGIN_PATH="$(dirname "$plugin")${PV_PLUGIN_PATH:+:$PV_PLUGIN_PATH}"
 # With no arguments (the main job) it refreshes its own earlier output; --force replaces only a
 # folder that holds nothing but an earlier MRNav study (mrnav/output.py).
 [ $# -eq 0 ] && set -- --force

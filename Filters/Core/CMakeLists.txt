@@ -1,5 +1,6 @@
-# MRNav's numerical core: plain C++17 (Eigen allowed), no VTK, no ITK.
-add_library(MRNavCore STATIC
+# MRNav's numerical core: plain C++17 (Eigen allowed), no VTK, no ITK. One shared library, so
+# that the five VTK modules that use it share one copy of its code and state in a process.
+add_library(MRNavCore SHARED
   BloodFlow.cxx
   CenterlineResampler.cxx
   EnsembleStudy.cxx
@@ -17,5 +18,6 @@ add_library(MRNavCore STATIC
   VirtualFixture.cxx)
 target_include_directories(MRNavCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MRNavCore PUBLIC Eigen3::Eigen)
-set_target_properties(MRNavCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(MRNavCore PRIVATE -Wall -Wextra)
+# Beside the plugin's modules, which find it through their $ORIGIN run path.
+install(TARGETS MRNavCore LIBRARY DESTINATION "${MRNAV_PLUGINS_DIR}/MRNav" COMPONENT runtime)

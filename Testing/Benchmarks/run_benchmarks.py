@@ -13,6 +13,7 @@ same-run comparison) and 512 x 512 x 200 voxels: seconds and peak memory against
 minute and 4 GB. Times on shared machines are
 noisy; the ratios are what to read.
 """
+import glob
 import os
 import shutil
 import subprocess
@@ -175,7 +176,8 @@ def ensemble(build):
     source = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     environment = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                        PYTHONPATH=os.path.join(source, "pvpython"),
-                       MRNAV_PLUGIN=os.path.join(build, "lib", "paraview-5.11", "plugins", "MRNav", "MRNav.so"))
+                       MRNAV_PLUGIN=glob.glob(os.path.join(build, "lib", "**", "plugins", "MRNav", "MRNav.so"),
+                                              recursive=True)[0])
     rates = {}
     for processes in (1, 2):
         output = subprocess.run([shutil.which("mpiexec"), "-n", str(processes), shutil.which("pvbatch"), script],

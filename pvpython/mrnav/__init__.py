@@ -11,11 +11,16 @@ import os
 _loaded = None
 # The checkout this package sits in: pvpython/mrnav/__init__.py -> the project's root.
 SOURCE_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+try:  # the Debian package's layout (written at install time)
+    from mrnav import installed
+except ImportError:  # a checkout: the build tree beside it
+    installed = None
 
 
 def plugin_path():
     """Where MRNav.so is: $MRNAV_PLUGIN, then each folder of $PV_PLUGIN_PATH (and its
-    MRNav/ subfolder), then the build tree beside this package (build/lib/paraview-*/plugins)."""
+    MRNav/ subfolder), then where the package installed it, or in a checkout the build tree
+    beside this package (build/lib/.../paraview-*/plugins)."""
     explicit = os.environ.get("MRNAV_PLUGIN")
     if explicit:
         if not os.path.isfile(explicit):
@@ -25,11 +30,17 @@ def plugin_path():
     candidates = []
     for folder in filter(None, os.environ.get("PV_PLUGIN_PATH", "").split(os.pathsep)):
         candidates += [os.path.join(folder, "MRNav.so"), os.path.join(folder, "MRNav", "MRNav.so")]
-    candidates += sorted(glob.glob(os.path.join(SOURCE_ROOT, "build", "lib", "paraview-*",
-                                                "plugins", "MRNav", "MRNav.so")))
+    if installed:
+        candidates.append(installed.PLUGIN)
+    else:
+        candidates += sorted(glob.glob(os.path.join(SOURCE_ROOT, "build", "lib", "**", "paraview-*",
+                                                    "plugins", "MRNav", "MRNav.so"), recursive=True))
     for candidate in candidates:
         if os.path.isfile(candidate):
             return candidate
+    if installed:
+        raise FileNotFoundError(f"MRNav.so is not at {installed.PLUGIN}, where the mrnav package "
+                                "put it: reinstall the package, or set MRNAV_PLUGIN.")
     raise FileNotFoundError("MRNav.so was not found: build the project (README: the test "
                             "command) or set MRNAV_PLUGIN or PV_PLUGIN_PATH.")
 
@@ -54,8 +65,8 @@ def data_dir():
 
 
 def sample_path(name):
-    """A file of the project's own Data/ folder."""
-    return os.path.join(SOURCE_ROOT, "Data", name)
+    """A file of the project's own Data/ folder (installed: /usr/share/mrnav)."""
+    return os.path.join(installed.SAMPLES_DIR if installed else os.path.join(SOURCE_ROOT, "Data"), name)
 
 
 class PipelineError(Exception):
