@@ -31,7 +31,7 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(s) Length of the table (s); the simulator repeats the cycle beyond it.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SampleInterval" label="Sample Interval" command="SetSampleInterval" number_of_elements="1" default_values="0.005">
+      <DoubleVectorProperty name="SampleInterval" panel_visibility="advanced" label="Sample Interval" command="SetSampleInterval" number_of_elements="1" default_values="0.005">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(s) Time between the table's samples.</Documentation>
       </DoubleVectorProperty>

@@ -20,19 +20,25 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
+        <InputArrayDomain name="radius_array" attribute_type="point" number_of_components="1" optional="1"/>
         <Documentation>Centerline polylines in mm, one per source-to-target line.</Documentation>
       </InputProperty>
       <OutputPort name="Branches" index="0"/>
       <OutputPort name="Bifurcations" index="1"/>
       <StringVectorProperty name="RadiusArrayName" label="Radius Array Name" command="SetRadiusArrayName"
-        number_of_elements="1" default_values="">
+        number_of_elements="1" default_values="Automatic">
+        <ArrayListDomain name="array_list" input_domain_name="radius_array" none_string="Automatic">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
         <Documentation>
-          Point array with the lumen radius (mm), which ends each bifurcation. Empty (default):
+          Point array with the lumen radius (mm), which ends each bifurcation. Automatic (default):
           Radius, else VMTK's MaximumInscribedSphereRadius. None: a bifurcation ends where the
           lines part.
         </Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="SharedTolerance" label="Shared Tolerance" command="SetSharedTolerance"
+      <DoubleVectorProperty name="SharedTolerance" panel_visibility="advanced" label="Shared Tolerance" command="SetSharedTolerance"
         number_of_elements="1" default_values="0.05">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Lines closer than this (mm) share their course: the trunk.</Documentation>

@@ -31,7 +31,7 @@
         repeat_command="1" number_of_elements_per_command="3" number_of_elements="0">
         <Documentation>(mm) Where the lines end, one line per target; none: the far end of the longest geodesic path.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="CostPower" label="Cost Power" command="SetCostPower" number_of_elements="1" default_values="2">
+      <DoubleVectorProperty name="CostPower" panel_visibility="advanced" label="Cost Power" command="SetCostPower" number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Exponent p of the speed (D / Dmax)^p: larger keeps the paths nearer the lumen's middle.</Documentation>
       </DoubleVectorProperty>

@@ -20,13 +20,19 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
+        <InputArrayDomain name="radius_array" attribute_type="point" number_of_components="1" optional="1"/>
         <Documentation>Polydata with one or more centerline polylines, coordinates in mm.</Documentation>
       </InputProperty>
       <StringVectorProperty name="RadiusArrayName" label="Radius Array Name" command="SetRadiusArrayName"
-        number_of_elements="1" default_values="">
+        number_of_elements="1" default_values="Automatic">
+        <ArrayListDomain name="array_list" input_domain_name="radius_array" none_string="Automatic">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
         <Documentation>
           Point array with the lumen radius (mm), interpolated by PCHIP and written under its own
-          name. Empty (default): Radius, else VMTK's MaximumInscribedSphereRadius, if present.
+          name. Automatic (default): Radius, else VMTK's MaximumInscribedSphereRadius, if present.
           None: resample without a radius.
         </Documentation>
       </StringVectorProperty>
@@ -72,7 +78,7 @@
           as much as they remove noise. None: the points as they are.
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="SplineTolerance" label="Spline Tolerance" command="SetSplineTolerance"
+      <DoubleVectorProperty name="SplineTolerance" panel_visibility="advanced" label="Spline Tolerance" command="SetSplineTolerance"
         number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
@@ -90,7 +96,7 @@
           </PropertyWidgetDecorator>
         </Hints>
       </DoubleVectorProperty>
-      <IntVectorProperty name="SmoothingIterations" label="Smoothing Iterations"
+      <IntVectorProperty name="SmoothingIterations" panel_visibility="advanced" label="Smoothing Iterations"
         command="SetSmoothingIterations" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>
@@ -101,7 +107,7 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SmoothingMethod" value="1"/>
         </Hints>
       </IntVectorProperty>
-      <DoubleVectorProperty name="SmoothingFactor" label="Smoothing Factor" command="SetSmoothingFactor"
+      <DoubleVectorProperty name="SmoothingFactor" panel_visibility="advanced" label="Smoothing Factor" command="SetSmoothingFactor"
         number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Laplacian smoothing: each pass moves a point by this fraction towards the mean of its neighbours (ends fixed).</Documentation>

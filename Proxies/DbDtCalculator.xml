@@ -20,22 +20,49 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkTable"/>
         </DataTypeDomain>
+        <InputArrayDomain name="single_columns" attribute_type="row" number_of_components="1"/>
+        <InputArrayDomain name="gradient_columns" attribute_type="row" number_of_components="3" optional="1"/>
         <Documentation>A table of time (s) and gradient (mT/m), e.g. the simulator's GradientWaveform port.</Documentation>
       </InputProperty>
       <StringVectorProperty name="TimeArrayName" label="Time Array Name" command="SetTimeArrayName" number_of_elements="1" default_values="Time">
+        <ArrayListDomain name="array_list" input_domain_name="single_columns">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
         <Documentation>The time column (s).</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="GradientArrayName" label="Gradient Array Name" command="SetGradientArrayName" number_of_elements="1" default_values="Gradient">
-        <Documentation>The gradient as one 3-component column (mT/m); empty uses the three columns below.</Documentation>
+        <ArrayListDomain name="array_list" input_domain_name="gradient_columns">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The gradient as one 3-component column (mT/m); None (typed in Python) uses the three columns below.</Documentation>
       </StringVectorProperty>
-      <StringVectorProperty name="GradientXArrayName" label="Gradient X Array Name" command="SetGradientXArrayName" number_of_elements="1" default_values="GradientX">
-        <Documentation>Gx column (mT/m), used when Gradient Array Name is empty.</Documentation>
+      <StringVectorProperty name="GradientXArrayName" panel_visibility="advanced" label="Gradient X Array Name" command="SetGradientXArrayName" number_of_elements="1" default_values="GradientX">
+        <ArrayListDomain name="array_list" input_domain_name="single_columns">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Gx column (mT/m), used when Gradient Array Name is None.</Documentation>
       </StringVectorProperty>
-      <StringVectorProperty name="GradientYArrayName" label="Gradient Y Array Name" command="SetGradientYArrayName" number_of_elements="1" default_values="GradientY">
-        <Documentation>Gy column (mT/m), used when Gradient Array Name is empty.</Documentation>
+      <StringVectorProperty name="GradientYArrayName" panel_visibility="advanced" label="Gradient Y Array Name" command="SetGradientYArrayName" number_of_elements="1" default_values="GradientY">
+        <ArrayListDomain name="array_list" input_domain_name="single_columns">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Gy column (mT/m), used when Gradient Array Name is None.</Documentation>
       </StringVectorProperty>
-      <StringVectorProperty name="GradientZArrayName" label="Gradient Z Array Name" command="SetGradientZArrayName" number_of_elements="1" default_values="GradientZ">
-        <Documentation>Gz column (mT/m), used when Gradient Array Name is empty.</Documentation>
+      <StringVectorProperty name="GradientZArrayName" panel_visibility="advanced" label="Gradient Z Array Name" command="SetGradientZArrayName" number_of_elements="1" default_values="GradientZ">
+        <ArrayListDomain name="array_list" input_domain_name="single_columns">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Gz column (mT/m), used when Gradient Array Name is None.</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="Distance" command="SetDistance" number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0"/>

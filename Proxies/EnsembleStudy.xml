@@ -29,23 +29,28 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="HeartRates" label="Heart Rates" command="AddHeartRate" clean_command="RemoveAllHeartRates"
         repeat_command="1" number_of_elements_per_command="1" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="250"/>
         <Documentation>(bpm) Heart rates of the pulsatile presets; 0 is the preset's own.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TrackingPeriods" label="Tracking Periods" command="AddTrackingPeriod"
         clean_command="RemoveAllTrackingPeriods" repeat_command="1" number_of_elements_per_command="1"
         number_of_elements="2" default_values="0.1 0.2">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(s) Tracking periods Tp (the seed: 0.1 and 0.2 s).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="NoiseSeeds" label="Noise Seeds" command="AddNoiseSeed" clean_command="RemoveAllNoiseSeeds"
+      <IntVectorProperty name="NoiseSeeds" panel_visibility="advanced" label="Noise Seeds" command="AddNoiseSeed" clean_command="RemoveAllNoiseSeeds"
         repeat_command="1" number_of_elements_per_command="1" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>Seeds of the tracking noise (with Tracking Noise above 0, each seed is another noise sequence).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SphereRadii" label="Sphere Radii" command="AddSphereRadius" clean_command="RemoveAllSphereRadii"
         repeat_command="1" number_of_elements_per_command="1" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(mm) Sphere radii; 0 is Sphere Radius.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxGradients" label="Max Gradients" command="AddMaxGradient" clean_command="RemoveAllMaxGradients"
         repeat_command="1" number_of_elements_per_command="1" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(mT/m, every axis) Scanner gradient limits; 0 is Max Gradient.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="SamplingMode" label="Sampling Mode" command="SetSamplingMode" number_of_elements="1" default_values="0">
@@ -59,7 +64,8 @@
         <IntRangeDomain name="range" min="1"/>
         <Documentation>Combinations drawn in the Random mode.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="RandomSeed" label="Random Seed" command="SetRandomSeed" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="RandomSeed" panel_visibility="advanced" label="Random Seed" command="SetRandomSeed" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>Seed of the Random mode's draw (the same seed gives the same scenarios).</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Scenarios">

@@ -19,6 +19,23 @@
       <OutputPort name="Series" index="1"/>
       <OutputPort name="Sphere" index="2"/>
       <OutputPort name="GradientWaveform" index="3"/>
+      <DoubleVectorProperty name="TrackingPeriod" label="Tracking Period" command="SetTrackingPeriod" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>(s) Time between tracked positions (seed: 0.1 and 0.2 s).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NoiseSeed" panel_visibility="advanced" label="Noise Seed" command="SetNoiseSeed" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Seed of the tracking noise (runs are reproducible).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OutputEvery" panel_visibility="advanced" label="Output Every" command="SetOutputEvery" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Record one sample every this many steps (keeps memory bounded for long runs).</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Tracking and recording">
+        <Property name="TrackingPeriod"/>
+        <Property name="NoiseSeed"/>
+        <Property name="OutputEvery"/>
+      </PropertyGroup>
       <DoubleVectorProperty name="TimestepValues" repeatable="1" information_only="1">
         <TimeStepsInformationHelper/>
         <Documentation>The sphere's animation times: one per tracking period up to Max Time.</Documentation>

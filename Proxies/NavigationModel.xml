@@ -1,6 +1,8 @@
 <ServerManagerConfiguration>
   <!-- The navigation MRbotNavigationSimulator and EnsembleStudy share (not in any menu): the
-       sphere model's properties and those of the scanner, tracking, controller and integration. -->
+       sphere model's properties and those of the scanner, tracking, controller and integration.
+       What one run takes and the ensemble varies (Tracking Period, Noise Seed) or does not
+       record (Output Every) is the simulator's own (MRbotNavigationSimulator.xml). -->
   <ProxyGroup name="mrnav_internal">
     <SourceProxy name="NavigationModel" class="vtkMRNavNavigationSimulator"
       base_proxygroup="mrnav_internal" base_proxyname="SphereModel">
@@ -12,33 +14,26 @@
         </EnumerationDomain>
         <Documentation>Plan each gradient ramp so that its dB/dt at Safety Distance stays inside this IEC 60601-2-33 mode (None: ramps limited by Max Slew Rate only).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="SafetyDistance" label="Safety Distance" command="SetSafetyDistance" number_of_elements="1" default_values="0.5">
+      <DoubleVectorProperty name="SafetyDistance" panel_visibility="advanced" label="Safety Distance" command="SetSafetyDistance" number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(m) Distance from the isocentre at which ramps are kept inside the limit (seed eq (14): 0.5 m).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="GradientUpdatePeriod" label="Gradient Update Period" command="SetGradientUpdatePeriod" number_of_elements="1" default_values="0.1">
+      <DoubleVectorProperty name="GradientUpdatePeriod" panel_visibility="advanced" label="Gradient Update Period" command="SetGradientUpdatePeriod" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(s) Time between gradient commands (seed: 100 ms). Also the controller's step delta.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="PropulsionDutyCycle" label="Propulsion Duty Cycle" command="SetPropulsionDutyCycle" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="PropulsionDutyCycle" panel_visibility="advanced" label="Propulsion Duty Cycle" command="SetPropulsionDutyCycle" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Part of each update period spent pushing; the rest is imaging (gradient zero).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="TrackingPeriod" label="Tracking Period" command="SetTrackingPeriod" number_of_elements="1" default_values="0.1">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(s) Time between tracked positions (seed: 0.1 and 0.2 s).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TrackingNoise" label="Tracking Noise" command="SetTrackingNoise" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(mm) Standard deviation per axis of Gaussian noise on each tracked position.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TrackingLatency" label="Tracking Latency" command="SetTrackingLatency" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="TrackingLatency" panel_visibility="advanced" label="Tracking Latency" command="SetTrackingLatency" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(s) Delay before a tracked position reaches the controller.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="NoiseSeed" label="Noise Seed" command="SetNoiseSeed" number_of_elements="1" default_values="1">
-        <Documentation>Seed of the tracking noise (runs are reproducible).</Documentation>
-      </IntVectorProperty>
       <IntVectorProperty name="ControllerMode" label="Controller Mode" command="SetControllerMode" number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="2" text="Predictive"/>
@@ -47,7 +42,7 @@
         </EnumerationDomain>
         <Documentation>Predictive (default): a model-predictive controller that predicts where the sphere is now from its last tracked position and chooses the gradients of the next Prediction Horizon within the per-axis limits, at a speed planned from what the scanner can push against the flow, the corridor and the curvature. SeedPID: the seed's eqs (3)-(8), (11), (12) (see Kp). OpenLoop: the constant ConstantGradient, for validation.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="PredictionHorizon" label="Prediction Horizon" command="SetPredictionHorizon" number_of_elements="1" default_values="0.2">
+      <DoubleVectorProperty name="PredictionHorizon" panel_visibility="advanced" label="Prediction Horizon" command="SetPredictionHorizon" number_of_elements="1" default_values="0.2">
         <DoubleRangeDomain name="range" min="0" max="2"/>
         <Documentation>(s) Predictive: how far ahead the controller plans, rounded to whole gradient update periods (at least one, at most 20; no longer than Max Time).</Documentation>
         <Hints>
@@ -55,36 +50,41 @@
         </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ConstantGradient" label="Constant Gradient" command="SetConstantGradient" number_of_elements="3" default_values="0 0 0">
+        <DoubleRangeDomain name="range" min="-1000 -1000 -1000" max="1000 1000 1000"/>
         <Documentation>(mT/m) The gradient of the OpenLoop mode.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ControllerMode" value="1"/>
         </Hints>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Kr" label="Kr" command="SetKr" number_of_elements="1" default_values="0.7">
+      <DoubleVectorProperty name="Kr" panel_visibility="advanced" label="Kr" command="SetKr" number_of_elements="1" default_values="0.7">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(1/s) Weight of the position error in the velocity error (seed eq (4)).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ControllerMode" value="0"/>
         </Hints>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Kp" label="Kp" command="SetKp" number_of_elements="1" default_values="2">
+      <DoubleVectorProperty name="Kp" panel_visibility="advanced" label="Kp" command="SetKp" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Proportional gain (seed: 2). The PID output, a velocity, becomes a force through the sphere's Stokes drag coefficient 6 pi mu Rs, so Kp is dimensionless, Ki and Kr in 1/s and Kd in s.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ControllerMode" value="0"/>
         </Hints>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Ki" label="Ki" command="SetKi" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="Ki" panel_visibility="advanced" label="Ki" command="SetKi" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(1/s) Integral gain (seed: 1); integration pauses on a saturated axis (no wind-up).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ControllerMode" value="0"/>
         </Hints>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Kd" label="Kd" command="SetKd" number_of_elements="1" default_values="0.01">
+      <DoubleVectorProperty name="Kd" panel_visibility="advanced" label="Kd" command="SetKd" number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(s) Derivative gain (seed: 0.01); the first command takes no derivative kick.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ControllerMode" value="0"/>
         </Hints>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TimeStep" label="Time Step" command="SetTimeStep" number_of_elements="1" default_values="1e-4">
+      <DoubleVectorProperty name="TimeStep" panel_visibility="advanced" label="Time Step" command="SetTimeStep" number_of_elements="1" default_values="1e-4">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(s) Integration step (seed: 1e-4 s); at most the tracking and update periods.</Documentation>
       </DoubleVectorProperty>
@@ -92,14 +92,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(s) The run ends after this time if the sphere has not reached the end.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="StallTime" label="Stall Time" command="SetStallTime" number_of_elements="1" default_values="10">
+      <DoubleVectorProperty name="StallTime" panel_visibility="advanced" label="Stall Time" command="SetStallTime" number_of_elements="1" default_values="10">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(s) The run ends when the sphere gains less than 0.1 mm along the path for this long.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="OutputEvery" label="Output Every" command="SetOutputEvery" number_of_elements="1" default_values="100">
-        <IntRangeDomain name="range" min="1"/>
-        <Documentation>Record one sample every this many steps (keeps memory bounded for long runs).</Documentation>
-      </IntVectorProperty>
       <PropertyGroup label="Gradient waveform">
         <Property name="SafetyMode"/>
         <Property name="SafetyDistance"/>
@@ -107,10 +103,8 @@
         <Property name="PropulsionDutyCycle"/>
       </PropertyGroup>
       <PropertyGroup label="Tracking">
-        <Property name="TrackingPeriod"/>
         <Property name="TrackingNoise"/>
         <Property name="TrackingLatency"/>
-        <Property name="NoiseSeed"/>
       </PropertyGroup>
       <PropertyGroup label="Controller">
         <Property name="ControllerMode"/>
@@ -125,7 +119,6 @@
         <Property name="TimeStep"/>
         <Property name="MaxTime"/>
         <Property name="StallTime"/>
-        <Property name="OutputEvery"/>
       </PropertyGroup>
     </SourceProxy>
   </ProxyGroup>

@@ -10,6 +10,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
+        <InputArrayDomain name="radius_array" attribute_type="point" number_of_components="1" optional="1"/>
         <Documentation>The planned path: a polyline in mm with the lumen radius (mm), e.g. CenterlinePCHIP's output; its Curvature (1/mm) sets the speed.</Documentation>
       </InputProperty>
       <InputProperty name="Flow" port_index="1" command="SetInputConnection" null_on_empty="1">
@@ -26,8 +27,13 @@
         <Documentation>Optional blood flow table (Time s, FlowRate ml/s), e.g. from BloodFlowWaveform; without it the flow is MeanFlowRate.</Documentation>
       </InputProperty>
       <StringVectorProperty name="RadiusArrayName" label="Radius Array Name" command="SetRadiusArrayName"
-        number_of_elements="1" default_values="">
-        <Documentation>Point array with the lumen radius (mm). Empty (default): Radius, else MaximumInscribedSphereRadius.</Documentation>
+        number_of_elements="1" default_values="Automatic">
+        <ArrayListDomain name="array_list" input_domain_name="radius_array" none_string="Automatic">
+          <RequiredProperties>
+            <Property name="Path" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Point array with the lumen radius (mm). Automatic (default): Radius, else MaximumInscribedSphereRadius.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="PathIndex" label="Path Index" command="SetPathIndex" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0"/>
@@ -45,19 +51,19 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(A/m) Magnetisation of the sphere (seed: 1.9496e6 A/m, saturated permendur: mu0 M = 2.45 T). Force = volume x M x gradient (seed eq (13)).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="BloodDensity" label="Blood Density" command="SetBloodDensity" number_of_elements="1" default_values="1025">
+      <DoubleVectorProperty name="BloodDensity" panel_visibility="advanced" label="Blood Density" command="SetBloodDensity" number_of_elements="1" default_values="1025">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(kg/m3) Blood density, 1025 kg/m3 (the seed's "1.025 kg/m3" is a unit slip).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="BloodViscosity" label="Blood Viscosity" command="SetBloodViscosity" number_of_elements="1" default_values="3.5">
+      <DoubleVectorProperty name="BloodViscosity" panel_visibility="advanced" label="Blood Viscosity" command="SetBloodViscosity" number_of_elements="1" default_values="3.5">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(mPa s) Newtonian blood viscosity (3.5 mPa s).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="CarreauViscosity" label="Carreau Viscosity" command="SetCarreauViscosity" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="CarreauViscosity" panel_visibility="advanced" label="Carreau Viscosity" command="SetCarreauViscosity" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Shear-thinning blood (Carreau, Cho and Kensey 1991) at the shear rate |u - v| / sphere radius, instead of the Newtonian value.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="FlowProfile" label="Flow Profile" command="SetFlowProfile" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="FlowProfile" panel_visibility="advanced" label="Flow Profile" command="SetFlowProfile" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Plug"/>
           <Entry value="1" text="Poiseuille"/>
@@ -79,7 +85,7 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>The share of the flow left by an occlusion upstream (a balloon catheter), from 0 (no flow) to 1 (none: the full flow). The Navigability Map's RequiredFlowFraction says which share would make the path navigable.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="DragModel" label="Drag Model" command="SetDragModel" number_of_elements="1" default_values="2">
+      <IntVectorProperty name="DragModel" panel_visibility="advanced" label="Drag Model" command="SetDragModel" number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Seed"/>
           <Entry value="1" text="Stokes"/>
@@ -87,15 +93,16 @@
         </EnumerationDomain>
         <Documentation>Seed: the seed's eq (2) with the square it dropped, 1/2 Cd rho A |w| w, Cd 0.47 (too small 2-7x at the particle Reynolds numbers met, 15-100). Stokes: 6 pi mu R w (Re below 0.3). SchillerNaumann (default): Cd = 24/Re (1 + 0.15 Re^0.687), 0.44 above Re 1000.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="SeedDragCoefficient" label="Seed Drag Coefficient" command="SetSeedDragCoefficient" number_of_elements="1" default_values="0.47">
+      <DoubleVectorProperty name="SeedDragCoefficient" panel_visibility="advanced" label="Seed Drag Coefficient" command="SetSeedDragCoefficient" number_of_elements="1" default_values="0.47">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Cd of the Seed drag model.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="WallEffect" label="Wall Effect" command="SetWallEffect" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="WallEffect" panel_visibility="advanced" label="Wall Effect" command="SetWallEffect" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Multiply the drag by Francis's (1933) wall factor ((1 - 0.475 k)/(1 - k))^4, k = sphere / lumen diameter.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Gravity" label="Gravity" command="SetGravity" number_of_elements="3" default_values="0 -9.81 0">
+        <DoubleRangeDomain name="range" min="-100 -100 -100" max="100 100 100"/>
         <Documentation>(m/s2) Gravity in scanner coordinates; all zeros disables gravity and buoyancy (as the seed does).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ScannerProfile" label="Scanner Profile" command="SetScannerProfile" number_of_elements="1" default_values="2">
@@ -121,17 +128,18 @@
         </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="V0" label="V0" command="SetV0" number_of_elements="1" default_values="10">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(mm/s) Base speed of the set-point V = V0/(1 + K/K0) + (Rs - R_GC)/R0 (seed eq (3)).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="K0" label="K0" command="SetK0" number_of_elements="1" default_values="0.05">
+      <DoubleVectorProperty name="K0" panel_visibility="advanced" label="K0" command="SetK0" number_of_elements="1" default_values="0.05">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(1/mm) Curvature at which the set-point speed halves (seed eq (3)).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="R0" label="R0" command="SetR0" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="R0" panel_visibility="advanced" label="R0" command="SetR0" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(s) Time scale turning the radius difference (Rs - R_GC) into a speed (seed eq (3)).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="RGC" label="RGC" command="SetRGC" number_of_elements="1" default_values="0.3">
+      <DoubleVectorProperty name="RGC" panel_visibility="advanced" label="RGC" command="SetRGC" number_of_elements="1" default_values="0.3">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(mm) Read as the radius of the guide catheter that releases the sphere: (Rs - R_GC)/R0 is a constant speed offset, zero by default (R_GC = Rs). The seed gives no value.</Documentation>
       </DoubleVectorProperty>

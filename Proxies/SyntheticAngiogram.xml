@@ -28,7 +28,8 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Standard deviation of the Gaussian noise (the lumen is 900 above the background).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="Seed" panel_visibility="advanced" label="Seed" command="SetSeed" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>Seed of the noise.</Documentation>
       </IntVectorProperty>
       <Hints>

@@ -33,20 +33,23 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(mm) The largest scale.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="NumberOfSigmaSteps" label="Number Of Sigma Steps" command="SetNumberOfSigmaSteps" number_of_elements="1" default_values="3">
+      <IntVectorProperty name="NumberOfSigmaSteps" panel_visibility="advanced" label="Number Of Sigma Steps" command="SetNumberOfSigmaSteps" number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="1" max="20"/>
         <Documentation>Scales between the two, spaced logarithmically.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.5">
+      <DoubleVectorProperty name="Alpha" panel_visibility="advanced" command="SetAlpha" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Frangi's alpha (plate-like versus line-like).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="0.5">
+      <DoubleVectorProperty name="Beta" panel_visibility="advanced" command="SetBeta" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Frangi's beta (blob-like versus line-like).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Gamma" command="SetGamma" number_of_elements="1" default_values="5">
+      <DoubleVectorProperty name="Gamma" panel_visibility="advanced" command="SetGamma" number_of_elements="1" default_values="5">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Frangi's gamma (structureness against background noise), in intensity units.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ScaleVesselness" label="Scale Vesselness" command="SetScaleVesselness" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="ScaleVesselness" panel_visibility="advanced" label="Scale Vesselness" command="SetScaleVesselness" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>ITK's ScaleObjectnessMeasure (VMTK leaves it off).</Documentation>
       </IntVectorProperty>
@@ -62,6 +65,7 @@
         <Documentation>Otsu's threshold of the voxels with vesselness, or Threshold Value.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ThresholdValue" label="Threshold Value" command="SetThresholdValue" number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Vesselness threshold of the Value mode.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="UseSeedPoint" label="Use Seed Point" command="SetUseSeedPoint" number_of_elements="1" default_values="0">
@@ -75,19 +79,19 @@
         <BooleanDomain name="bool"/>
         <Documentation>Grow the vesselness core out to the lumen's edge. The Hessian's response falls off inside the wall, so the thresholded vesselness alone is the vessel's core (radius about a quarter short).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="EdgeFraction" label="Edge Fraction" command="SetEdgeFraction" number_of_elements="1" default_values="0.5">
+      <DoubleVectorProperty name="EdgeFraction" panel_visibility="advanced" label="Edge Fraction" command="SetEdgeFraction" number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0.01" max="0.99"/>
         <Documentation>The edge's intensity, as the fraction of the way from the background's median intensity to that of the core's interior (0.5: the half-maximum edge).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="MaximumGrowth" label="Maximum Growth" command="SetMaximumGrowth" number_of_elements="1" default_values="2">
+      <DoubleVectorProperty name="MaximumGrowth" panel_visibility="advanced" label="Maximum Growth" command="SetMaximumGrowth" number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(mm) How far beyond the core the label may grow; it keeps the growth from leaking into bright neighbours.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="FillHoles" label="Fill Holes" command="SetFillHoles" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="FillHoles" panel_visibility="advanced" label="Fill Holes" command="SetFillHoles" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Fill cavities inside the label (e.g. a dark lumen centre at large scales).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="SurfaceSmoothingIterations" label="Surface Smoothing Iterations" command="SetSurfaceSmoothingIterations" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="SurfaceSmoothingIterations" panel_visibility="advanced" label="Surface Smoothing Iterations" command="SetSurfaceSmoothingIterations" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="200"/>
         <Documentation>Windowed-sinc smoothing passes of the lumen surface (0: none).</Documentation>
       </IntVectorProperty>

@@ -20,13 +20,19 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
+        <InputArrayDomain name="radius_array" attribute_type="point" number_of_components="1" optional="1"/>
         <Documentation>A centerline (mm) with the lumen radius, e.g. CenterlinePCHIP's output.</Documentation>
       </InputProperty>
       <OutputPort name="Corridor" index="0"/>
       <OutputPort name="Centerline" index="1"/>
       <OutputPort name="TubeFunction" index="2"/>
-      <StringVectorProperty name="RadiusArrayName" label="Radius Array Name" command="SetRadiusArrayName" number_of_elements="1" default_values="">
-        <Documentation>Point array with the lumen radius (mm). Empty (default): Radius, else MaximumInscribedSphereRadius.</Documentation>
+      <StringVectorProperty name="RadiusArrayName" label="Radius Array Name" command="SetRadiusArrayName" number_of_elements="1" default_values="Automatic">
+        <ArrayListDomain name="array_list" input_domain_name="radius_array" none_string="Automatic">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Point array with the lumen radius (mm). Automatic (default): Radius, else MaximumInscribedSphereRadius.</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="SphereRadius" label="Sphere Radius" command="SetSphereRadius" number_of_elements="1" default_values="0.3">
         <DoubleRangeDomain name="range" min="0"/>
@@ -36,7 +42,7 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(mm) Clearance kept between the sphere and the wall.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="NumberOfSides" label="Number Of Sides" command="SetNumberOfSides" number_of_elements="1" default_values="24">
+      <IntVectorProperty name="NumberOfSides" panel_visibility="advanced" label="Number Of Sides" command="SetNumberOfSides" number_of_elements="1" default_values="24">
         <IntRangeDomain name="range" min="3" max="256"/>
         <Documentation>Sides of the corridor tube's cross-section.</Documentation>
       </IntVectorProperty>
@@ -44,7 +50,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>Also sample the implicit tube function on an image (output 2).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="SampleDimensions" label="Sample Dimensions" command="SetSampleDimensions" number_of_elements="3" default_values="64 64 64">
+      <IntVectorProperty name="SampleDimensions" panel_visibility="advanced" label="Sample Dimensions" command="SetSampleDimensions" number_of_elements="3" default_values="64 64 64">
         <IntRangeDomain name="range" min="2 2 2"/>
         <Documentation>Image size of the sampled function (VMTK's modeller default: 64 x 64 x 64).</Documentation>
       </IntVectorProperty>

@@ -74,6 +74,10 @@ set_tests_properties(Unit.StudyOutputFolder PROPERTIES LABELS unit ENVIRONMENT "
 add_test(NAME Unit.NavigationDefaults COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestNavigationDefaults.py")
 set_tests_properties(Unit.NavigationDefaults PROPERTIES LABELS unit)
 
+# The proxies follow ParaView's property conventions (plain Python, the XML only).
+add_test(NAME Unit.PropertyAudit COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPropertyAudit.py")
+set_tests_properties(Unit.PropertyAudit PROPERTIES LABELS unit)
+
 # The version is written once (pvpython/mrnav/version.py) and the project is built with it.
 add_test(NAME Unit.VersionOnce
   COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckVersionOnce.cmake")

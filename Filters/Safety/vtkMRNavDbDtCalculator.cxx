@@ -29,13 +29,14 @@ vtkSmartPointer<ArrayT> Column(vtkTable* table, const char* name, int components
   return array;
 }
 
-vtkDataArray* Find(vtkTable* table, const std::string& name, int components, const char* role)
+vtkDataArray* Find(
+  vtkTable* table, const std::string& name, int components, const char* role, const char* orElse = "")
 {
   vtkDataArray* array = vtkDataArray::SafeDownCast(table->GetColumnByName(name.c_str()));
   if (!array)
   {
     throw std::invalid_argument(std::string("the input has no column '") + name + "' for the " + role +
-      "; name the right column in the filter's properties.");
+      "; name the right column in the filter's properties" + orElse + ".");
   }
   if (array->GetNumberOfComponents() != components)
   {
@@ -80,8 +81,11 @@ int vtkMRNavDbDtCalculator::RequestData(
       }
       time = timeCopy.data();
     }
-    vtkDataArray* g =
-      this->GradientArrayName.empty() ? nullptr : Find(input, this->GradientArrayName, 3, "gradient (mT/m)");
+    // Empty or None (the GUI's first entry): the three single columns.
+    const bool columns = this->GradientArrayName.empty() || this->GradientArrayName == "None";
+    vtkDataArray* g = columns ? nullptr
+                              : Find(input, this->GradientArrayName, 3, "gradient (mT/m)",
+                                  ", or set Gradient Array Name to None for three single columns");
     if (auto* d = vtkDoubleArray::SafeDownCast(g))
     {
       gradient = d->GetPointer(0);

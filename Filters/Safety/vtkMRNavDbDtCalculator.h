@@ -29,7 +29,7 @@ public:
   /// The time column (s).
   vtkSetStdStringFromCharMacro(TimeArrayName);
   vtkGetCharFromStdStringMacro(TimeArrayName);
-  /// The gradient as one 3-component column (mT/m); empty uses the three columns below.
+  /// The gradient as one 3-component column (mT/m); empty or None uses the three columns below.
   vtkSetStdStringFromCharMacro(GradientArrayName);
   vtkGetCharFromStdStringMacro(GradientArrayName);
   vtkSetStdStringFromCharMacro(GradientXArrayName);

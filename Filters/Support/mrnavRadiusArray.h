@@ -14,7 +14,8 @@
 namespace mrnav
 {
 /// The radius point array: the one selected as input array 0 of `algorithm`, none when the
-/// selection is "None", else the first of VMTK's and MRNav's names that exists. Sets `error`
+/// selection is "None", else (empty or "Automatic", the GUI's first entry) the first of VMTK's
+/// and MRNav's names that exists. Sets `error`
 /// (and returns null) when a named array is missing or has more than one component.
 inline vtkDataArray* FindRadiusArray(vtkAlgorithm* algorithm, vtkDataSet* input, std::string& error)
 {
@@ -27,7 +28,8 @@ inline vtkDataArray* FindRadiusArray(vtkAlgorithm* algorithm, vtkDataSet* input,
     }
   }
   vtkDataArray* radius = nullptr;
-  if (selected && *selected && std::string(selected) != "None")
+  const bool automatic = !selected || !*selected || std::string(selected) == "Automatic";
+  if (!automatic && std::string(selected) != "None")
   {
     radius = input->GetPointData()->GetArray(selected);
     if (!radius)
@@ -37,7 +39,7 @@ inline vtkDataArray* FindRadiusArray(vtkAlgorithm* algorithm, vtkDataSet* input,
       return nullptr;
     }
   }
-  else if (!selected || !*selected)
+  else if (automatic)
   {
     for (const char* name : { "Radius", "MaximumInscribedSphereRadius" })
     {

@@ -1,7 +1,7 @@
-"""The navigation defaults agree across the layers: each property of NavigationModel.xml and
-SphereModel.xml (what the GUI and pvpython start from) against the same field of the core's
-NavigationOptions (what C++ callers start from), in the core's SI units. Plain Python: the two
-files are read as text."""
+"""The navigation defaults agree across the layers: each property of NavigationModel.xml,
+SphereModel.xml and MRbotNavigationSimulator.xml (what the GUI and pvpython start from) against
+the same field of the core's NavigationOptions (what C++ callers start from), in the core's SI
+units. Plain Python: the files are read as text."""
 import os
 import re
 import sys
@@ -16,7 +16,7 @@ NOT_COMPARED = {"FlowDirection"}
 
 def xml_defaults():
     found = {}
-    for name in ("NavigationModel.xml", "SphereModel.xml"):
+    for name in ("NavigationModel.xml", "SphereModel.xml", "MRbotNavigationSimulator.xml"):
         text = open(os.path.join(SOURCE, "Proxies", name)).read()
         for m in re.finditer(r'<(?:Int|Double)VectorProperty name="(\w+)"[^>]*?default_values="([^"]*)"', text):
             found[m.group(1)] = [float(v) for v in m.group(2).split()]
