@@ -39,7 +39,8 @@ find_package(NetCDF REQUIRED)
 find_package(Boost REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(ParaView REQUIRED COMPONENTS
-  RemotingCore RemotingServerManager RemotingClientServerStream RemotingViews pqCore pqComponents)
+  RemotingCore RemotingServerManager RemotingClientServerStream RemotingViews pqCore pqComponents
+  pqApplicationComponents pqPython)
 # The GUI's MRNav toolbar is Qt 5, as Debian's ParaView client.
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

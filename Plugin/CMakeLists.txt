@@ -37,4 +37,6 @@ paraview_add_plugin(MRNav
   UI_INTERFACES ${mrnav_toolbar_interfaces}
   SOURCES pqMRNavStudyToolbar.cxx pqMRNavStudyToolbar.h ${mrnav_toolbar_sources})
 set_target_properties(MRNav PROPERTIES AUTOMOC ON)
-target_link_libraries(MRNav PRIVATE ParaView::pqComponents ParaView::pqCore ParaView::RemotingViews Qt5::Widgets)
+# The toolbar's button runs mrnav.pipeline in ParaView's embedded Python.
+target_link_libraries(MRNav PRIVATE ParaView::pqApplicationComponents ParaView::pqComponents ParaView::pqCore
+  ParaView::pqPython VTK::PythonInterpreter Qt5::Widgets)

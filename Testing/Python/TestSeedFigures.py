@@ -50,11 +50,11 @@ gradient = vtk_to_numpy(series.GetColumnByName("Gradient"))
 mt.check(np.allclose([float(r["Gx_mT_per_m"]) for r in written], gradient[:, 0], rtol=1e-10, atol=1e-9),
       "gradient CSV = simulator series")
 
-summary = {(r["Flow"], float(r["TrackingPeriod_s"])): r for r in rows(os.path.join(folder, "safety-summary.csv"))}
+summary = {(r["Flow"], float(r["TrackingPeriod"])): r for r in rows(os.path.join(folder, "safety-summary.csv"))}
 mt.check(len(summary) == 6, "six scenarios in the safety summary")
 row = summary[("Normal", 0.2)]
-mt.check(abs(float(row["PeakDbDt_T_per_s"]) - mt.field(dbdt, "PeakDbDt")) < 1e-9, "summary peak dB/dt")
-mt.check(abs(float(row["TimeToTarget_s"]) - mt.field(trajectory, "TimeToTarget")) < 1e-9, "summary time to target")
+mt.check(abs(float(row["PeakDbDt"]) - mt.field(dbdt, "PeakDbDt")) < 1e-9, "summary peak dB/dt")
+mt.check(abs(float(row["TimeToTarget"]) - mt.field(trajectory, "TimeToTarget")) < 1e-9, "summary time to target")
 mt.check(int(row["WallContacts"]) == mt.field(trajectory, "WallContacts"), "summary wall contacts")
 mt.check(row["CompliantNormal"] == ("yes" if mt.field(dbdt, "CompliantNormal") else "no"), "summary compliance")
 

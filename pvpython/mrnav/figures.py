@@ -14,15 +14,18 @@ import os
 import sys
 
 import mrnav
+from mrnav import pipeline
 
-FLOWS = ("Steady", "Normal", "Tachycardia")
-TRACKING_PERIODS = (0.1, 0.2)
+FLOWS = pipeline.FLOWS
 COLOURS = {0.1: "tab:blue", 0.2: "tab:red"}
-SUMMARY_COLUMNS = ["Flow", "TrackingPeriod_s", "SafetyMode", "Reached", "EndReason", "TimeToTarget_s",
-                   "RMSError_mm", "MaxError_mm", "WallContacts", "CorridorViolations", "PeakGradient_mT_per_m",
-                   "PeakSlewRate_T_per_m_s", "PeakDbDt_T_per_s", "PeakDbDtAtPatient_T_per_s",
-                   "WorstMarginNormal_T_per_s", "WorstMarginFirstLevel_T_per_s", "CompliantNormal",
+# One row per scenario, named as the Ensemble Study's columns (and the simulator's and the DbDt
+# Calculator's field data) it shares, with the figures' safety mode and first-level answers besides.
+SUMMARY_COLUMNS = ["Flow", "TrackingPeriod", "SafetyMode", "Reached", "EndReason", "TimeToTarget", "RMSError",
+                   "MaxError", "WallContacts", "CorridorViolations", "PeakGradient", "PeakSlewRate", "PeakDbDt",
+                   "PeakDbDtAtPatient", "WorstMarginNormal", "WorstMarginFirstLevel", "CompliantNormal",
                    "CompliantFirstLevel"]
+TRAJECTORY_FIELDS = ("Reached", "EndReason", "TimeToTarget", "RMSError", "MaxError", "WallContacts",
+                     "CorridorViolations", "PeakGradient", "PeakSlewRate")
 
 
 def _column(table, name):
@@ -43,20 +46,18 @@ def write_csv(path, header, rows):
             writer.writerow([f"{v:.12g}" if isinstance(v, float) else v for v in row])
 
 
-def run_scenarios(path_source, safety_mode="None", gravity=(0.0, 0.0, 0.0), path_index=0, flows=FLOWS,
-                  periods=TRACKING_PERIODS, sphere_radius=0.3, scanner_profile="Custom"):
-    """Runs every flow x tracking period on line `path_index` on a scanner profile (Custom: the
-    simulator's 40 mT/m, 200 T/m/s); returns {(flow, tp): dict of fetched outputs} and the
-    waveforms. The proxies it makes are deleted again."""
+def run_scenarios(path_source, config=None, path_index=0, scanner_profile="Custom"):
+    """Runs every flow x tracking period of `config` (the study's defaults when None) on line
+    `path_index` on a scanner profile (Custom: the simulator's 40 mT/m, 200 T/m/s); returns
+    {(flow, tp): dict of fetched outputs} and the waveforms. The proxies it makes are deleted again."""
     from paraview import simple
+    config = pipeline.current(config)
     results, waveforms = {}, {}
-    for flow in flows:
-        waveform = simple.BloodFlowWaveform(Preset=flow, MeanFlowRate=1.0, Duration=120)
+    for flow in config.flows:
+        waveform = pipeline.waveform(flow, config)
         waveforms[flow] = simple.servermanager.Fetch(waveform)
-        for tp in periods:
-            run = simple.MRbotNavigationSimulator(Path=path_source, Flow=waveform, PathIndex=path_index,
-                                                  TrackingPeriod=tp, Gravity=list(gravity), SafetyMode=safety_mode,
-                                                  SphereRadius=sphere_radius, ScannerProfile=scanner_profile)
+        for tp in config.tracking_periods:
+            run = pipeline.navigate(path_source, waveform, config, tp, path_index, ScannerProfile=scanner_profile)
             where = f"the navigation of line {path_index}, {flow} flow, Tp {tp:g} s"
             mrnav.update_or_raise(run, where)  # a refused input says so, not a traceback later
             dbdt = simple.DbDtCalculator(Input=simple.OutputPort(run, 3))
@@ -138,7 +139,7 @@ def write_figures(folder, path_data, results, waveforms, safety_mode="None", pat
     return summary
 
 
-def write_report(path, summary, flows=FLOWS, periods=TRACKING_PERIODS):
+def write_report(path, summary, flows, periods):
     """A page with the safety summary and the figures, for a person to read."""
     import html
     colours = "; ".join(f"Tp {tp * 1e3:.0f} ms: {COLOURS[tp][4:] if tp in COLOURS else 'see the legends'}"
@@ -159,14 +160,16 @@ def write_report(path, summary, flows=FLOWS, periods=TRACKING_PERIODS):
 
 
 def summary_row(flow, tp, safety_mode, result):
-    trajectory, dbdt = result["trajectory"], result["dbdt"]
-    f = lambda name: _field(trajectory, name)  # noqa: E731
-    s = lambda name: _field(dbdt, name)  # noqa: E731
-    return [flow, tp, safety_mode, int(f("Reached")), f("EndReason"), f("TimeToTarget"), f("RMSError"),
-            f("MaxError"), int(f("WallContacts")), int(f("CorridorViolations")), f("PeakGradient"),
-            f("PeakSlewRate"), s("PeakDbDt"), s("PeakDbDtAtPatient"), s("WorstMarginNormal"),
-            s("WorstMarginFirstLevel"), "yes" if s("CompliantNormal") else "no",
-            "yes" if s("CompliantFirstLevel") else "no"]
+    """A scenario's row of SUMMARY_COLUMNS: counts as integers, compliance as yes or no."""
+    row = [flow, tp, safety_mode]
+    for name in SUMMARY_COLUMNS[3:]:
+        value = _field(result["trajectory" if name in TRAJECTORY_FIELDS else "dbdt"], name)
+        if name.startswith("Compliant"):
+            value = "yes" if value else "no"
+        elif name in ("Reached", "WallContacts", "CorridorViolations"):
+            value = int(value)
+        row.append(value)
+    return row
 
 
 def main(argv=None):
@@ -182,7 +185,8 @@ def main(argv=None):
     from paraview import simple
     path = simple.CenterlinePCHIPResample(Input=simple.XMLPolyDataReader(FileName=[options.centerline]))
     try:
-        results, waveforms = run_scenarios(path, options.safety_mode)
+        seed = pipeline.seed_conditions().with_options(safety_mode=options.safety_mode)
+        results, waveforms = run_scenarios(path, seed)
     except mrnav.PipelineError as error:
         print(f"mrnav.figures: {error}", file=sys.stderr)
         return 2

@@ -41,6 +41,7 @@ import subprocess
 import sys
 
 import mrnav
+from mrnav import pipeline
 from mrnav.output import Output, OutputRefused
 from mrnav.version import VERSION
 
@@ -49,7 +50,9 @@ CURVATURE_METHODS = ("Smooth", "SeedPCHIP", "Discrete")
 SMOOTHING_METHODS = ("Automatic", "None", "Laplacian", "Spline")
 SAFETY_MODES = ("None", "Normal", "FirstLevel")
 SCANNER_PROFILES = ("Clinical", "HighGradientInsert")  # the presets; their limits live in the plugin
-SUPINE_GRAVITY = (0.0, 9.81, 0.0)  # m/s^2: a supine patient's posterior, +y in LPS
+# The options that are the study's settings (mrnav.pipeline.StudyConfig, where their defaults are).
+CONFIG_OPTIONS = ("flows", "tracking_periods", "sphere_radius", "gravity", "safety_mode", "scanner_profiles",
+                  "step_length", "curvature_method", "smoothing_method", "spline_tolerance", "smoothing_iterations")
 
 
 class StudyError(Exception):
@@ -74,6 +77,7 @@ class Parser(argparse.ArgumentParser):
 
 def parse_arguments(argv):
     from mrnav import figures
+    d = pipeline.current()
     parser = Parser(prog="pvpython -m mrnav.study", description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     source = parser.add_argument_group("what to plan (default: --study Data/phantom-study.json)")
@@ -92,26 +96,32 @@ def parse_arguments(argv):
     parser.add_argument("--force", action="store_true",
                         help="replace an earlier MRNav study in --output instead (only when the folder holds "
                              "nothing but that study's own files)")
-    parser.add_argument("--flows", nargs="+", choices=figures.FLOWS, help="flow presets (default: all three)")
-    parser.add_argument("--tracking-periods", type=float, nargs="+", help="Tp in s (default: 0.1 0.2)")
-    parser.add_argument("--sphere-radius", type=float, help="mm (default 0.3, the seed's sphere)")
+    parser.add_argument("--flows", nargs="+", choices=figures.FLOWS,
+                        help=f"flow presets (default: {' '.join(d.flows)})")
+    parser.add_argument("--tracking-periods", type=float, nargs="+",
+                        help=f"Tp in s (default: {' '.join(f'{t:g}' for t in d.tracking_periods)})")
+    parser.add_argument("--sphere-radius", type=float, help=f"mm (default {d.sphere_radius:g}, the seed's sphere)")
     parser.add_argument("--gravity", type=point, metavar="GX,GY,GZ",
-                        help="m/s^2 in the image frame (default 0,9.81,0: a supine patient, LPS)")
+                        help=f"m/s^2 in the image frame (default {','.join(f'{g:g}' for g in d.gravity)}; "
+                             "0,9.81,0 is a supine patient, LPS)")
     parser.add_argument("--scanner-profiles", nargs="+", metavar="PROFILE",
-                        help=f"scanners to answer for: {', '.join(SCANNER_PROFILES)} (default: both); the exit "
-                             "status is 0 when the path is navigable and safe on at least one of them")
+                        help=f"scanners to answer for: {', '.join(SCANNER_PROFILES)} (default: "
+                             f"{' '.join(d.scanner_profiles)}); the exit status is 0 when the path is navigable "
+                             "and safe on at least one of them")
     parser.add_argument("--safety-mode", choices=SAFETY_MODES,
-                        help="IEC 60601-2-33 mode the gradient ramps are planned in (default Normal)")
-    parser.add_argument("--step-length", type=float, help="resampling step in mm (default 0.1)")
-    parser.add_argument("--curvature-method", choices=CURVATURE_METHODS, help="default Smooth")
+                        help=f"IEC 60601-2-33 mode the gradient ramps are planned in (default {d.safety_mode})")
+    parser.add_argument("--step-length", type=float, help=f"resampling step in mm (default {d.step_length:g})")
+    parser.add_argument("--curvature-method", choices=CURVATURE_METHODS, help=f"default {d.curvature_method}")
     parser.add_argument("--smoothing-method", choices=SMOOTHING_METHODS,
-                        help="smoothing of the centerline before the path is fitted (default Automatic: the "
-                             "spline at a tenth of the voxel for a centerline from the image, none for a given one)")
+                        help=f"smoothing of the centerline before the path is fitted (default "
+                             f"{d.smoothing_method}; Automatic: the spline at a tenth of the voxel for a centerline "
+                             "from the image, none for a given one)")
     parser.add_argument("--spline-tolerance", type=float,
-                        help="Spline: RMS scatter of the centerline points in mm (default 0: from the voxel size, "
-                             "else cross-validation)")
+                        help=f"Spline: RMS scatter of the centerline points in mm (default "
+                             f"{d.spline_tolerance:g}; 0: from the voxel size, else cross-validation)")
     parser.add_argument("--smoothing-iterations", type=int,
-                        help="Laplacian: passes of the path (default 0; needs --smoothing-method Laplacian)")
+                        help=f"Laplacian: passes of the path (default {d.smoothing_iterations}; needs "
+                             "--smoothing-method Laplacian)")
     options = parser.parse_args(argv)
     if not (options.study or options.image or options.centerline):
         options.study = mrnav.sample_path("phantom-study.json")
@@ -119,14 +129,17 @@ def parse_arguments(argv):
         load_study_file(options)
     if options.centerline and options.image:
         raise StudyError("give either an image or a centerline, not both.")
-    defaults = {"flows": list(figures.FLOWS), "tracking_periods": list(figures.TRACKING_PERIODS),
-                "sphere_radius": 0.3, "gravity": list(SUPINE_GRAVITY), "safety_mode": "Normal", "step_length": 0.1,
-                "curvature_method": "Smooth", "smoothing_method": "Automatic", "spline_tolerance": 0.0,
-                "smoothing_iterations": 0, "scanner_profiles": list(SCANNER_PROFILES)}
-    for key, value in defaults.items():
+    defaults = pipeline.current()
+    for key in CONFIG_OPTIONS:
         if getattr(options, key) is None:
-            setattr(options, key, value)
+            value = getattr(defaults, key)
+            setattr(options, key, list(value) if isinstance(value, tuple) else value)
     return options
+
+
+def study_config(options):
+    """The checked options as the pipeline's StudyConfig."""
+    return pipeline.current().with_options(**{key: getattr(options, key) for key in CONFIG_OPTIONS})
 
 
 def _number(value, what):
@@ -378,25 +391,17 @@ def plan_path(options, steps):
         for k, target in enumerate(options.target):
             check_point_in_image(image, target, f"target {k + 1}")
         progress(2, steps, "segmenting the vessel that holds the start point")
-        vessel = simple.VesselSegmentation(registrationName="Vessel", Input=reader, UseSeedPoint=1,
-                                           SeedPoint=list(options.start))
+        vessel = pipeline.segment(reader, options.start, name="Vessel")
         update(vessel, "the start point is not in a vessel the segmentation finds")
         surface = simple.OutputPort(vessel, 1)
         progress(3, steps, f"extracting the centerline from the start to {len(options.target)} target(s)")
-        centerline = simple.CenterlineExtraction(registrationName="Centerline", Input=vessel, UseSourcePoint=1,
-                                                 SourcePoint=list(options.start),
-                                                 TargetPoints=[c for t in options.target for c in t])
+        centerline = pipeline.extract_centerline(vessel, options.start, options.target, name="Centerline")
         update(centerline, "no path through the vessel")
     progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
     arrays = centerline.PointData.keys()
     # the filters' own order (mrnavRadiusArray.h): Radius, else MaximumInscribedSphereRadius
     radius_name = next((n for n in ("Radius", "MaximumInscribedSphereRadius") if n in arrays), "None")
-    path = simple.CenterlinePCHIPResample(registrationName="Path", Input=centerline, StepLength=options.step_length,
-                                          CurvatureMethod=options.curvature_method,
-                                          SmoothingMethod=options.smoothing_method,
-                                          SplineTolerance=options.spline_tolerance,
-                                          SmoothingIterations=options.smoothing_iterations,
-                                          RadiusArrayName=radius_name)
+    path = pipeline.resample(centerline, study_config(options), radius_name, name="Path")
     data = update(path, "the centerline cannot be resampled")
     if data.GetNumberOfPoints() == 0:
         raise StudyError("the centerline holds no usable line; check that it has polylines of two distinct points.")
@@ -499,17 +504,15 @@ def confirm_requirement(path, index, options, estimate, ceiling):
     from paraview import simple
     from mrnav.figures import _column, _field
     # The hardest scenario: the flow with the highest peak among those asked for, the longest Tp.
-    waveforms = {flow: simple.BloodFlowWaveform(Preset=flow, MeanFlowRate=1.0, Duration=120) for flow in options.flows}
+    config = study_config(options)
+    waveforms = {flow: pipeline.waveform(flow, config) for flow in options.flows}
     peaks = {flow: _column(simple.servermanager.Fetch(w), "FlowRate").max() for flow, w in waveforms.items()}
     flow, tp = max(peaks, key=peaks.get), max(options.tracking_periods)
     waveform = waveforms[flow]
     runs = []
 
     def clean(limit):
-        run = simple.MRbotNavigationSimulator(Path=path, Flow=waveform, PathIndex=index, TrackingPeriod=tp,
-                                              Gravity=list(options.gravity), SafetyMode=options.safety_mode,
-                                              SphereRadius=options.sphere_radius, ScannerProfile="Custom",
-                                              MaxGradient=[limit] * 3)
+        run = pipeline.navigate(path, waveform, config, tp, index, ScannerProfile="Custom", MaxGradient=[limit] * 3)
         data = simple.servermanager.Fetch(run)
         ok = bool(_field(data, "Reached")) and int(_field(data, "WallContacts")) == 0
         simple.Delete(run)
@@ -551,7 +554,7 @@ def verdict(lines, scenarios, safety_mode, profile):
                                f"it would take {nav['RequiredMaxGradient']:.0f} mT/m per axis, {flow}")
     mode = "FirstLevel" if safety_mode == "FirstLevel" else "Normal"
     for s in (s for s in scenarios if s["ScannerProfile"] == profile):
-        where = f"line {s['Line']}, {s['Flow']} flow, Tp {s['TrackingPeriod_s']:g} s"
+        where = f"line {s['Line']}, {s['Flow']} flow, Tp {s['TrackingPeriod']:g} s"
         if not s["Reached"]:
             unnavigable.append(f"{where}: the sphere did not reach the target ({s['EndReason']})")
         elif s["WallContacts"]:
@@ -559,7 +562,7 @@ def verdict(lines, scenarios, safety_mode, profile):
                                "steps in contact)")
         if s[f"Compliant{mode}"] != "yes":
             unsafe.append(f"{where}: dB/dt exceeds the IEC {mode} limit "
-                          f"(margin {s[f'WorstMargin{mode}_T_per_s']:.1f} T/s)")
+                          f"(margin {s[f'WorstMargin{mode}']:.1f} T/s)")
     return {"navigable": not unnavigable, "safe": not unsafe, "iec_mode": mode, "reasons": unnavigable + unsafe}
 
 
@@ -601,35 +604,13 @@ def show_state(folder, path, surface, options, line_count):
     view.UseColorPaletteForBackground = 0
     view.Background = [0.1, 0.1, 0.15]
     simple.SetActiveView(view)
-    if surface is not None:
-        vessel = simple.Show(surface, view)
-        vessel.DiffuseColor = [0.85, 0.45, 0.45]
-        vessel.Opacity = 0.25
-    corridor = simple.VirtualFixtureTube(registrationName="Corridor", Input=path, SphereRadius=options.sphere_radius)
-    corridor_display = simple.Show(corridor, view)
-    simple.ColorBy(corridor_display, ("POINTS", None))
-    corridor_display.DiffuseColor = [1.0, 1.0, 1.0]
-    corridor_display.Opacity = 0.2
-    path_display = simple.Show(path, view)
-    simple.ColorBy(path_display, ("POINTS", None))
-    path_display.DiffuseColor = [1.0, 1.0, 1.0]
-    path_display.AmbientColor = [1.0, 1.0, 1.0]
-    path_display.LineWidth = 2.0
-    flow = "Normal" if "Normal" in options.flows else options.flows[0]
-    waveform = simple.BloodFlowWaveform(registrationName=f"{flow}Flow", Preset=flow, MeanFlowRate=1.0, Duration=120)
-    for index in range(line_count):
-        run = simple.MRbotNavigationSimulator(registrationName=f"Navigation{index}", Path=path, Flow=waveform,
-                                              PathIndex=index, TrackingPeriod=min(options.tracking_periods),
-                                              SphereRadius=options.sphere_radius, Gravity=list(options.gravity),
-                                              SafetyMode=options.safety_mode)
-        actual = simple.Show(simple.OutputPort(run, 0), view)
-        simple.ColorBy(actual, ("POINTS", None))
-        actual.DiffuseColor = actual.AmbientColor = [1.0, 0.1, 0.1]
-        actual.LineWidth = 3.0
-        if index == 0:
-            sphere = simple.Show(simple.OutputPort(run, 2), view)
-            simple.ColorBy(sphere, ("POINTS", None))
-            sphere.DiffuseColor = [1.0, 0.85, 0.2]
+    config = study_config(options)
+    corridor = pipeline.corridor(path, config, name="Corridor")
+    flow = config.animated_flow
+    waveform = pipeline.waveform(flow, config, name=f"{flow}Flow")
+    runs = [pipeline.navigate(path, waveform, config, index=index, name=f"Navigation{index}")
+            for index in range(line_count)]
+    pipeline.show_study(view, surface, path, corridor, runs)
     scene = simple.GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
     scene.AnimationTime = scene.EndTime
@@ -676,9 +657,7 @@ def run(options, folder):
                        "with dB/dt")
     for index in range(len(lines)):
         for profile in profiles:
-            results, waveforms = figures.run_scenarios(path, options.safety_mode, options.gravity, index,
-                                                       flows=options.flows, periods=options.tracking_periods,
-                                                       sphere_radius=options.sphere_radius, scanner_profile=profile)
+            results, waveforms = figures.run_scenarios(path, study_config(options), index, profile)
             rows = figures.write_figures(os.path.join(folder, "figures", f"line-{index}", profile), data, results,
                                          waveforms, options.safety_mode, path_index=index)
             scenarios += [dict(zip(["Line", "ScannerProfile"] + figures.SUMMARY_COLUMNS, [index, profile] + row))

@@ -1,0 +1,173 @@
+"""The MRNav study, defined once: its defaults (`StudyConfig`) and its stages, each a function of
+explicit inputs that makes one pipeline stage and returns its proxy. `mrnav.study`,
+`mrnav.figures` and the GUI's MRNav toolbar (through ParaView's embedded Python:
+`build_gui_study`) all build from these, so a default changed here changes all three.
+
+One stage in a script of one's own:
+
+    from mrnav import pipeline
+    path = pipeline.resample(my_centerline, pipeline.StudyConfig(step_length=0.2))
+"""
+from dataclasses import dataclass, replace
+
+FLOWS = ("Steady", "Normal", "Tachycardia")
+SUPINE_GRAVITY = (0.0, 9.81, 0.0)  # m/s^2: a supine patient's posterior, +y in LPS
+# The seed's colours: the intended path and its corridor white, the actual path red.
+WHITE, RED, SPHERE, VESSEL = (1.0, 1.0, 1.0), (1.0, 0.1, 0.1), (1.0, 0.85, 0.2), (0.85, 0.45, 0.45)
+
+
+@dataclass(frozen=True)
+class StudyConfig:
+    """The study's settings; every field's default is the study's default."""
+    flows: tuple = FLOWS                     # flow presets
+    tracking_periods: tuple = (0.1, 0.2)     # s, the seed's Tp
+    mean_flow_rate: float = 1.0              # ml/s, the seed's mean flow
+    waveform_duration: float = 120.0         # s of flow waveform: the simulator's Max Time
+    sphere_radius: float = 0.3               # mm, the seed's sphere
+    gravity: tuple = SUPINE_GRAVITY          # m/s^2 in the image frame
+    safety_mode: str = "Normal"              # IEC 60601-2-33 mode of the gradient ramps
+    scanner_profiles: tuple = ("Clinical", "HighGradientInsert")
+    step_length: float = 0.1                 # mm between path samples
+    curvature_method: str = "Smooth"
+    smoothing_method: str = "Automatic"      # the spline at a tenth of the voxel from an image
+    spline_tolerance: float = 0.0            # mm; 0: from the voxel size, else cross-validation
+    smoothing_iterations: int = 0            # Laplacian passes
+    shown_flow: str = "Normal"               # the flow the 3-D view animates (when asked for)
+
+    def with_options(self, **changes):
+        """A copy with the given fields changed (None keeps the default)."""
+        return replace(self, **{k: tuple(v) if isinstance(v, list) else v
+                                for k, v in changes.items() if v is not None})
+
+    @property
+    def animated_flow(self):
+        return self.shown_flow if self.shown_flow in self.flows else self.flows[0]
+
+
+DEFAULTS = StudyConfig()
+
+
+def current(config=None):
+    """`config`, or the module's DEFAULTS as they are now (read at each call, not at import)."""
+    return DEFAULTS if config is None else config
+
+
+def seed_conditions(config=None):
+    """The seed paper's conditions for its figures: no gravity, no IEC ramp limits."""
+    return current(config).with_options(gravity=(0.0, 0.0, 0.0), safety_mode="None")
+
+
+def waveform(flow, config=None, name=None):
+    """A Blood Flow Waveform preset at the study's mean flow, long enough for a whole navigation."""
+    config = current(config)
+    from paraview import simple
+    return simple.BloodFlowWaveform(registrationName=name, Preset=flow, MeanFlowRate=config.mean_flow_rate,
+                                    Duration=config.waveform_duration)
+
+
+def segment(image, start=None, name=None):
+    """The Vessel Segmentation: the component that holds `start` (mm), else the largest."""
+    from paraview import simple
+    seed = {"UseSeedPoint": 1, "SeedPoint": list(start)} if start is not None else {}
+    return simple.VesselSegmentation(registrationName=name, Input=image, **seed)
+
+
+def extract_centerline(vessel, start=None, targets=(), name=None):
+    """The Centerline Extraction from `start` to every target (mm); without them, the two ends of
+    the longest path."""
+    from paraview import simple
+    points = {"UseSourcePoint": 1, "SourcePoint": list(start)} if start is not None else {}
+    if targets:
+        points["TargetPoints"] = [c for t in targets for c in t]
+    return simple.CenterlineExtraction(registrationName=name, Input=vessel, **points)
+
+
+def resample(centerline, config=None, radius="Automatic", name=None):
+    """The Centerline PCHIP Resample: the planned path, with its curvature and radius."""
+    config = current(config)
+    from paraview import simple
+    return simple.CenterlinePCHIPResample(registrationName=name, Input=centerline, StepLength=config.step_length,
+                                          CurvatureMethod=config.curvature_method,
+                                          SmoothingMethod=config.smoothing_method,
+                                          SplineTolerance=config.spline_tolerance,
+                                          SmoothingIterations=config.smoothing_iterations,
+                                          RadiusArrayName=radius)
+
+
+def corridor(path, config=None, name=None):
+    """The Virtual Fixture Tube: where the sphere's centre may go."""
+    config = current(config)
+    from paraview import simple
+    return simple.VirtualFixtureTube(registrationName=name, Input=path, SphereRadius=config.sphere_radius)
+
+
+def navigate(path, flow, config=None, tracking_period=None, index=0, name=None, **settings):
+    """The MRbot Navigation Simulator on line `index` under the waveform `flow` (the fastest
+    tracking period when none is given); `settings` are further simulator properties."""
+    config = current(config)
+    from paraview import simple
+    period = min(config.tracking_periods) if tracking_period is None else tracking_period
+    return simple.MRbotNavigationSimulator(registrationName=name, Path=path, Flow=flow, PathIndex=index,
+                                           TrackingPeriod=period, SphereRadius=config.sphere_radius,
+                                           Gravity=list(config.gravity), SafetyMode=config.safety_mode,
+                                           **settings)
+
+
+def show_solid(port, view, colour, opacity=1.0, line_width=1.0):
+    """Shows `port` in `view` in one colour."""
+    from paraview import simple
+    display = simple.Show(port, view)
+    simple.ColorBy(display, ("POINTS", None))
+    display.DiffuseColor = display.AmbientColor = list(colour)
+    display.Opacity = opacity
+    display.LineWidth = line_width
+    return display
+
+
+def show_study(view, surface, path, tube, runs):
+    """The study's 3-D view: the vessel surface, the white path and corridor, the red actual
+    paths and the sphere of the first run."""
+    from paraview import simple
+    if surface is not None:
+        show_solid(surface, view, VESSEL, 0.25)
+    show_solid(tube, view, WHITE, 0.2)
+    show_solid(path, view, WHITE, 1.0, 2.0)
+    for k, run in enumerate(runs):
+        show_solid(simple.OutputPort(run, 0), view, RED, 1.0, 3.0)
+        if k == 0:
+            show_solid(simple.OutputPort(run, 2), view, SPHERE)
+
+
+def build_gui_study(image=None, config=None):
+    """What the MRNav toolbar's button builds on the active image (or `image`): segmentation,
+    centerline, path, corridor, the animated flow's waveform and the navigation, shown in the
+    active render view, with the navigation's time series in a line chart beside it. The Source
+    and Seed Points are the filters' own: set them (or Target Points) and press Apply after.
+    Returns the navigation proxy."""
+    config = current(config)
+    from paraview import simple
+    image = image or simple.GetActiveSource()
+    if image is None:
+        raise ValueError("select an image (an angiogram) in the Pipeline Browser first.")
+    vessel = segment(image, name="Vessel")
+    centerline = extract_centerline(vessel, name="Centerline")
+    path = resample(centerline, config, name="Path")
+    tube = corridor(path, config, name="Corridor")
+    flow = waveform(config.animated_flow, config, name=f"{config.animated_flow}Flow")
+    run = navigate(path, flow, config, name="Navigation")
+    for stage in (vessel, centerline, path, tube, flow, run):
+        stage.UpdatePipeline()  # as if Apply had been pressed after each
+    view = simple.GetActiveViewOrCreate("RenderView")
+    simple.Hide(image, view)
+    show_study(view, simple.OutputPort(vessel, 1), path, tube, [run])
+    view.ResetCamera()
+    chart = simple.CreateView("XYChartView")
+    simple.AssignViewToLayout(chart)
+    series = simple.Show(simple.OutputPort(run, 1), chart)
+    series.UseIndexForXAxis = 0
+    series.XArrayName = "Time"
+    simple.Render(chart)
+    simple.SetActiveView(view)
+    simple.Render(view)
+    simple.SetActiveSource(run)
+    return run
