@@ -1,11 +1,14 @@
 <?xml version="1.0" ?>
-<!-- The installed package's GUI: Sources > Synthetic Angiogram and Filters > MRNav > Vessel
-     Segmentation, each applied; both exist only when the MRNav plugin was loaded at start-up. -->
+<!-- The installed package's GUI: Sources > Synthetic Angiogram, applied; the MRNav toolbar's
+     study button on it (the installed mrnav.pipeline, run in ParaView's Python); then Filters >
+     MRNav > Centerline PCHIP Resample on the navigation, applied. None of them exists unless the
+     MRNav plugin was loaded at start-up. -->
 <pqevents>
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuSources" />
   <pqevent object="pqClientMainWindow/menubar/menuSources/Alphabetical" command="activate" arguments="SyntheticAngiogram" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/MRNavToolbar/MRNavStudy" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuFilters" />
-  <pqevent object="pqClientMainWindow/menubar/menuFilters/MRNav" command="activate" arguments="VesselSegmentation" />
+  <pqevent object="pqClientMainWindow/menubar/menuFilters/MRNav" command="activate" arguments="CenterlinePCHIP" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
 </pqevents>

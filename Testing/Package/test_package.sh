@@ -2,8 +2,8 @@
 # The Debian package as a user meets it: builds mrnav_<version>_<arch>.deb with CPack, installs it
 # with apt-get (dependencies resolved by apt) into a clean minimal Debian 12 root, and there, in
 # new login shells with nothing set by hand, runs mrnav-study on the bundled phantom, a plain
-# pvpython script that uses the filters, and the ParaView GUI (the MRNav menu and toolbar, played
-# from Package.xml) — and the GUI once more without the start-up loading, which must fail.
+# pvpython script that uses the filters, and the ParaView GUI (the MRNav menu and the toolbar's
+# study, played from Package.xml) — and the GUI once more without the start-up loading, which must fail.
 # Usage: test_package.sh BUILD_DIR. Needs root (debootstrap, chroot, mounts); exit 125 (skipped)
 # without it. The base root is made once and kept in $MRNAV_TEST_ROOT_CACHE.
 set -euo pipefail
@@ -83,6 +83,11 @@ gui+=' DISPLAY=":$(cat "$f")" timeout 300 paraview --dr --test-script=/srv/test/
 gui+=' s=$?; kill $x; exit $s'
 echo "paraview: the MRNav menu and toolbar"
 in_root "$gui" || { tail -20 "$root/srv/test/gui.log"; echo "FAIL: the GUI did not show MRNav"; exit 1; }
+# The study button reports a failure in the log (and a dialog), not in the exit status.
+if grep -E "Traceback|MRNav Study:" "$root/srv/test/gui.log"; then
+  echo "FAIL: the MRNav toolbar's study did not build in the installed GUI"
+  exit 1
+fi
 echo "paraview without the start-up loading (must fail)"
 if in_root "PV_PLUGIN_CONFIG_FILE= ; $gui"; then
   echo "FAIL: the GUI check passed without MRNav loaded: it cannot fail"
