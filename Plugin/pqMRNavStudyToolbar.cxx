@@ -52,7 +52,9 @@ void pqMRNavStudyToolbar::buildStudy()
   // mrnav.study and pvpython scripts build from too: the button runs it in ParaView's Python.
   pqPVApplicationCore* core = pqPVApplicationCore::instance();
   pqPythonManager* python = core ? core->pythonManager() : nullptr;
-  if (!python || !python->initializeInterpreter() ||
+  // initializeInterpreter() is false when the interpreter already runs (a Python shell or a
+  // start-up script opened it).
+  if (!python || !(python->interpreterIsInitialized() || python->initializeInterpreter()) ||
     vtkPythonInterpreter::RunSimpleString("import mrnav.pipeline\nmrnav.pipeline.build_gui_study()\n") != 0)
   {
     const char* text = "The study could not be built (View > Output Messages says why). It is built by "

@@ -52,7 +52,6 @@ mrnav_add_pvpython_test(Python.CenterlineBranches Python/TestCenterlineBranches.
 mrnav_add_pvpython_test(Python.ReaderBadHeaders Python/TestReaderBadHeaders.py LABELS python)
 mrnav_add_pvpython_test(Python.BadInputCatalogue Python/TestBadInputCatalogue.py LABELS python)
 mrnav_add_pvpython_test(Python.StudyDefinition Python/TestStudyDefinition.py LABELS python)
-mrnav_add_pvpython_test(Python.TraceReplay Python/TestTraceReplay.py LABELS python)
 mrnav_add_pvpython_test(Validation.StudyAorta Python/TestStudyAorta.py LABELS validation)
 # The study command's test runs the study twice and its bad inputs a dozen times.
 set_tests_properties(Python.StudyCommand PROPERTIES TIMEOUT 1200)
@@ -101,6 +100,8 @@ paraview_add_client_tests(
   BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
   TEST_SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/XML/CenterlinePCHIPMenu.xml" "${CMAKE_CURRENT_SOURCE_DIR}/XML/StudyToolbar.xml")
 set_tests_properties(pv.CenterlinePCHIPMenu pv.StudyToolbar PROPERTIES LABELS gui TIMEOUT 300)
+# A trace of building the study in the GUI, replayed in pvpython (the test starts the GUI itself).
+mrnav_add_pvpython_test(GUI.TraceReplay Python/TestTraceReplay.py LABELS gui)
 # The toolbar's button builds the study with mrnav.pipeline, in the GUI's Python.
 set_property(TEST pv.StudyToolbar APPEND PROPERTY ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/pvpython")
 
