@@ -1,12 +1,16 @@
 """A client-server session: `mpiexec -n 2 pvserver` on a free local port, pvpython connected to it
 (Connect), MRNav loaded on both sides (mrnav.load_plugin), and the study's stages (mrnav.pipeline:
 reader, segmentation from the start, extraction to both outlets, PCHIP path, the simulator) run
-on the bundled phantom on the server; the path and the navigation equal the built-in session's."""
+on the bundled phantom on the server; the path and the navigation equal the built-in session's.
+Then the study command itself against the same server (`--server localhost:PORT`): its lines,
+scenarios and verdict equal a study run in the built-in session."""
+import json
 import os
 import select
 import shutil
 import socket
 import subprocess
+import tempfile
 import time
 
 import numpy as np
@@ -40,7 +44,7 @@ port = free_port()
 environment = {k: v for k, v in os.environ.items()
                if not k.startswith(("OMPI_", "PMIX_", "OPAL_")) or k.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
 server = subprocess.Popen([shutil.which("mpiexec"), "-n", "2", shutil.which("pvserver"), f"--server-port={port}",
-                           "--force-offscreen-rendering"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                           "--force-offscreen-rendering", "--multi-clients"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                           env=environment)
 try:
     # The server says where it listens (its "Accepting connection(s)" line may stay in its buffer);
@@ -58,6 +62,8 @@ try:
     mrnav.load_plugin()  # on the client and on every server process
     remote_path, remote_run = build()
     simple.Disconnect()
+    work = tempfile.mkdtemp()
+    remote_study = mt.study("--server", f"localhost:{port}", "--output", os.path.join(work, "remote"), timeout=900)
 finally:
     server.terminate()
     try:
@@ -73,4 +79,24 @@ mt.check(local_path.GetNumberOfPoints() > 100 and local_path.GetNumberOfPoints()
 remote, local = [[str(mt.field(r, n)) for n in RESULTS] for r in (remote_run, local_run)]
 print(f"navigation: remote {remote}, built-in {local}")
 mt.check(remote == local, "the remote navigation ends as the built-in one")
+
+local_study = mt.study("--output", os.path.join(work, "local"), timeout=900)
+mt.check(remote_study.returncode == local_study.returncode and remote_study.returncode in (0, 1),
+         f"the study with --server finishes as without (exit {remote_study.returncode}: "
+         f"{remote_study.stderr.strip().splitlines()[-1:]})")
+studies = []
+for name in ("remote", "local"):
+    path = os.path.join(work, name, "study.json")
+    studies.append(json.load(open(path)) if os.path.isfile(path) else None)
+if all(studies):
+    def scenarios(study):
+        return [(s["Line"], s["ScannerProfile"], s["Flow"], s["TrackingPeriod"], s["Reached"], s["TimeToTarget"],
+                 s["RMSError"], s["WallContacts"], s["PeakDbDt"]) for s in study["scenarios"]]
+    remote_study, local_study = studies
+    mt.check(remote_study["software"]["server"] == f"localhost:{port}", "study.json names the server")
+    mt.check([l["length_mm"] for l in remote_study["lines"]] == [l["length_mm"] for l in local_study["lines"]]
+             and scenarios(remote_study) == scenarios(local_study) and len(scenarios(local_study)) == 24
+             and remote_study["verdict"] == local_study["verdict"],
+             "the study on the server has the built-in study's lines, 24 scenarios and verdict")
+shutil.rmtree(work, ignore_errors=True)
 mt.finish()

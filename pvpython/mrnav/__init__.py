@@ -46,17 +46,25 @@ def plugin_path():
 
 
 def load_plugin():
-    """Loads the MRNav plugin once, on the client and (in pvbatch or with a server) on every
-    server process, and returns its path."""
+    """Loads the MRNav plugin once in this process and, in a remote session (pvbatch's own or a
+    pvserver's), on every server process unless the server has it already (a --multi-clients
+    server keeps it from an earlier client); returns its path."""
     global _loaded
+    from paraview import simple
     if _loaded is None:
-        from paraview import simple
-        path = plugin_path()
-        simple.LoadPlugin(path, remote=False, ns=None)
-        if simple.servermanager.ActiveConnection.IsRemote():
-            simple.LoadPlugin(path, remote=True, ns=None)
-        _loaded = path
+        _loaded = plugin_path()
+        simple.LoadPlugin(_loaded, remote=False, ns=None)
+    if simple.servermanager.ActiveConnection.IsRemote() and not _loaded_on_server():
+        simple.LoadPlugin(_loaded, remote=True, ns=None)
     return _loaded
+
+
+def _loaded_on_server(name="MRNav"):
+    from paraview import servermanager
+    manager = servermanager.vtkSMProxyManager.GetProxyManager().GetPluginManager()
+    server = manager.GetRemoteInformation(servermanager.ActiveConnection.Session)
+    return any(server.GetPluginName(i) == name and server.GetPluginLoaded(i)
+               for i in range(server.GetNumberOfPlugins()))
 
 
 def data_dir():
@@ -84,12 +92,16 @@ def update_or_raise(proxy, what):
 
 
 def update(proxy, warnings=None):
-    """Updates a pipeline stage of this process (pvpython's built-in session) and returns its
-    output and the error messages its filter reported, each as the filter's own sentence (VTK's
-    file, line and object prefix dropped); the errors are not printed. With a list `warnings`,
-    the filter's warnings are appended to it the same way (and not printed either)."""
-    from vtkmodules.vtkCommonCore import vtkCommand
+    """Updates a pipeline stage and returns its output and the error messages its filter reported,
+    each as the filter's own sentence (VTK's file, line and object prefix dropped); the errors are
+    not printed. With a list `warnings`, the filter's warnings are appended to it the same way
+    (and not printed either). In a remote session (Connect) the filters run on the server: their
+    messages are those the server sends to this process's output window while the stage updates
+    (printed there too), and the output is fetched."""
+    from paraview import servermanager
+    from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
     algorithm = proxy.GetClientSideObject()
+    observed = algorithm if algorithm is not None else vtkOutputWindow.GetInstance()
     errors = []
 
     def recorder(messages):
@@ -98,12 +110,14 @@ def update(proxy, warnings=None):
             messages.append(text[0].split("): ", 1)[-1])  # drop "Class (0x...): "
         record.CallDataType = 13  # VTK_STRING: the observer receives the message
         return record
-    tags = [algorithm.AddObserver(vtkCommand.ErrorEvent, recorder(errors))]
+    tags = [observed.AddObserver(vtkCommand.ErrorEvent, recorder(errors))]
     if warnings is not None:
-        tags.append(algorithm.AddObserver(vtkCommand.WarningEvent, recorder(warnings)))
+        tags.append(observed.AddObserver(vtkCommand.WarningEvent, recorder(warnings)))
     try:
         proxy.UpdatePipeline()
     finally:
         for tag in tags:
-            algorithm.RemoveObserver(tag)
+            observed.RemoveObserver(tag)
+    if algorithm is None:
+        return servermanager.Fetch(proxy), errors
     return algorithm.GetOutputDataObject(0), errors

@@ -70,6 +70,23 @@ def point(text):
     return values
 
 
+def server_address(text):
+    """HOST:PORT of a running pvserver."""
+    host, _, port = text.rpartition(":")
+    if not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise argparse.ArgumentTypeError(f"'{text}' is not HOST:PORT (e.g. localhost:11111)")
+    return host, int(port)
+
+
+def connect_server(address):
+    """Connects to the pvserver at `address`; the plugin is then loaded on both sides."""
+    from paraview import simple
+    host, port = address
+    if simple.Connect(host, port, timeout=10) is None:
+        raise StudyError(f"no pvserver answers at {host}:{port}; start one (e.g. mpiexec -n 2 pvserver "
+                         f"--server-port={port}) or leave out --server.")
+
+
 class Parser(argparse.ArgumentParser):
     def error(self, message):  # one sentence and exit 2, as for any bad input
         raise StudyError(f"{message} (see --help).")
@@ -96,6 +113,9 @@ def parse_arguments(argv):
     parser.add_argument("--force", action="store_true",
                         help="replace an earlier MRNav study in --output instead (only when the folder holds "
                              "nothing but that study's own files)")
+    parser.add_argument("--server", type=server_address, metavar="HOST:PORT",
+                        help="run the filters on a running pvserver (e.g. mpiexec -n 4 pvserver "
+                             "--server-port=11111) that reads the same paths; MRNav is loaded there too")
     parser.add_argument("--flows", nargs="+", choices=figures.FLOWS,
                         help=f"flow presets (default: {' '.join(d.flows)})")
     parser.add_argument("--tracking-periods", type=float, nargs="+",
@@ -341,11 +361,13 @@ def update(proxy, what):
         raise StudyError(str(error))
 
 
-def check_point_in_image(image, point, name):
+def check_point_in_image(image, extent, point, name):
+    """Whether `point` (mm) lies in the image of whole extent `extent` (the image's frame read from
+    `image`, which may be one server process's piece)."""
     ijk = [0.0, 0.0, 0.0]
     image.TransformPhysicalPointToContinuousIndex(point, ijk)
-    dims = image.GetDimensions()
-    if not all(-0.5 <= ijk[c] <= dims[c] - 0.5 for c in range(3)):
+    dims = [extent[2 * c + 1] - extent[2 * c] + 1 for c in range(3)]
+    if not all(extent[2 * c] - 0.5 <= ijk[c] <= extent[2 * c + 1] + 0.5 for c in range(3)):
         origin = image.GetOrigin()
         raise StudyError(f"the {name} ({', '.join(f'{v:g}' for v in point)}) mm lies outside the image "
                          f"(voxel {', '.join(f'{v:.0f}' for v in ijk)} of {dims[0]} x {dims[1]} x {dims[2]}, origin "
@@ -387,9 +409,10 @@ def plan_path(options, steps):
         progress(1, steps, f"reading {options.image}")
         reader = simple.MedicalImageReader(registrationName="Image", FileName=os.path.abspath(options.image))
         image = update(reader, f"cannot read the image {options.image}")
-        check_point_in_image(image, options.start, "start point")
+        extent = reader.GetDataInformation().GetExtent()  # the whole image's, on every server process
+        check_point_in_image(image, extent, options.start, "start point")
         for k, target in enumerate(options.target):
-            check_point_in_image(image, target, f"target {k + 1}")
+            check_point_in_image(image, extent, target, f"target {k + 1}")
         progress(2, steps, "segmenting the vessel that holds the start point")
         vessel = pipeline.segment(reader, options.start, name="Vessel")
         update(vessel, "the start point is not in a vessel the segmentation finds")
@@ -684,7 +707,8 @@ def run(options, folder):
                    "smoothing_method": options.smoothing_method, "spline_tolerance_mm": options.spline_tolerance,
                    "smoothing_iterations": options.smoothing_iterations, "radius_array": radius_name},
         "software": {"mrnav": VERSION, "paraview": servermanager.vtkSMProxyManager.GetParaViewSourceVersion(),
-                     "plugin": mrnav.plugin_path()},
+                     "plugin": mrnav.plugin_path(),
+                     "server": options.server and "%s:%d" % options.server},
         "lines": [{"length_mm": line["length_mm"], "tortuosity": line["tortuosity"],
                    "samples": int(len(line["abscissa"])),
                    "max_curvature_per_mm": float(line["curvature"].max()),
@@ -707,6 +731,8 @@ def main(argv=None):
         check_inputs(options)
         destination = Output(options.output, options.force)  # refused here, before anything runs
         ensure_display(argv, destination)
+        if options.server:
+            connect_server(options.server)
         mrnav.load_plugin()
         if destination.note:
             print(f"mrnav.study: {destination.note}")
