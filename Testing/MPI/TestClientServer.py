@@ -1,7 +1,8 @@
 """A client-server session: `mpiexec -n 2 pvserver` on a free local port, pvpython connected to it
 (Connect), MRNav loaded on both sides (mrnav.load_plugin), and the study's stages (mrnav.pipeline:
 reader, segmentation from the start, extraction to both outlets, PCHIP path, the simulator) run
-on the bundled phantom on the server; the path and the navigation equal the built-in session's.
+on the bundled phantom on the server; the path and the navigation equal the built-in session's,
+and a bad input on the server gets the filter's sentence on the client (mrnav.update).
 Then the study command itself against the same server (`--server localhost:PORT`): its lines,
 scenarios and verdict equal a study run in the built-in session."""
 import json
@@ -61,6 +62,10 @@ try:
              "connected to a pvserver of two processes")
     mrnav.load_plugin()  # on the client and on every server process
     remote_path, remote_run = build()
+    # A stage the server refuses: its one sentence reaches the client through the output window.
+    _, errors = mrnav.update(pipeline.resample(simple.Line(), pipeline.StudyConfig(step_length=-1.0)))
+    mt.check(any("StepLength is -1 mm" in e for e in errors),
+             f"a bad input on the server gets the filter's own sentence on the client ({errors[:1]})")
     simple.Disconnect()
     work = tempfile.mkdtemp()
     remote_study = mt.study("--server", f"localhost:{port}", "--output", os.path.join(work, "remote"), timeout=900)
