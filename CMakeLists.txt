@@ -63,7 +63,8 @@ if (MRNAV_BUILD_TESTING)
 endif ()
 
 # Where the plugin, its modules and its MRNav.plugins.xml go, in the build tree and installed.
-set(MRNAV_PLUGINS_DIR "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+set(mrnav_plugins_subdir "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+set(MRNAV_PLUGINS_DIR "${CMAKE_INSTALL_LIBDIR}/${mrnav_plugins_subdir}")
 
 # The VTK-free numerical core, the imaging algorithms (ITK, no VTK) and the image header checks
 # (neither).
@@ -79,7 +80,7 @@ paraview_plugin_scan(
 paraview_plugin_build(
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins" # MRNAV_PLUGINS_DIR
+  LIBRARY_SUBDIRECTORY "${mrnav_plugins_subdir}"
   PLUGINS ${plugins}
   AUTOLOAD ${plugins}
   # MRNav.plugins.xml: the list PV_PLUGIN_CONFIG_FILE names for loading MRNav at start-up.
