@@ -1,15 +1,14 @@
 #include "vtkMRNavVesselSegmentation.h"
 
 #include "LumenSegmentation.h"
+#include "Vesselness.h"
 #include "mrnavFieldData.h"
 #include "mrnavITKBridge.h"
 
 #include "itkBinaryFillholeImageFilter.h"
 #include "itkBinaryThresholdImageFilter.h"
 #include "itkConnectedComponentImageFilter.h"
-#include "itkHessianToObjectnessMeasureImageFilter.h"
 #include "itkMinimumMaximumImageCalculator.h"
-#include "itkMultiScaleHessianBasedMeasureImageFilter.h"
 #include "itkOtsuThresholdImageFilter.h"
 #include "itkRelabelComponentImageFilter.h"
 #include "itkSignedMaurerDistanceMapImageFilter.h"
@@ -45,7 +44,6 @@ using mrnav::LabelImage;
 using mrnav::LumenLevel;
 using mrnav::MaskImage;
 using mrnav::SelectComponent;
-using HessianImage = itk::Image<itk::SymmetricSecondRankTensor<float, 3>, 3>;
 // Below this the structure found is indistinguishable from noise (measured on the synthetic
 // families and noise-only images in Python.BadInputCatalogue; a TOF angiogram gives far more).
 constexpr double LeastContrastToNoise = 2.0;
@@ -151,44 +149,42 @@ int vtkMRNavVesselSegmentation::RequestData(
   try
   {
     FloatImage::Pointer image = mrnav::ToITK(input, scalars);
-    // Vesselness: the generalised Frangi measure over the scales.
-    using Objectness = itk::HessianToObjectnessMeasureImageFilter<HessianImage, FloatImage>;
-    auto objectness = Objectness::New();
-    objectness->SetObjectDimension(1);
-    objectness->SetBrightObject(this->BrightVessels);
-    objectness->SetScaleObjectnessMeasure(this->ScaleVesselness);
-    objectness->SetAlpha(this->Alpha);
-    objectness->SetBeta(this->Beta);
-    objectness->SetGamma(this->Gamma);
-    using MultiScale = itk::MultiScaleHessianBasedMeasureImageFilter<FloatImage, HessianImage, FloatImage>;
-    auto vesselness = MultiScale::New();
-    vesselness->SetInput(image);
-    vesselness->SetHessianToMeasureFilter(objectness);
-    vesselness->SetSigmaMinimum(this->SigmaMinimum);
-    vesselness->SetSigmaMaximum(this->SigmaMaximum);
-    vesselness->SetNumberOfSigmaSteps(this->NumberOfSigmaSteps);
-    vesselness->SetSigmaStepMethodToLogarithmic();
-    mrnav::ForwardProgress(vesselness, this, 0.0, 0.8);
-    vesselness->Update();
+    // Vesselness: the generalised Frangi measure over the scales (ITK's, with closed-form
+    // eigenvalues; Vesselness.h).
+    mrnav::VesselnessOptions options;
+    options.SigmaMinimum = this->SigmaMinimum;
+    options.SigmaMaximum = this->SigmaMaximum;
+    options.NumberOfSigmaSteps = this->NumberOfSigmaSteps;
+    options.Alpha = this->Alpha;
+    options.Beta = this->Beta;
+    options.Gamma = this->Gamma;
+    options.BrightVessels = this->BrightVessels;
+    options.ScaleVesselness = this->ScaleVesselness;
+    FloatImage::Pointer vesselness = mrnav::Vesselness(image, options,
+      [this](double done)
+      {
+        this->UpdateProgress(0.8 * done);
+        return !this->GetAbortExecute(); // ParaView's abort: stops after this scale
+      });
 
     // Threshold: Otsu's on the voxels with some vesselness, or the given value.
     double threshold = this->ThresholdValue;
     if (this->ThresholdMode == OTSU)
     {
       auto positive = itk::BinaryThresholdImageFilter<FloatImage, MaskImage>::New();
-      positive->SetInput(vesselness->GetOutput());
+      positive->SetInput(vesselness);
       positive->SetLowerThreshold(1e-12f);
       positive->SetInsideValue(1);
       positive->SetOutsideValue(0);
       auto otsu = itk::OtsuThresholdImageFilter<FloatImage, MaskImage, MaskImage>::New();
-      otsu->SetInput(vesselness->GetOutput());
+      otsu->SetInput(vesselness);
       otsu->SetMaskImage(positive->GetOutput());
       otsu->SetMaskValue(1);
       otsu->Update();
       threshold = otsu->GetThreshold();
     }
     auto calculator = itk::MinimumMaximumImageCalculator<FloatImage>::New();
-    calculator->SetImage(vesselness->GetOutput());
+    calculator->SetImage(vesselness);
     calculator->Compute();
     if (!(calculator->GetMaximum() > threshold))
     {
@@ -198,7 +194,7 @@ int vtkMRNavVesselSegmentation::RequestData(
       throw std::invalid_argument(s.str());
     }
     auto binary = itk::BinaryThresholdImageFilter<FloatImage, MaskImage>::New();
-    binary->SetInput(vesselness->GetOutput());
+    binary->SetInput(vesselness);
     binary->SetLowerThreshold(static_cast<float>(threshold));
     binary->SetUpperThreshold(calculator->GetMaximum());
     binary->SetInsideValue(1);
@@ -273,7 +269,7 @@ int vtkMRNavVesselSegmentation::RequestData(
     mrnav::CopyExtent(label.GetPointer(), input->GetExtent(), piece, labels.GetPointer());
     vtkNew<vtkFloatArray> measure;
     measure->SetName("Vesselness");
-    mrnav::CopyExtent(vesselness->GetOutput(), input->GetExtent(), piece, measure.GetPointer());
+    mrnav::CopyExtent(vesselness.GetPointer(), input->GetExtent(), piece, measure.GetPointer());
     output->GetPointData()->Initialize();
     output->GetPointData()->SetScalars(labels);
     output->GetPointData()->AddArray(measure);

@@ -2,8 +2,10 @@
  * @class vtkMRNavVesselSegmentation
  * @brief Vessels of an MR (or CT) angiogram: Hessian vesselness, threshold, connected component.
  *
- * Multi-scale Hessian vesselness (ITK's HessianToObjectnessMeasureImageFilter, ObjectDimension 1,
- * inside MultiScaleHessianBasedMeasureImageFilter: the generalised Frangi measure), then a
+ * Multi-scale Hessian vesselness (the generalised Frangi measure of ITK's
+ * HessianToObjectnessMeasureImageFilter, ObjectDimension 1, inside
+ * MultiScaleHessianBasedMeasureImageFilter, computed by mrnav::Vesselness with closed-form
+ * eigenvalues: equal to ITK's to 1e-5), then a
  * threshold (Otsu on the voxels with vesselness > 0, or ThresholdValue), the connected component
  * that holds SeedPoint (mm) or else the largest, grown to the lumen's half-maximum edge
  * (GrowToEdge), and optional hole filling. Output 0: the image

@@ -169,6 +169,12 @@ def imaging(build):
     print(f"  two threads on 256^3: {one / two:.2f}x one thread (parallel efficiency {one / two / 2:.0%})")
     summarise("Segmentation + centerline", "512 x 512 x 200, two threads", f"{totals[((512, 512, 200), 2)]:.0f} s, "
               f"{peak / 1024:.1f} GB", "60 s, 4 GB", f"256^3: two threads {one / two:.2f}x one")
+    r = run(build, "BenchmarkVesselness", 160, 160, 100)
+    print(f"  vesselness of 160 x 160 x 100, three scales: ITK's filter {r['itk_seconds']:.2f} s, MRNav's "
+          f"{r['mrnav_seconds']:.2f} s ({r['speedup']:.2f}x), largest difference {r['relative_difference']:.1e} "
+          "of ITK's maximum")
+    summarise("Vesselness", "160 x 160 x 100, three scales", f"{r['mrnav_seconds']:.2f} s", "-",
+              f"ITK's filter {r['speedup']:.2f}x slower, same values to {r['relative_difference']:.0e}")
 
 
 def ensemble(build):

@@ -24,7 +24,7 @@ target_link_libraries(MRNavControllerSuiteTests PRIVATE MRNavControllerSuite GTe
 gtest_discover_tests(MRNavControllerSuiteTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The imaging algorithms (ITK, no VTK) on small synthetic images.
-add_executable(MRNavImagingAlgorithmsTests TestImagingAlgorithms.cxx TestLumenWall.cxx)
+add_executable(MRNavImagingAlgorithmsTests TestImagingAlgorithms.cxx TestLumenWall.cxx TestVesselness.cxx)
 target_link_libraries(MRNavImagingAlgorithmsTests PRIVATE MRNavImagingAlgorithms GTest::gtest GTest::gtest_main)
 gtest_discover_tests(MRNavImagingAlgorithmsTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
