@@ -1,11 +1,10 @@
 // The vesselness against ITK's multi-scale objectness filter in the same run, on the same image
 // (a noisy bright cylinder on an NX x NY x NZ grid of 0.5 mm voxels, three scales 0.8-2 mm):
 // seconds of each, their ratio, and the largest difference relative to ITK's maximum.
+#include "ITKVesselness.h"
 #include "Vesselness.h"
 
-#include "itkHessianToObjectnessMeasureImageFilter.h"
 #include "itkImageRegionIteratorWithIndex.h"
-#include "itkMultiScaleHessianBasedMeasureImageFilter.h"
 
 #include <algorithm>
 #include <chrono>
@@ -38,30 +37,14 @@ int main(int argc, char* argv[])
   o.SigmaMaximum = 2.0;
   o.NumberOfSigmaSteps = 3;
 
-  using HessianImage = itk::Image<itk::SymmetricSecondRankTensor<float, 3>, 3>;
   const auto t0 = std::chrono::steady_clock::now();
-  auto objectness = itk::HessianToObjectnessMeasureImageFilter<HessianImage, mrnav::FloatImage>::New();
-  objectness->SetObjectDimension(1);
-  objectness->SetBrightObject(o.BrightVessels);
-  objectness->SetScaleObjectnessMeasure(o.ScaleVesselness);
-  objectness->SetAlpha(o.Alpha);
-  objectness->SetBeta(o.Beta);
-  objectness->SetGamma(o.Gamma);
-  auto multi =
-    itk::MultiScaleHessianBasedMeasureImageFilter<mrnav::FloatImage, HessianImage, mrnav::FloatImage>::New();
-  multi->SetInput(image);
-  multi->SetHessianToMeasureFilter(objectness);
-  multi->SetSigmaMinimum(o.SigmaMinimum);
-  multi->SetSigmaMaximum(o.SigmaMaximum);
-  multi->SetNumberOfSigmaSteps(o.NumberOfSigmaSteps);
-  multi->SetSigmaStepMethodToLogarithmic();
-  multi->Update();
+  auto theirs = mrnav::ITKVesselness(image, o);
   const auto t1 = std::chrono::steady_clock::now();
   auto ours = mrnav::Vesselness(image, o);
   const auto t2 = std::chrono::steady_clock::now();
 
   const float* a = ours->GetBufferPointer();
-  const float* b = multi->GetOutput()->GetBufferPointer();
+  const float* b = theirs->GetBufferPointer();
   double largest = 0.0, difference = 0.0;
   for (std::size_t i = 0; i < region.GetNumberOfPixels(); ++i)
   {

@@ -12,6 +12,7 @@ target_link_libraries(BenchmarkImaging PRIVATE MRNav::Imaging MRNavCore ${ITK_LI
 target_include_directories(BenchmarkImaging PRIVATE ${ITK_INCLUDE_DIRS})
 add_executable(BenchmarkVesselness BenchmarkVesselness.cxx)
 target_link_libraries(BenchmarkVesselness PRIVATE MRNavImagingAlgorithms)
+target_include_directories(BenchmarkVesselness PRIVATE ../Support)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_custom_target(benchmark
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.py" "${CMAKE_BINARY_DIR}"

@@ -26,6 +26,7 @@ gtest_discover_tests(MRNavControllerSuiteTests PROPERTIES LABELS unit DISCOVERY_
 # The imaging algorithms (ITK, no VTK) on small synthetic images.
 add_executable(MRNavImagingAlgorithmsTests TestImagingAlgorithms.cxx TestLumenWall.cxx TestVesselness.cxx)
 target_link_libraries(MRNavImagingAlgorithmsTests PRIVATE MRNavImagingAlgorithms GTest::gtest GTest::gtest_main)
+target_include_directories(MRNavImagingAlgorithmsTests PRIVATE ../Support)
 gtest_discover_tests(MRNavImagingAlgorithmsTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The image header checks (plain C++ and zlib) on headers built in memory.

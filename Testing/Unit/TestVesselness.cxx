@@ -1,11 +1,10 @@
 // The vesselness (Vesselness.h) against ITK's multi-scale objectness filter on a noisy, bright
 // and dark cylinder at several scales and Frangi settings; the closed-form eigenvalues against
 // their invariants and ITK's symmetric eigen-analysis.
+#include "ITKVesselness.h"
 #include "Vesselness.h"
 
-#include "itkHessianToObjectnessMeasureImageFilter.h"
 #include "itkImageRegionIteratorWithIndex.h"
-#include "itkMultiScaleHessianBasedMeasureImageFilter.h"
 #include "itkSymmetricEigenAnalysis.h"
 
 #include <gtest/gtest.h>
@@ -16,7 +15,6 @@
 namespace
 {
 using mrnav::FloatImage;
-using HessianImage = itk::Image<itk::SymmetricSecondRankTensor<float, 3>, 3>;
 
 // A cylinder of radius 1.5 mm along a diagonal of a 32^3 grid of 0.6 mm voxels, bright (1000 on
 // 100) or dark, with Gaussian noise.
@@ -42,25 +40,6 @@ FloatImage::Pointer Cylinder(bool bright, unsigned seed)
   return image;
 }
 
-FloatImage::Pointer ITKVesselness(FloatImage* image, const mrnav::VesselnessOptions& o)
-{
-  auto objectness = itk::HessianToObjectnessMeasureImageFilter<HessianImage, FloatImage>::New();
-  objectness->SetObjectDimension(1);
-  objectness->SetBrightObject(o.BrightVessels);
-  objectness->SetScaleObjectnessMeasure(o.ScaleVesselness);
-  objectness->SetAlpha(o.Alpha);
-  objectness->SetBeta(o.Beta);
-  objectness->SetGamma(o.Gamma);
-  auto multi = itk::MultiScaleHessianBasedMeasureImageFilter<FloatImage, HessianImage, FloatImage>::New();
-  multi->SetInput(image);
-  multi->SetHessianToMeasureFilter(objectness);
-  multi->SetSigmaMinimum(o.SigmaMinimum);
-  multi->SetSigmaMaximum(o.SigmaMaximum);
-  multi->SetNumberOfSigmaSteps(o.NumberOfSigmaSteps);
-  multi->SetSigmaStepMethodToLogarithmic();
-  multi->Update();
-  return multi->GetOutput();
-}
 } // namespace
 
 TEST(Vesselness, EqualsITKsMultiScaleObjectness)
@@ -87,7 +66,7 @@ TEST(Vesselness, EqualsITKsMultiScaleObjectness)
     o.Gamma = c.gamma;
     auto image = Cylinder(c.bright, 7);
     auto ours = mrnav::Vesselness(image, o);
-    auto theirs = ITKVesselness(image, o);
+    auto theirs = mrnav::ITKVesselness(image, o);
     const auto n = image->GetLargestPossibleRegion().GetNumberOfPixels();
     const float* a = ours->GetBufferPointer();
     const float* b = theirs->GetBufferPointer();
