@@ -81,7 +81,7 @@ int vtkMRNavDbDtCalculator::RequestData(
       }
       time = timeCopy.data();
     }
-    // Empty or None (the GUI's first entry): the three single columns.
+    // Empty or None (typed in pvpython): the three single columns.
     const bool columns = this->GradientArrayName.empty() || this->GradientArrayName == "None";
     vtkDataArray* g = columns ? nullptr
                               : Find(input, this->GradientArrayName, 3, "gradient (mT/m)",

@@ -15,8 +15,8 @@ namespace mrnav
 {
 /// The radius point array: the one selected as input array 0 of `algorithm`, none when the
 /// selection is "None", else (empty or "Automatic", the GUI's first entry) the first of VMTK's
-/// and MRNav's names that exists. Sets `error`
-/// (and returns null) when a named array is missing or has more than one component.
+/// and MRNav's names that exists. Sets `error` (and returns null) when a named array is missing
+/// or has more than one component.
 inline vtkDataArray* FindRadiusArray(vtkAlgorithm* algorithm, vtkDataSet* input, std::string& error)
 {
   const char* selected = nullptr;

@@ -4,7 +4,8 @@ reader, segmentation from the start, extraction to both outlets, PCHIP path, the
 on the bundled phantom on the server; the path and the navigation equal the built-in session's,
 and a bad input on the server gets the filter's sentence on the client (mrnav.update).
 Then the study command itself against the same server (`--server localhost:PORT`): its lines,
-scenarios and verdict equal a study run in the built-in session."""
+scenarios and verdict equal a study run in the built-in session; a --server that is not HOST:PORT
+or where no server answers gets exit 2 and one sentence."""
 import json
 import os
 import select
@@ -103,5 +104,11 @@ if all(studies):
              and scenarios(remote_study) == scenarios(local_study) and len(scenarios(local_study)) == 24
              and remote_study["verdict"] == local_study["verdict"],
              "the study on the server has the built-in study's lines, 24 scenarios and verdict")
+# Bad --server values: exit 2 and one sentence, before anything is written.
+for value, says in (("localhost", "is not HOST:PORT"), (f"localhost:{free_port()}", "no pvserver answers")):
+    bad = mt.study("--server", value, "--output", os.path.join(work, "bad"), timeout=120)
+    mt.check(bad.returncode == 2 and says in bad.stderr and not os.path.exists(os.path.join(work, "bad")),
+             f"--server {value}: exit 2 with '{says}' and no output ({bad.returncode}: "
+             f"{bad.stderr.strip().splitlines()[-1:]})")
 shutil.rmtree(work, ignore_errors=True)
 mt.finish()

@@ -16,7 +16,6 @@ import sys
 import mrnav
 from mrnav import pipeline
 
-FLOWS = pipeline.FLOWS
 COLOURS = {0.1: "tab:blue", 0.2: "tab:red"}
 # One row per scenario, named as the Ensemble Study's columns (and the simulator's and the DbDt
 # Calculator's field data) it shares, with the figures' safety mode and first-level answers besides.
@@ -83,7 +82,7 @@ def write_figures(folder, path_data, results, waveforms, safety_mode="None", pat
     ids = vtk_to_numpy(cells.GetConnectivityArray())[offsets[path_index]:offsets[path_index + 1]]
     abscissa = vtk_to_numpy(path_data.GetPointData().GetArray("Abscissa"))[ids]
     curvature = vtk_to_numpy(path_data.GetPointData().GetArray("Curvature"))[ids]
-    flows = [flow for flow in FLOWS if flow in waveforms]
+    flows = [flow for flow in pipeline.FLOWS if flow in waveforms]
     periods = sorted({tp for (_, tp) in results})
     write_csv(os.path.join(folder, "curvature.csv"), ["Abscissa_mm", "Curvature_per_mm"], zip(abscissa, curvature))
     summary = []

@@ -22,7 +22,7 @@ class StudyConfig:
     flows: tuple = FLOWS                     # flow presets
     tracking_periods: tuple = (0.1, 0.2)     # s, the seed's Tp
     mean_flow_rate: float = 1.0              # ml/s, the seed's mean flow
-    waveform_duration: float = 120.0         # s of flow waveform: the simulator's Max Time
+    waveform_duration: float = 120.0         # s of flow table (repeated beyond), as the simulator's Max Time
     sphere_radius: float = 0.3               # mm, the seed's sphere
     gravity: tuple = SUPINE_GRAVITY          # m/s^2 in the image frame
     safety_mode: str = "Normal"              # IEC 60601-2-33 mode of the gradient ramps

@@ -93,7 +93,6 @@ class Parser(argparse.ArgumentParser):
 
 
 def parse_arguments(argv):
-    from mrnav import figures
     d = pipeline.current()
     parser = Parser(prog="pvpython -m mrnav.study", description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -116,7 +115,7 @@ def parse_arguments(argv):
     parser.add_argument("--server", type=server_address, metavar="HOST:PORT",
                         help="run the filters on a running pvserver (e.g. mpiexec -n 4 pvserver "
                              "--server-port=11111) that reads the same paths; MRNav is loaded there too")
-    parser.add_argument("--flows", nargs="+", choices=figures.FLOWS,
+    parser.add_argument("--flows", nargs="+", choices=pipeline.FLOWS,
                         help=f"flow presets (default: {' '.join(d.flows)})")
     parser.add_argument("--tracking-periods", type=float, nargs="+",
                         help=f"Tp in s (default: {' '.join(f'{t:g}' for t in d.tracking_periods)})")
@@ -313,7 +312,6 @@ def ensure_display(argv, destination):
 
 def check_inputs(options):
     """Every input checked before anything runs (the command line's and a study file's alike)."""
-    from mrnav import figures
     if not (options.image or options.centerline):
         raise StudyError("nothing to plan: give --image (with --start and --target) or --centerline.")
     if options.image:
@@ -342,7 +340,7 @@ def check_inputs(options):
     if not (_number(options.spline_tolerance, "--spline-tolerance") >= 0):
         raise StudyError(f"--spline-tolerance {options.spline_tolerance} must be a length in mm >= 0 "
                          "(0: from the voxel size).")
-    for what, given, choices in (("flow preset", _list(options.flows, "--flows", _text), figures.FLOWS),
+    for what, given, choices in (("flow preset", _list(options.flows, "--flows", _text), pipeline.FLOWS),
                                  ("safety mode", [options.safety_mode], SAFETY_MODES),
                                  ("scanner profile", _list(options.scanner_profiles, "--scanner-profiles", _text),
                                   SCANNER_PROFILES),
