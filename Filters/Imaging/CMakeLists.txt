@@ -6,7 +6,7 @@ set(classes
   vtkMRNavVesselSegmentation)
 vtk_module_add_module(MRNav::Imaging
   CLASSES ${classes}
-  PRIVATE_HEADERS mrnavITKBridge.h)
+  PRIVATE_HEADERS mrnavITKBridge.h mrnavProcesses.h)
 find_package(ZLIB REQUIRED) # the NIfTI header check reads .nii.gz headers itself
 vtk_module_link(MRNav::Imaging PRIVATE ${ITK_LIBRARIES} MRNavCore MRNavImagingAlgorithms MRNavImageHeaders ZLIB::ZLIB)
 vtk_module_include(MRNav::Imaging PRIVATE ${ITK_INCLUDE_DIRS} "${PROJECT_SOURCE_DIR}/Filters/Support")

@@ -25,21 +25,21 @@ namespace mrnav
 {
 using FloatImage = itk::Image<float, 3>;
 
-/// A float ITK image of the first component of `scalars` on `image`'s grid (a copy).
-inline FloatImage::Pointer ToITK(vtkImageData* image, vtkDataArray* scalars)
+/// A float ITK image of the first component of `scalars` on `image`'s grid (a copy), of the part
+/// `extent` of it (by default all of it).
+inline FloatImage::Pointer ToITK(vtkImageData* image, vtkDataArray* scalars, const int* extent = nullptr)
 {
+  const int* held = image->GetExtent();
+  extent = extent ? extent : held;
   auto out = FloatImage::New();
-  int dims[3];
-  image->GetDimensions(dims);
   FloatImage::RegionType region;
   for (int c = 0; c < 3; ++c)
   {
-    region.SetSize(c, dims[c]);
+    region.SetSize(c, std::max(0, extent[2 * c + 1] - extent[2 * c] + 1));
   }
   out->SetRegions(region);
   out->SetSpacing(image->GetSpacing());
   // ITK's index 0 is the first voxel of the extent, which need not be VTK's index 0.
-  const int* extent = image->GetExtent();
   double origin[3];
   image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], origin);
   out->SetOrigin(origin);
@@ -55,10 +55,17 @@ inline FloatImage::Pointer ToITK(vtkImageData* image, vtkDataArray* scalars)
   out->SetDirection(direction);
   out->Allocate();
   float* buffer = out->GetBufferPointer();
-  const vtkIdType n = scalars->GetNumberOfTuples();
-  for (vtkIdType i = 0; i < n; ++i)
+  const vtkIdType nx = held[1] - held[0] + 1, ny = held[3] - held[2] + 1;
+  for (int k = extent[4]; k <= extent[5]; ++k)
   {
-    buffer[i] = static_cast<float>(scalars->GetComponent(i, 0));
+    for (int j = extent[2]; j <= extent[3]; ++j)
+    {
+      const vtkIdType row = ((k - held[4]) * ny + (j - held[2])) * nx - held[0];
+      for (int i = extent[0]; i <= extent[1]; ++i)
+      {
+        *buffer++ = static_cast<float>(scalars->GetComponent(row + i, 0));
+      }
+    }
   }
   return out;
 }

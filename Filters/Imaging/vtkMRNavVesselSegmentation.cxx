@@ -1,18 +1,9 @@
 #include "vtkMRNavVesselSegmentation.h"
 
 #include "LumenSegmentation.h"
-#include "Vesselness.h"
 #include "mrnavFieldData.h"
 #include "mrnavITKBridge.h"
-
-#include "itkBinaryFillholeImageFilter.h"
-#include "itkBinaryThresholdImageFilter.h"
-#include "itkConnectedComponentImageFilter.h"
-#include "itkMinimumMaximumImageCalculator.h"
-#include "itkOtsuThresholdImageFilter.h"
-#include "itkRelabelComponentImageFilter.h"
-#include "itkSignedMaurerDistanceMapImageFilter.h"
-#include "itkSmoothingRecursiveGaussianImageFilter.h"
+#include "mrnavProcesses.h"
 
 #include "vtkFloatArray.h"
 #include "vtkFlyingEdges3D.h"
@@ -38,16 +29,34 @@ vtkStandardNewMacro(vtkMRNavVesselSegmentation);
 
 namespace
 {
+using mrnav::Box;
 using mrnav::FloatImage;
-using mrnav::GrowToLumenEdge;
-using mrnav::LabelImage;
-using mrnav::LumenLevel;
 using mrnav::MaskImage;
-using mrnav::SelectComponent;
 // Below this the structure found is indistinguishable from noise (measured on the synthetic
 // families and noise-only images in Python.BadInputCatalogue; a TOF angiogram gives far more).
 constexpr double LeastContrastToNoise = 2.0;
 
+/// The voxels of a VTK extent as a box of the image whose whole extent is `whole`.
+Box ExtentBox(const int extent[6], const int whole[6])
+{
+  Box box;
+  for (int c = 0; c < 3; ++c)
+  {
+    box.Lo[c] = extent[2 * c] - whole[2 * c];
+    box.Hi[c] = extent[2 * c + 1] - whole[2 * c] + 1;
+  }
+  return box;
+}
+
+/// The ghost planes the steps after the vesselness need (a growth that is not a length yet, to
+/// be refused in RequestData, counts as none).
+long GhostPlanes(const double spacing[3], bool growToEdge, double growth)
+{
+  mrnav::SegmentationOptions options;
+  options.GrowToEdge = growToEdge;
+  options.MaximumGrowth = std::isfinite(growth) ? std::max(0.0, growth) : 0.0;
+  return mrnav::GhostPlanes(FloatImage::SpacingType(spacing), options);
+}
 } // namespace
 
 vtkMRNavVesselSegmentation::vtkMRNavVesselSegmentation()
@@ -61,35 +70,144 @@ int vtkMRNavVesselSegmentation::FillOutputPortInformation(int port, vtkInformati
   return 1;
 }
 
-int vtkMRNavVesselSegmentation::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+bool vtkMRNavVesselSegmentation::SpreadExtent(
+  vtkInformation* input, vtkInformation* output, int extent[6]) const
 {
-  // Otsu's threshold, the connected component and the edge's intensities are global: every
-  // piece needs the whole image.
-  mrnav::RequestWholeInput(inputVector[0]->GetInformationObject(0));
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int processes = controller ? controller->GetNumberOfProcesses() : 1;
+  const int pieces =
+    output->Has(Pipeline::UPDATE_NUMBER_OF_PIECES()) ? output->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()) : 1;
+  const int piece =
+    output->Has(Pipeline::UPDATE_PIECE_NUMBER()) ? output->Get(Pipeline::UPDATE_PIECE_NUMBER()) : 0;
+  int whole[6];
+  input->Get(Pipeline::WHOLE_EXTENT(), whole);
+  const int planes = whole[5] - whole[4] + 1;
+  if (processes < 2 || pieces != processes || piece != controller->GetLocalProcessId() ||
+    planes < processes || whole[1] < whole[0] || whole[3] < whole[2] || !input->Has(vtkDataObject::SPACING()))
+  {
+    return false;
+  }
+  const long ghost = GhostPlanes(input->Get(vtkDataObject::SPACING()), this->GrowToEdge, this->MaximumGrowth);
+  const Box local =
+    mrnav::Grow(mrnav::Slab(ExtentBox(whole, whole), 2, piece, processes), 2, ghost, ExtentBox(whole, whole));
+  for (int c = 0; c < 3; ++c)
+  {
+    extent[2 * c] = int(local.Lo[c]) + whole[2 * c];
+    extent[2 * c + 1] = int(local.Hi[c]) - 1 + whole[2 * c];
+  }
+  return true;
+}
+
+int vtkMRNavVesselSegmentation::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* input = inputVector[0]->GetInformationObject(0);
+  int extent[6];
+  if (this->SpreadExtent(input, outputVector->GetInformationObject(0), extent))
+  {
+    // An extent, not a piece: else the input's executive makes its own piece of the image.
+    input->Set(Pipeline::UPDATE_EXTENT(), extent, 6);
+    input->Set(Pipeline::UPDATE_PIECE_NUMBER(), 0);
+    input->Set(Pipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    input->Set(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+  else
+  {
+    mrnav::RequestWholeInput(input);
+  }
   return 1;
 }
 
 int vtkMRNavVesselSegmentation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* inputInfo = inputVector[0]->GetInformationObject(0);
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
   surface->Initialize();
+  int whole[6], spreadExtent[6];
+  inputInfo->Get(Pipeline::WHOLE_EXTENT(), whole);
+  const bool spread = this->SpreadExtent(inputInfo, outputVector->GetInformationObject(0), spreadExtent);
+  mrnav::ControllerProcesses many(vtkMultiProcessController::GetGlobalController());
+  mrnav::Processes one;
+  mrnav::Processes& group = spread ? static_cast<mrnav::Processes&>(many) : one;
   int piece[6]; // this process's part of the output (the whole image on one process)
-  mrnav::RequestedPiece(outputVector->GetInformationObject(0), input->GetExtent(), piece);
+  mrnav::RequestedPiece(outputVector->GetInformationObject(0), whole, piece);
   int dims[3];
   input->GetDimensions(dims);
+  for (int c = 0; c < 3; ++c)
+  {
+    dims[c] = whole[2 * c + 1] - whole[2 * c] + 1; // of the whole image, which a process may hold a slab of
+  }
   vtkDataArray* scalars = input->GetPointData()->GetScalars();
   if (!scalars)
   {
     scalars = input->GetPointData()->GetNumberOfArrays() ? input->GetPointData()->GetArray(0) : nullptr;
   }
+  // The checks of the voxels are over each process's slab and summed, so that every process
+  // takes the same decision.
+  const int* extent = input->GetExtent();
+  const vtkIdType plane = vtkIdType(extent[1] - extent[0] + 1) * (extent[3] - extent[2] + 1);
+  vtkIdType first = 0, last = scalars ? scalars->GetNumberOfTuples() : 0;
   std::string problem;
+  const mrnav::Spread slabs = mrnav::SpreadInSlabs(group, { dims[0], dims[1], dims[2] },
+    spread ? GhostPlanes(input->GetSpacing(), this->GrowToEdge, this->MaximumGrowth) : 0);
+  // Missing scalars, a part not held (what was asked of the input is not what came), non-finite
+  // voxels, the least and minus the largest voxel.
+  double tally[5] = { 0.0, 0.0, 0.0, HUGE_VAL, HUGE_VAL };
+  const Box held = ExtentBox(extent, whole);
   if (!scalars)
   {
+    tally[0] = 1.0;
+  }
+  else if (spread &&
+    !(mrnav::Intersection(held, slabs.Local()) == slabs.Local() && held.Size(0) == dims[0] &&
+      held.Size(1) == dims[1]))
+  {
+    tally[1] = 1.0;
+  }
+  else
+  {
+    if (spread)
+    {
+      first = (slabs.Mine().Lo[2] - held.Lo[2]) * plane;
+      last = (slabs.Mine().Hi[2] - held.Lo[2]) * plane;
+    }
+    for (vtkIdType i = first; i < last; ++i)
+    {
+      const double value = scalars->GetComponent(i, 0);
+      if (!std::isfinite(value))
+      {
+        tally[2] += 1.0;
+        continue;
+      }
+      tally[3] = std::min(tally[3], value);
+      tally[4] = std::min(tally[4], -value);
+    }
+  }
+  const std::vector<double> tallies = mrnav::GatherAll(group, std::vector<double>(tally, tally + 5));
+  double missing = 0.0, lacking = 0.0, invalid = 0.0, low = HUGE_VAL, high = -HUGE_VAL;
+  for (std::size_t r = 0; r < tallies.size(); r += 5)
+  {
+    missing += tallies[r];
+    lacking += tallies[r + 1];
+    invalid += tallies[r + 2];
+    low = std::min(low, tallies[r + 3]);
+    high = std::max(high, -tallies[r + 4]);
+  }
+  const double voxels = double(dims[0]) * dims[1] * dims[2];
+  if (missing > 0.0)
+  {
     problem = "the image has no point scalars: connect an MR or CT angiogram.";
+  }
+  else if (lacking > 0.0)
+  {
+    problem = "the input did not give this process the slab of the image it asked for; its source "
+              "must produce the extents it is asked for.";
   }
   else if (dims[0] < 3 || dims[1] < 3 || dims[2] < 3)
   {
@@ -104,39 +222,25 @@ int vtkMRNavVesselSegmentation::RequestData(
       "SigmaMinimum must be > 0 mm, SigmaMaximum finite and >= SigmaMinimum, NumberOfSigmaSteps within 1-20.";
   }
   else if (this->GrowToEdge &&
-    !(this->EdgeFraction > 0.0 && this->EdgeFraction < 1.0 && this->MaximumGrowth >= 0.0))
+    !(this->EdgeFraction > 0.0 && this->EdgeFraction < 1.0 && this->MaximumGrowth >= 0.0 &&
+      std::isfinite(this->MaximumGrowth)))
   {
-    problem = "EdgeFraction must lie strictly between 0 and 1 and MaximumGrowth must be >= 0 mm.";
+    problem = "EdgeFraction must lie strictly between 0 and 1 and MaximumGrowth must be finite and >= 0 mm.";
   }
-  if (problem.empty())
+  else if (invalid > 0.0)
   {
     // What ITK would otherwise answer with "Lower threshold cannot be greater than upper
-    // threshold": an image with no contrast, or with voxels that are not numbers.
-    vtkIdType invalid = 0;
-    double low = std::numeric_limits<double>::infinity(), high = -low;
-    const vtkIdType n = scalars->GetNumberOfTuples();
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const double value = scalars->GetComponent(i, 0);
-      if (!std::isfinite(value))
-      {
-        ++invalid;
-        continue;
-      }
-      low = std::min(low, value);
-      high = std::max(high, value);
-    }
+    // threshold": voxels that are not numbers, or an image with no contrast.
     std::ostringstream s;
-    if (invalid > 0)
-    {
-      s << "the image holds " << invalid << " NaN or infinite voxels of " << n
-        << ": replace them (e.g. with a Calculator or Threshold) or fix the file they come from.";
-    }
-    else if (!(high > low))
-    {
-      s << "the image has no contrast (every voxel is " << low << "): connect an angiogram in which the "
-        << "vessels are brighter than their surroundings.";
-    }
+    s << "the image holds " << vtkIdType(invalid) << " NaN or infinite voxels of " << vtkIdType(voxels)
+      << ": replace them (e.g. with a Calculator or Threshold) or fix the file they come from.";
+    problem = s.str();
+  }
+  else if (!(high > low))
+  {
+    std::ostringstream s;
+    s << "the image has no contrast (every voxel is " << low << "): connect an angiogram in which the "
+      << "vessels are brighter than their surroundings.";
     problem = s.str();
   }
   if (!problem.empty())
@@ -146,141 +250,91 @@ int vtkMRNavVesselSegmentation::RequestData(
     return 1;
   }
 
+  mrnav::SegmentationOptions options;
+  options.Vesselness.SigmaMinimum = this->SigmaMinimum;
+  options.Vesselness.SigmaMaximum = this->SigmaMaximum;
+  options.Vesselness.NumberOfSigmaSteps = this->NumberOfSigmaSteps;
+  options.Vesselness.Alpha = this->Alpha;
+  options.Vesselness.Beta = this->Beta;
+  options.Vesselness.Gamma = this->Gamma;
+  options.Vesselness.BrightVessels = this->BrightVessels;
+  options.Vesselness.ScaleVesselness = this->ScaleVesselness;
+  options.OtsuThreshold = this->ThresholdMode == OTSU;
+  options.ThresholdValue = this->ThresholdValue;
+  options.UseSeedPoint = this->UseSeedPoint;
+  std::copy(this->SeedPoint, this->SeedPoint + 3, options.SeedPoint.begin());
+  options.GrowToEdge = this->GrowToEdge;
+  options.EdgeFraction = this->EdgeFraction;
+  options.MaximumGrowth = this->MaximumGrowth;
+  options.FillHoles = this->FillHoles;
+  const std::string ignored =
+    this->UseSeedPoint ? "" : mrnav::IgnoredPoint("SeedPoint", this->SeedPoint, "UseSeedPoint");
+  const bool speaks = group.Rank() == 0; // warnings once, not once per process
+  if (!ignored.empty() && speaks)
+  {
+    vtkWarningMacro("VesselSegmentation: " << ignored);
+  }
   try
   {
-    FloatImage::Pointer image = mrnav::ToITK(input, scalars);
-    // Vesselness: the generalised Frangi measure over the scales (ITK's, with closed-form
-    // eigenvalues; Vesselness.h).
-    mrnav::VesselnessOptions options;
-    options.SigmaMinimum = this->SigmaMinimum;
-    options.SigmaMaximum = this->SigmaMaximum;
-    options.NumberOfSigmaSteps = this->NumberOfSigmaSteps;
-    options.Alpha = this->Alpha;
-    options.Beta = this->Beta;
-    options.Gamma = this->Gamma;
-    options.BrightVessels = this->BrightVessels;
-    options.ScaleVesselness = this->ScaleVesselness;
-    FloatImage::Pointer vesselness = mrnav::Vesselness(image, options,
+    // The input may hold more than was asked for (what an earlier request left upstream).
+    const Box local = slabs.Local();
+    int localExtent[6];
+    for (int c = 0; c < 3; ++c)
+    {
+      localExtent[2 * c] = int(local.Lo[c]) + whole[2 * c];
+      localExtent[2 * c + 1] = int(local.Hi[c]) - 1 + whole[2 * c];
+    }
+    FloatImage::Pointer image = mrnav::ToITK(input, scalars, localExtent);
+    const mrnav::Segmentation result = mrnav::SegmentVessel(slabs, image, options,
       [this](double done)
       {
-        this->UpdateProgress(0.8 * done);
+        this->UpdateProgress(done);
         return !this->GetAbortExecute(); // ParaView's abort: stops after this scale
       });
-
-    // Threshold: Otsu's on the voxels with some vesselness, or the given value.
-    double threshold = this->ThresholdValue;
-    if (this->ThresholdMode == OTSU)
-    {
-      auto positive = itk::BinaryThresholdImageFilter<FloatImage, MaskImage>::New();
-      positive->SetInput(vesselness);
-      positive->SetLowerThreshold(1e-12f);
-      positive->SetInsideValue(1);
-      positive->SetOutsideValue(0);
-      auto otsu = itk::OtsuThresholdImageFilter<FloatImage, MaskImage, MaskImage>::New();
-      otsu->SetInput(vesselness);
-      otsu->SetMaskImage(positive->GetOutput());
-      otsu->SetMaskValue(1);
-      otsu->Update();
-      threshold = otsu->GetThreshold();
-    }
-    auto calculator = itk::MinimumMaximumImageCalculator<FloatImage>::New();
-    calculator->SetImage(vesselness);
-    calculator->Compute();
-    if (!(calculator->GetMaximum() > threshold))
-    {
-      std::ostringstream s;
-      s << "no voxel's vesselness exceeds the threshold " << threshold
-        << ": check BrightVessels and the sigmas against the vessels' size, or lower ThresholdValue.";
-      throw std::invalid_argument(s.str());
-    }
-    auto binary = itk::BinaryThresholdImageFilter<FloatImage, MaskImage>::New();
-    binary->SetInput(vesselness);
-    binary->SetLowerThreshold(static_cast<float>(threshold));
-    binary->SetUpperThreshold(calculator->GetMaximum());
-    binary->SetInsideValue(1);
-    binary->SetOutsideValue(0);
-
-    // The component: the one holding the seed, or the largest (label 1 after relabelling by size).
-    auto components = itk::ConnectedComponentImageFilter<MaskImage, LabelImage>::New();
-    components->SetInput(binary->GetOutput());
-    components->FullyConnectedOn();
-    auto relabel = itk::RelabelComponentImageFilter<LabelImage, LabelImage>::New();
-    relabel->SetInput(components->GetOutput());
-    relabel->Update();
-    unsigned int keep = 1;
-    const std::string ignored =
-      this->UseSeedPoint ? "" : mrnav::IgnoredPoint("SeedPoint", this->SeedPoint, "UseSeedPoint");
-    if (!ignored.empty())
-    {
-      vtkWarningMacro("VesselSegmentation: " << ignored);
-    }
-    if (this->UseSeedPoint)
-    {
-      FloatImage::PointType point;
-      for (int c = 0; c < 3; ++c)
-      {
-        point[c] = this->SeedPoint[c];
-      }
-      FloatImage::IndexType index;
-      const bool inside = image->TransformPhysicalPointToIndex(point, index);
-      keep = inside ? relabel->GetOutput()->GetPixel(index) : 0;
-      if (keep == 0)
-      {
-        std::ostringstream s;
-        s << "SeedPoint (" << point[0] << ", " << point[1] << ", " << point[2] << ") mm is "
-          << (inside ? "not in a vessel" : "outside the image") << "; pick a point inside the lumen.";
-        throw std::invalid_argument(s.str());
-      }
-    }
-    MaskImage::Pointer label = SelectComponent(relabel->GetOutput(), keep);
-    // A plausible label from an image without a vessel (noise, a blank scan): the structure
-    // found barely stands out from the rest.
-    const double contrast = (this->BrightVessels ? 1.0 : -1.0) * mrnav::ContrastToNoise(image, label);
-    if (!(contrast >= LeastContrastToNoise))
+    if (!(result.ContrastToNoise >= LeastContrastToNoise) && speaks)
     {
       vtkWarningMacro("VesselSegmentation: the structure found stands out from the rest of the image by a "
                       "contrast-to-noise ratio of only "
-        << contrast << " (vesselness " << calculator->GetMinimum() << " to " << calculator->GetMaximum()
-        << ", threshold " << threshold
+        << result.ContrastToNoise << " (vesselness " << result.VesselnessMinimum << " to "
+        << result.VesselnessMaximum << ", threshold " << result.Threshold
         << "): the image may hold no vessel, only noise, or a vessel too faint in its noise for a reliable "
            "wall; check the image, BrightVessels and the sigmas against the vessels' size.");
     }
-    this->UpdateProgress(0.85);
-    double lumen = 1.0, background = 0.0;
-    if (this->GrowToEdge)
-    {
-      label = GrowToLumenEdge(image, label, this->EdgeFraction, this->MaximumGrowth, lumen, background);
-    }
-    if (this->FillHoles)
-    {
-      auto fill = itk::BinaryFillholeImageFilter<MaskImage>::New();
-      fill->SetInput(label);
-      fill->SetForegroundValue(1);
-      fill->Update();
-      label = fill->GetOutput();
-    }
-    this->UpdateProgress(0.9);
 
-    // Port 0: Label then Vesselness on the input's grid, this process's piece of it.
-    output->CopyStructure(input);
+    // Port 0: Label then Vesselness on the input's grid, this process's piece of it, from the
+    // slabs that hold it.
+    std::vector<Box> pieces;
+    const std::vector<int> all = mrnav::GatherAll(group, std::vector<int>(piece, piece + 6));
+    for (std::size_t r = 0; r < all.size(); r += 6)
+    {
+      pieces.push_back(ExtentBox(&all[r], whole));
+    }
+    const Box mine = pieces[group.Rank()];
+    auto hand = [&](const auto* slab, auto* array)
+    {
+      array->SetNumberOfTuples(static_cast<vtkIdType>(mine.Count()));
+      mrnav::Redistribute(group, slabs.Slabs, slabs.Slabs, slab, pieces, array->GetPointer(0));
+    };
     output->SetExtent(piece);
+    output->SetOrigin(input->GetOrigin());
+    output->SetSpacing(input->GetSpacing());
+    output->SetDirectionMatrix(input->GetDirectionMatrix());
     vtkNew<vtkUnsignedCharArray> labels;
     labels->SetName("Label");
-    mrnav::CopyExtent(label.GetPointer(), input->GetExtent(), piece, labels.GetPointer());
+    hand(result.Label->GetBufferPointer(), labels.GetPointer());
     vtkNew<vtkFloatArray> measure;
     measure->SetName("Vesselness");
-    mrnav::CopyExtent(vesselness.GetPointer(), input->GetExtent(), piece, measure.GetPointer());
+    hand(result.Vesselness->GetBufferPointer(), measure.GetPointer());
     output->GetPointData()->Initialize();
     output->GetPointData()->SetScalars(labels);
     output->GetPointData()->AddArray(measure);
     output->GetFieldData()->Initialize();
-    if (this->GrowToEdge)
+    if (result.Level)
     {
       // The wall to a fraction of a voxel, for the surface below and Centerline Extraction's radii.
       vtkNew<vtkFloatArray> level;
       level->SetName("LumenLevel");
-      mrnav::CopyExtent(LumenLevel(image, label, lumen, background).GetPointer(), input->GetExtent(), piece,
-        level.GetPointer());
+      hand(result.Level->GetBufferPointer(), level.GetPointer());
       output->GetPointData()->AddArray(level);
       mrnav::AddFieldValue(output->GetFieldData(), "EdgeFraction", this->EdgeFraction);
     }

@@ -15,9 +15,13 @@
  * Alpha = Beta = 0.5, Gamma = 5, ScaleVesselness off and BrightVessels on, the vesselness is
  * VMTK's vmtkimagevesselenhancement (Frangi) with its defaults.
  *
- * In parallel each process asks for the whole image as its ghost region (the threshold, the
- * component and the growth are global), computes the same label, and outputs its own piece of
- * it and the surface of that piece: the label equals one process's, voxel for voxel.
+ * In parallel (pvbatch or pvserver under MPI, one piece per process) the work is spread: each
+ * process asks its input for a slab of the image along z and the few ghost planes that the
+ * growth and the lumen level need (mrnav::GhostPlanes), computes the vesselness with every
+ * Gaussian pass along whole lines (the z passes on slabs along y, exchanged between processes),
+ * reduces Otsu's histogram, the medians and the connected components exactly over the processes,
+ * and hands each process its piece of the result: the label equals one process's, voxel for
+ * voxel, and a process holds about its share of the image rather than all of it.
  */
 #ifndef vtkMRNavVesselSegmentation_h
 #define vtkMRNavVesselSegmentation_h
@@ -101,6 +105,10 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// This process's input extent when the work is spread over the processes (one piece per
+  /// process, at least one z plane each): its slab and ghost planes; false when every process
+  /// takes the whole image.
+  bool SpreadExtent(vtkInformation* input, vtkInformation* output, int extent[6]) const;
 
   double SigmaMinimum = 1.0, SigmaMaximum = 3.0;
   int NumberOfSigmaSteps = 3;

@@ -1,8 +1,8 @@
 #include "Vesselness.h"
 
-#include "itkHessianRecursiveGaussianImageFilter.h"
 #include "itkMultiThreaderBase.h"
 #include "itkProcessObject.h"
+#include "itkRecursiveGaussianImageFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -90,43 +90,132 @@ double TubeMeasure(const std::array<double, 3>& lambda, const VesselnessOptions&
   return options.ScaleVesselness ? measure * l3 : measure;
 }
 
+namespace
+{
+using Order = itk::GaussianOrderEnum;
+
+/// An image of `box`'s size with `spacing` (its origin is of no use to the passes).
+FloatImage::Pointer MakeImage(const Box& box, const FloatImage::SpacingType& spacing)
+{
+  auto image = FloatImage::New();
+  FloatImage::RegionType region;
+  for (int c = 0; c < 3; ++c)
+  {
+    region.SetSize(c, static_cast<itk::SizeValueType>(box.Size(c)));
+  }
+  image->SetRegions(region);
+  image->SetSpacing(spacing);
+  image->Allocate();
+  return image;
+}
+
+/// One scale-normalised recursive Gaussian pass (ITK's, as in its Hessian filter) along `axis`.
+FloatImage::Pointer Pass(FloatImage* image, unsigned int axis, Order order, double sigma)
+{
+  auto pass = itk::RecursiveGaussianImageFilter<FloatImage, FloatImage>::New();
+  pass->SetInput(image);
+  pass->SetDirection(axis);
+  pass->SetOrder(order);
+  pass->SetSigma(sigma);
+  pass->SetNormalizeAcrossScale(true);
+  pass->Update();
+  return pass->GetOutput();
+}
+} // namespace
+
 FloatImage::Pointer Vesselness(
   FloatImage* image, const VesselnessOptions& options, const std::function<bool(double)>& progress)
 {
-  using HessianImage = itk::Image<itk::SymmetricSecondRankTensor<float, 3>, 3>;
-  auto output = FloatImage::New();
+  Processes one;
+  Box whole;
+  for (int c = 0; c < 3; ++c)
+  {
+    whole.Hi[c] = static_cast<long>(image->GetLargestPossibleRegion().GetSize(c));
+  }
+  return Vesselness(one, { whole }, image, options, progress);
+}
+
+FloatImage::Pointer Vesselness(Processes& processes, const std::vector<Box>& slabs, FloatImage* image,
+  const VesselnessOptions& options, const std::function<bool(double)>& progress)
+{
+  const int me = processes.Rank(), count = processes.Count();
+  Box whole;
+  whole.Lo = slabs.front().Lo;
+  whole.Hi = slabs.back().Hi;
+  std::vector<Box> lines(count); // slabs along y: whole lines along z
+  for (int r = 0; r < count; ++r)
+  {
+    lines[r] = Slab(whole, 1, r, count);
+  }
+  const Box& mine = slabs[me];
+  const FloatImage::SpacingType spacing = image->GetSpacing();
+  FloatImage::Pointer input = MakeImage(lines[me], spacing);
+  Redistribute(processes, slabs, slabs, image->GetBufferPointer(), lines, input->GetBufferPointer());
+
+  auto output = MakeImage(mine, spacing);
   output->CopyInformation(image);
-  output->SetRegions(image->GetLargestPossibleRegion());
-  output->Allocate();
   output->FillBuffer(0.0f);
   const std::vector<double> scales = VesselnessScales(options);
+  const double sign = options.BrightVessels ? 1.0 : -1.0;
   for (std::size_t k = 0; k < scales.size(); ++k)
   {
-    auto hessian = itk::HessianRecursiveGaussianImageFilter<FloatImage, HessianImage>::New();
-    hessian->SetInput(image);
-    hessian->SetSigma(scales[k]);
-    hessian->SetNormalizeAcrossScale(true); // as ITK's multi-scale filter: comparable over scales
-    hessian->Update();
-    const auto* h = hessian->GetOutput()->GetBufferPointer();
-    float* v = output->GetBufferPointer();
-    const itk::SizeValueType count = image->GetLargestPossibleRegion().GetNumberOfPixels();
-    const double sign = options.BrightVessels ? 1.0 : -1.0;
-    itk::MultiThreaderBase::New()->ParallelizeArray(
-      0, count,
-      [&](itk::SizeValueType i)
+    const double sigma = scales[k];
+    // Along z, on whole z lines, then back to this process's z slab: I, dI/dz, d2I/dz2.
+    FloatImage::Pointer along[3];
+    for (int order = 0; order < 3; ++order)
+    {
+      FloatImage::Pointer z = lines[me].Empty() ? nullptr : Pass(input, 2, Order(order), sigma);
+      along[order] = MakeImage(mine, spacing);
+      Redistribute(processes, lines, lines, z ? z->GetBufferPointer() : nullptr, slabs,
+        along[order]->GetBufferPointer());
+    }
+    if (!mine.Empty())
+    {
+      // Then along y and x: the six second derivatives (xx, xy, xz, yy, yz, zz) of the Hessian,
+      // each as soon as its parts are there, so that few images are alive at once.
+      FloatImage::Pointer h[6];
+      h[5] = Pass(Pass(along[2], 1, Order::ZeroOrder, sigma), 0, Order::ZeroOrder, sigma);
+      along[2] = nullptr;
+      h[2] = Pass(Pass(along[1], 1, Order::ZeroOrder, sigma), 0, Order::FirstOrder, sigma);
+      h[4] = Pass(Pass(along[1], 1, Order::FirstOrder, sigma), 0, Order::ZeroOrder, sigma);
+      along[1] = nullptr;
+      h[0] = Pass(Pass(along[0], 1, Order::ZeroOrder, sigma), 0, Order::SecondOrder, sigma);
+      h[1] = Pass(Pass(along[0], 1, Order::FirstOrder, sigma), 0, Order::FirstOrder, sigma);
+      h[3] = Pass(Pass(along[0], 1, Order::SecondOrder, sigma), 0, Order::ZeroOrder, sigma);
+      along[0] = nullptr;
+      // ITK's passes differentiate per voxel; its Hessian filter divides by the spacings.
+      const float* t[6];
+      double scale[6];
+      const int axes[6][2] = { { 0, 0 }, { 0, 1 }, { 0, 2 }, { 1, 1 }, { 1, 2 }, { 2, 2 } };
+      for (int c = 0; c < 6; ++c)
       {
-        const auto& t = h[i]; // xx, xy, xz, yy, yz, zz
-        // A bright tube's trace is negative (two large negative eigenvalues): skip the rest.
-        if (sign * (t[0] + t[3] + t[5]) >= 0.0)
+        t[c] = h[c]->GetBufferPointer();
+        scale[c] = spacing[axes[c][0]] * spacing[axes[c][1]];
+      }
+      float* v = output->GetBufferPointer();
+      itk::MultiThreaderBase::New()->ParallelizeArray(
+        0, mine.Count(),
+        [&](itk::SizeValueType i)
         {
-          return;
-        }
-        const double measure =
-          TubeMeasure(SymmetricEigenvaluesByMagnitude(t[0], t[1], t[2], t[3], t[4], t[5]), options);
-        v[i] = std::max(v[i], static_cast<float>(measure));
-      },
-      nullptr);
-    if (progress && !progress(double(k + 1) / scales.size()))
+          // A bright tube's trace is negative (two large negative eigenvalues): skip the rest.
+          float e[6];
+          for (int c = 0; c < 6; ++c)
+          {
+            e[c] = static_cast<float>(t[c][i] / scale[c]);
+          }
+          if (sign * (e[0] + e[3] + e[5]) >= 0.0)
+          {
+            return;
+          }
+          const double measure =
+            TubeMeasure(SymmetricEigenvaluesByMagnitude(e[0], e[1], e[2], e[3], e[4], e[5]), options);
+          v[i] = std::max(v[i], static_cast<float>(measure));
+        },
+        nullptr);
+    }
+    const char go = !progress || progress(double(k + 1) / scales.size());
+    const std::vector<char> all = GatherAll(processes, std::vector<char>{ go });
+    if (std::find(all.begin(), all.end(), 0) != all.end())
     {
       throw itk::ProcessAborted(__FILE__, __LINE__);
     }

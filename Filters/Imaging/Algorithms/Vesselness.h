@@ -4,6 +4,8 @@
 // and the voxels whose Hessian cannot describe a tube skipped.
 #pragma once
 
+#include "Distribution.h"
+
 #include "itkImage.h"
 
 #include <array>
@@ -39,7 +41,16 @@ double TubeMeasure(const std::array<double, 3>& lambda, const VesselnessOptions&
 
 /// The vesselness of `image` (spacing in mm): the largest measure over the scales of Hessians of
 /// scale-normalised Gaussian derivatives. `progress` (0..1), when set, is told after each scale
-/// and returns false to stop (the result is then null).
+/// and returns false to stop (ITK's ProcessAborted is then thrown).
 FloatImage::Pointer Vesselness(
   FloatImage* image, const VesselnessOptions& options, const std::function<bool(double)>& progress = nullptr);
+
+/// The same of an image spread over processes in slabs along z: process r holds the voxels of
+/// `slabs[r]` (disjoint, together the whole image) in `image` (of that size, with the image's
+/// spacing) and gets their vesselness. Each recursive Gaussian pass runs along whole lines of the
+/// image — the z passes on slabs along y, which the image is redistributed to, the y and x passes
+/// on the z slabs — so the result is the one-process result, voxel for voxel, at any number of
+/// processes. A stop asked for on any process stops all of them.
+FloatImage::Pointer Vesselness(Processes& processes, const std::vector<Box>& slabs, FloatImage* image,
+  const VesselnessOptions& options, const std::function<bool(double)>& progress = nullptr);
 } // namespace mrnav

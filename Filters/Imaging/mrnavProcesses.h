@@ -1,0 +1,100 @@
+// The processes of ParaView's controller (pvbatch or pvserver under MPI; one process in a
+// built-in session) for the imaging algorithms, which know them only as mrnav::Processes.
+#ifndef mrnavProcesses_h
+#define mrnavProcesses_h
+
+#include "Distribution.h"
+
+#include "vtkMultiProcessController.h"
+
+#include <numeric>
+#include <vector>
+
+namespace mrnav
+{
+class ControllerProcesses final : public Processes
+{
+public:
+  explicit ControllerProcesses(vtkMultiProcessController* controller)
+    : Controller(controller)
+  {
+  }
+
+  int Rank() const override { return this->Controller ? this->Controller->GetLocalProcessId() : 0; }
+  int Count() const override { return this->Controller ? this->Controller->GetNumberOfProcesses() : 1; }
+
+  std::vector<std::vector<char>> AllGather(std::vector<char> mine) override
+  {
+    const int n = this->Count();
+    if (n == 1)
+    {
+      return { std::move(mine) };
+    }
+    vtkIdType length = static_cast<vtkIdType>(mine.size());
+    std::vector<vtkIdType> lengths(n, 0), offsets(n, 0);
+    this->Controller->AllGather(&length, lengths.data(), 1);
+    std::partial_sum(lengths.begin(), lengths.end() - 1, offsets.begin() + 1);
+    std::vector<char> all(std::size_t(offsets.back() + lengths.back()) + 1); // + 1: never empty
+    mine.push_back(0);
+    this->Controller->AllGatherV(mine.data(), all.data(), length, lengths.data(), offsets.data());
+    std::vector<std::vector<char>> parts(n);
+    for (int r = 0; r < n; ++r)
+    {
+      parts[r].assign(all.begin() + offsets[r], all.begin() + offsets[r] + lengths[r]);
+    }
+    return parts;
+  }
+
+  std::vector<std::vector<char>> AllToAll(std::vector<std::vector<char>> out) override
+  {
+    // Pairwise, each process taking its partners in rank order and the lower rank of a pair
+    // sending first: no cycle of processes waiting on each other can form.
+    const int me = this->Rank(), n = this->Count();
+    std::vector<std::vector<char>> in(n);
+    for (int other = 0; other < n; ++other)
+    {
+      if (other == me)
+      {
+        in[me] = std::move(out[me]);
+        continue;
+      }
+      auto send = [&]
+      {
+        const vtkIdType length = static_cast<vtkIdType>(out[other].size());
+        this->Controller->Send(&length, 1, other, LengthTag);
+        if (length > 0)
+        {
+          this->Controller->Send(out[other].data(), length, other, DataTag);
+        }
+      };
+      auto receive = [&]
+      {
+        vtkIdType length = 0;
+        this->Controller->Receive(&length, 1, other, LengthTag);
+        in[other].resize(std::size_t(length));
+        if (length > 0)
+        {
+          this->Controller->Receive(in[other].data(), length, other, DataTag);
+        }
+      };
+      if (me < other)
+      {
+        send();
+        receive();
+      }
+      else
+      {
+        receive();
+        send();
+      }
+    }
+    return in;
+  }
+
+private:
+  static constexpr int LengthTag = 7301, DataTag = 7302;
+  vtkMultiProcessController* Controller;
+};
+} // namespace mrnav
+
+#endif
