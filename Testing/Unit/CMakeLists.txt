@@ -24,8 +24,11 @@ target_link_libraries(MRNavControllerSuiteTests PRIVATE MRNavControllerSuite GTe
 gtest_discover_tests(MRNavControllerSuiteTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The imaging algorithms (ITK, no VTK) on small synthetic images.
-add_executable(MRNavImagingAlgorithmsTests TestImagingAlgorithms.cxx TestLumenWall.cxx TestVesselness.cxx)
-target_link_libraries(MRNavImagingAlgorithmsTests PRIVATE MRNavImagingAlgorithms GTest::gtest GTest::gtest_main)
+find_package(Threads REQUIRED)
+add_executable(MRNavImagingAlgorithmsTests TestImagingAlgorithms.cxx TestLumenWall.cxx TestSpreadSegmentation.cxx
+  TestVesselness.cxx)
+target_link_libraries(MRNavImagingAlgorithmsTests PRIVATE MRNavImagingAlgorithms MRNavCore Threads::Threads GTest::gtest
+  GTest::gtest_main)
 target_include_directories(MRNavImagingAlgorithmsTests PRIVATE ../Support)
 gtest_discover_tests(MRNavImagingAlgorithmsTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -269,7 +269,15 @@ MaskImage::Pointer ComponentMask(const Spread& s, const Components& c, std::uint
 }
 
 /// The distance (mm) outside a mask to its nearest voxel (ITK's signed Maurer map, outside
-/// positive), over the mask's box.
+/// positive), over the mask's box. Compared with a bound through `Within`: a distance of a whole
+/// number of voxels, computed from another box's origin, differs in its last bits, and a bound of
+/// as many voxels (2 mm at 0.5 mm voxels) would then fall on either side of it.
+
+bool Within(float distance, double bound)
+{
+  return distance <= bound * (1.0 + 1e-5);
+}
+
 FloatImage::Pointer DistanceOutside(MaskImage* mask)
 {
   auto map = itk::SignedMaurerDistanceMapImageFilter<MaskImage, FloatImage>::New();
@@ -341,7 +349,7 @@ double SpreadOtsu(const Spread& s, FloatImage* vesselness)
   auto otsu = itk::OtsuThresholdCalculator<Histogram, double>::New();
   otsu->SetInput(histogram);
   otsu->Update();
-  return otsu->GetThreshold();
+  return static_cast<float>(otsu->GetThreshold()); // as ITK's filter gives it, in the image's type
 }
 } // namespace
 
@@ -396,7 +404,7 @@ MaskImage::Pointer GrowToLumenEdge(const Spread& s, FloatImage* image, MaskImage
     [&](long, long, long, std::size_t o, std::size_t m)
     {
       const bool lumenLike = bright ? intensity[o] >= edge : intensity[o] <= edge;
-      candidate[m] = lumenLike && distance[o] <= growth;
+      candidate[m] = lumenLike && Within(distance[o], growth);
     });
   const Components components = SpreadComponents(s, candidates, true);
   std::vector<std::uint64_t> overlap(components.Count, 0);
@@ -492,7 +500,7 @@ FloatImage::Pointer LumenLevel(
   blur->Update();
   const float* intensity = blur->GetOutput()->GetBufferPointer();
   const double shell = SpreadMedian(s, image->GetBufferPointer(),
-    [&](std::size_t o) { return outside[o] > 2.0 * voxel && outside[o] <= 4.0 * voxel; });
+    [&](std::size_t o) { return !Within(outside[o], 2.0 * voxel) && Within(outside[o], 4.0 * voxel); });
   if (std::isfinite(shell) && std::abs(lumen - shell) > 0.25 * std::abs(lumen - background))
   {
     background = shell; // else the shell is mostly other vessels: keep the image's background
