@@ -62,6 +62,8 @@ mrnav_add_pvpython_test(MPI.EnsembleStudyParallel MPI/TestEnsembleStudyParallel.
 set_tests_properties(Python.EnsembleStudy PROPERTIES FIXTURES_SETUP ensemble_serial)
 set_tests_properties(MPI.EnsembleStudyParallel PROPERTIES FIXTURES_REQUIRED ensemble_serial)
 mrnav_add_pvpython_test(MPI.ImagingParallel MPI/TestImagingParallel.py LABELS mpi MPI 2)
+mrnav_add_pvpython_test(MPI.SegmentationSpread MPI/TestSegmentationSpread.py LABELS mpi)
+set_tests_properties(MPI.SegmentationSpread PROPERTIES PROCESSORS 2)
 # pvpython connected to `mpiexec -n 2 pvserver` (started by the test on a free port).
 mrnav_add_pvpython_test(MPI.ClientServer MPI/TestClientServer.py LABELS mpi)
 set_tests_properties(MPI.ClientServer PROPERTIES PROCESSORS 2)

@@ -4,7 +4,6 @@
 #include "itkHistogram.h"
 #include "itkOtsuThresholdCalculator.h"
 #include "itkSignedMaurerDistanceMapImageFilter.h"
-#include "itkSmoothingRecursiveGaussianImageFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -41,11 +40,9 @@ long GhostPlanes(const FloatImage::SpacingType& spacing, const SegmentationOptio
 {
   const double z = spacing[2];
   const double largest = std::max({ spacing[0], spacing[1], spacing[2] });
-  const double smallest = std::min({ spacing[0], spacing[1], spacing[2] });
-  // The growth reaches MaximumGrowth from the core; the lumen level's shell 4 voxels beyond the
-  // label; its blur (half a voxel, recursive) falls below float precision within 9 voxels.
-  const double reach =
-    std::max({ options.GrowToEdge ? options.MaximumGrowth : 0.0, 4.0 * largest, 9.0 * smallest });
+  // The growth reaches MaximumGrowth from the core, the lumen level's shell 4 voxels beyond the
+  // label (its blur runs along whole lines, as the vesselness does).
+  const double reach = std::max(options.GrowToEdge ? options.MaximumGrowth : 0.0, 4.0 * largest);
   return static_cast<long>(std::ceil(reach / z)) + 1;
 }
 
@@ -494,11 +491,9 @@ FloatImage::Pointer LumenLevel(
   const double voxel = std::max({ spacing[0], spacing[1], spacing[2] });
   // Half a voxel of Gaussian blur takes most of the noise out of where the wall is crossed and
   // moves a wall of radius R by sigma^2 / 2R (0.02 mm for 2 mm at 0.5 mm voxels).
-  auto blur = itk::SmoothingRecursiveGaussianImageFilter<FloatImage, FloatImage>::New();
-  blur->SetInput(image);
-  blur->SetSigma(0.5 * std::min({ spacing[0], spacing[1], spacing[2] }));
-  blur->Update();
-  const float* intensity = blur->GetOutput()->GetBufferPointer();
+  const FloatImage::Pointer blurred = SpreadSmoothing(*s.Group, s.Slabs, MineOf<float>(s, image, image),
+    0.5 * std::min({ spacing[0], spacing[1], spacing[2] }));
+  const float* intensity = blurred->GetBufferPointer(); // over the slab
   const double shell = SpreadMedian(s, image->GetBufferPointer(),
     [&](std::size_t o) { return !Within(outside[o], 2.0 * voxel) && Within(outside[o], 4.0 * voxel); });
   if (std::isfinite(shell) && std::abs(lumen - shell) > 0.25 * std::abs(lumen - background))
@@ -527,7 +522,7 @@ FloatImage::Pointer LumenLevel(
       }
       out[m] = inside == 0              ? 0.0f
         : inside == neighbours && in[o] ? 1.0f
-                                        : static_cast<float>((intensity[o] - background) * scale);
+                                        : static_cast<float>((intensity[m] - background) * scale);
     });
   return level;
 }

@@ -121,6 +121,47 @@ FloatImage::Pointer Pass(FloatImage* image, unsigned int axis, Order order, doub
   pass->Update();
   return pass->GetOutput();
 }
+
+/// An image spread in z slabs, and its copy redistributed to slabs along y (whole z lines),
+/// where the z passes run.
+class ZLines
+{
+public:
+  ZLines(Processes& processes, const std::vector<Box>& slabs, FloatImage* image)
+    : Group(processes)
+    , Slabs(slabs)
+    , Spacing(image->GetSpacing())
+  {
+    Box whole;
+    whole.Lo = slabs.front().Lo;
+    whole.Hi = slabs.back().Hi;
+    for (int r = 0; r < processes.Count(); ++r)
+    {
+      this->Lines.push_back(Slab(whole, 1, r, processes.Count()));
+    }
+    this->Input = MakeImage(this->Lines[processes.Rank()], this->Spacing);
+    Redistribute(
+      processes, slabs, slabs, image->GetBufferPointer(), this->Lines, this->Input->GetBufferPointer());
+  }
+
+  /// The pass of `order` along z, back on this process's z slab.
+  FloatImage::Pointer Pass(Order order, double sigma) const
+  {
+    const Box& lines = this->Lines[this->Group.Rank()];
+    FloatImage::Pointer z = lines.Empty() ? nullptr : mrnav::Pass(this->Input, 2, order, sigma);
+    FloatImage::Pointer mine = MakeImage(this->Slabs[this->Group.Rank()], this->Spacing);
+    Redistribute(this->Group, this->Lines, this->Lines, z ? z->GetBufferPointer() : nullptr, this->Slabs,
+      mine->GetBufferPointer());
+    return mine;
+  }
+
+private:
+  Processes& Group;
+  const std::vector<Box>& Slabs;
+  const FloatImage::SpacingType Spacing;
+  std::vector<Box> Lines;
+  FloatImage::Pointer Input;
+};
 } // namespace
 
 FloatImage::Pointer Vesselness(
@@ -135,23 +176,26 @@ FloatImage::Pointer Vesselness(
   return Vesselness(one, { whole }, image, options, progress);
 }
 
+FloatImage::Pointer SpreadSmoothing(
+  Processes& processes, const std::vector<Box>& slabs, FloatImage* image, double sigma)
+{
+  const ZLines lines(processes, slabs, image);
+  FloatImage::Pointer z = lines.Pass(Order::ZeroOrder, sigma);
+  if (slabs[processes.Rank()].Empty())
+  {
+    return z;
+  }
+  FloatImage::Pointer smooth = Pass(Pass(z, 1, Order::ZeroOrder, sigma), 0, Order::ZeroOrder, sigma);
+  smooth->CopyInformation(image);
+  return smooth;
+}
+
 FloatImage::Pointer Vesselness(Processes& processes, const std::vector<Box>& slabs, FloatImage* image,
   const VesselnessOptions& options, const std::function<bool(double)>& progress)
 {
-  const int me = processes.Rank(), count = processes.Count();
-  Box whole;
-  whole.Lo = slabs.front().Lo;
-  whole.Hi = slabs.back().Hi;
-  std::vector<Box> lines(count); // slabs along y: whole lines along z
-  for (int r = 0; r < count; ++r)
-  {
-    lines[r] = Slab(whole, 1, r, count);
-  }
-  const Box& mine = slabs[me];
+  const Box& mine = slabs[processes.Rank()];
   const FloatImage::SpacingType spacing = image->GetSpacing();
-  FloatImage::Pointer input = MakeImage(lines[me], spacing);
-  Redistribute(processes, slabs, slabs, image->GetBufferPointer(), lines, input->GetBufferPointer());
-
+  const ZLines lines(processes, slabs, image);
   auto output = MakeImage(mine, spacing);
   output->CopyInformation(image);
   output->FillBuffer(0.0f);
@@ -164,10 +208,7 @@ FloatImage::Pointer Vesselness(Processes& processes, const std::vector<Box>& sla
     FloatImage::Pointer along[3];
     for (int order = 0; order < 3; ++order)
     {
-      FloatImage::Pointer z = lines[me].Empty() ? nullptr : Pass(input, 2, Order(order), sigma);
-      along[order] = MakeImage(mine, spacing);
-      Redistribute(processes, lines, lines, z ? z->GetBufferPointer() : nullptr, slabs,
-        along[order]->GetBufferPointer());
+      along[order] = lines.Pass(Order(order), sigma);
     }
     if (!mine.Empty())
     {

@@ -53,4 +53,9 @@ FloatImage::Pointer Vesselness(
 /// processes. A stop asked for on any process stops all of them.
 FloatImage::Pointer Vesselness(Processes& processes, const std::vector<Box>& slabs, FloatImage* image,
   const VesselnessOptions& options, const std::function<bool(double)>& progress = nullptr);
+
+/// The Gaussian smoothing of `sigma` mm (ITK's recursive passes along x, y and z) of an image
+/// spread as for the vesselness, the same at any number of processes.
+FloatImage::Pointer SpreadSmoothing(
+  Processes& processes, const std::vector<Box>& slabs, FloatImage* image, double sigma);
 } // namespace mrnav
