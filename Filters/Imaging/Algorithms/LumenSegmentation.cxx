@@ -73,10 +73,14 @@ typename ImageOf<T>::Pointer ImageOver(const Box& box, const Frame* like, const 
   return image;
 }
 
-/// An image of this process's slab copied from one over its local box.
+/// An image of this process's slab from one over its local box (the same when they are equal).
 template <class T>
 typename ImageOf<T>::Pointer MineOf(const Spread& s, ImageOf<T>* local, const FloatImage* frame)
 {
+  if (s.Mine() == s.Local())
+  {
+    return local;
+  }
   auto mine = ImageOver<T>(s.Mine(), frame, s.Local());
   CopyRegion(local->GetBufferPointer(), s.Local(), mine->GetBufferPointer(), s.Mine(), s.Mine());
   return mine;

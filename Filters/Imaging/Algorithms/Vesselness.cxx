@@ -210,20 +210,29 @@ FloatImage::Pointer Vesselness(Processes& processes, const std::vector<Box>& sla
     {
       along[order] = lines.Pass(Order(order), sigma);
     }
-    if (!mine.Empty())
+    // Then along y and x, which need whole x and y lines only, a few z planes at a time (so that
+    // the Hessian is never whole): its six second derivatives (xx, xy, xz, yy, yz, zz) and the
+    // measure.
+    const std::size_t plane = std::size_t(mine.Size(0) * mine.Size(1));
+    const long chunk = std::max(1L, long((std::size_t(1) << 21) / std::max<std::size_t>(1, plane)));
+    for (long z0 = 0; z0 < mine.Size(2); z0 += chunk)
     {
-      // Then along y and x: the six second derivatives (xx, xy, xz, yy, yz, zz) of the Hessian,
-      // each as soon as its parts are there, so that few images are alive at once.
+      Box part;
+      part.Hi = { mine.Size(0), mine.Size(1), std::min(chunk, mine.Size(2) - z0) };
+      FloatImage::Pointer a[3];
+      for (int order = 0; order < 3; ++order)
+      {
+        a[order] = MakeImage(part, spacing);
+        std::copy_n(
+          along[order]->GetBufferPointer() + z0 * plane, part.Count(), a[order]->GetBufferPointer());
+      }
       FloatImage::Pointer h[6];
-      h[5] = Pass(Pass(along[2], 1, Order::ZeroOrder, sigma), 0, Order::ZeroOrder, sigma);
-      along[2] = nullptr;
-      h[2] = Pass(Pass(along[1], 1, Order::ZeroOrder, sigma), 0, Order::FirstOrder, sigma);
-      h[4] = Pass(Pass(along[1], 1, Order::FirstOrder, sigma), 0, Order::ZeroOrder, sigma);
-      along[1] = nullptr;
-      h[0] = Pass(Pass(along[0], 1, Order::ZeroOrder, sigma), 0, Order::SecondOrder, sigma);
-      h[1] = Pass(Pass(along[0], 1, Order::FirstOrder, sigma), 0, Order::FirstOrder, sigma);
-      h[3] = Pass(Pass(along[0], 1, Order::SecondOrder, sigma), 0, Order::ZeroOrder, sigma);
-      along[0] = nullptr;
+      h[0] = Pass(Pass(a[0], 1, Order::ZeroOrder, sigma), 0, Order::SecondOrder, sigma);
+      h[1] = Pass(Pass(a[0], 1, Order::FirstOrder, sigma), 0, Order::FirstOrder, sigma);
+      h[2] = Pass(Pass(a[1], 1, Order::ZeroOrder, sigma), 0, Order::FirstOrder, sigma);
+      h[3] = Pass(Pass(a[0], 1, Order::SecondOrder, sigma), 0, Order::ZeroOrder, sigma);
+      h[4] = Pass(Pass(a[1], 1, Order::FirstOrder, sigma), 0, Order::ZeroOrder, sigma);
+      h[5] = Pass(Pass(a[2], 1, Order::ZeroOrder, sigma), 0, Order::ZeroOrder, sigma);
       // ITK's passes differentiate per voxel; its Hessian filter divides by the spacings.
       const float* t[6];
       double scale[6];
@@ -233,17 +242,17 @@ FloatImage::Pointer Vesselness(Processes& processes, const std::vector<Box>& sla
         t[c] = h[c]->GetBufferPointer();
         scale[c] = spacing[axes[c][0]] * spacing[axes[c][1]];
       }
-      float* v = output->GetBufferPointer();
+      float* v = output->GetBufferPointer() + z0 * plane;
       itk::MultiThreaderBase::New()->ParallelizeArray(
-        0, mine.Count(),
+        0, part.Count(),
         [&](itk::SizeValueType i)
         {
-          // A bright tube's trace is negative (two large negative eigenvalues): skip the rest.
           float e[6];
           for (int c = 0; c < 6; ++c)
           {
             e[c] = static_cast<float>(t[c][i] / scale[c]);
           }
+          // A bright tube's trace is negative (two large negative eigenvalues): skip the rest.
           if (sign * (e[0] + e[3] + e[5]) >= 0.0)
           {
             return;
