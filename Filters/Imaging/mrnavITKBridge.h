@@ -25,12 +25,10 @@ namespace mrnav
 {
 using FloatImage = itk::Image<float, 3>;
 
-/// A float ITK image of the first component of `scalars` on `image`'s grid (a copy), of the part
-/// `extent` of it (by default all of it).
-inline FloatImage::Pointer ToITK(vtkImageData* image, vtkDataArray* scalars, const int* extent = nullptr)
+/// A float ITK image (allocated, not filled) of the part `extent` of `image`'s grid, in its
+/// physical frame.
+inline FloatImage::Pointer ImageOfExtent(vtkImageData* image, const int extent[6])
 {
-  const int* held = image->GetExtent();
-  extent = extent ? extent : held;
   auto out = FloatImage::New();
   FloatImage::RegionType region;
   for (int c = 0; c < 3; ++c)
@@ -54,6 +52,16 @@ inline FloatImage::Pointer ToITK(vtkImageData* image, vtkDataArray* scalars, con
   }
   out->SetDirection(direction);
   out->Allocate();
+  return out;
+}
+
+/// A float ITK image of the first component of `scalars` on `image`'s grid (a copy), of the part
+/// `extent` of it (by default all of it).
+inline FloatImage::Pointer ToITK(vtkImageData* image, vtkDataArray* scalars, const int* extent = nullptr)
+{
+  const int* held = image->GetExtent();
+  extent = extent ? extent : held;
+  FloatImage::Pointer out = ImageOfExtent(image, extent);
   float* buffer = out->GetBufferPointer();
   const vtkIdType nx = held[1] - held[0] + 1, ny = held[3] - held[2] + 1;
   for (int k = extent[4]; k <= extent[5]; ++k)

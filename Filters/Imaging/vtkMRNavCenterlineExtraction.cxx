@@ -3,6 +3,7 @@
 #include "CenterlinePaths.h"
 #include "LumenWall.h"
 #include "mrnavITKBridge.h"
+#include "mrnavProcesses.h"
 
 #include "itkBinaryThresholdImageFilter.h"
 #include "itkDanielssonDistanceMapImageFilter.h"
@@ -61,55 +62,156 @@ int vtkMRNavCenterlineExtraction::FillInputPortInformation(int, vtkInformation* 
   return 1;
 }
 
-int vtkMRNavCenterlineExtraction::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+namespace
 {
-  mrnav::RequestWholeInput(inputVector[0]->GetInformationObject(0));
+using mrnav::Box;
+
+/// True when the lines are computed by all the processes together: one piece per process.
+bool Spread(vtkInformation* output)
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int processes = controller ? controller->GetNumberOfProcesses() : 1;
+  return processes > 1 && output->Has(Pipeline::UPDATE_NUMBER_OF_PIECES()) &&
+    output->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()) == processes &&
+    output->Get(Pipeline::UPDATE_PIECE_NUMBER()) == controller->GetLocalProcessId();
+}
+
+Box ExtentBox(const int extent[6], const int whole[6])
+{
+  Box box;
+  for (int c = 0; c < 3; ++c)
+  {
+    box.Lo[c] = extent[2 * c] - whole[2 * c];
+    box.Hi[c] = extent[2 * c + 1] - whole[2 * c] + 1;
+  }
+  return box;
+}
+} // namespace
+
+int vtkMRNavCenterlineExtraction::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* input = inputVector[0]->GetInformationObject(0);
+  vtkInformation* output = outputVector->GetInformationObject(0);
+  if (Spread(output))
+  {
+    // This process's piece of the label, as the segmentation spreads it.
+    int whole[6], piece[6];
+    input->Get(Pipeline::WHOLE_EXTENT(), whole);
+    mrnav::RequestedPiece(output, whole, piece);
+    input->Set(Pipeline::UPDATE_EXTENT(), piece, 6);
+    input->Set(Pipeline::UPDATE_PIECE_NUMBER(), output->Get(Pipeline::UPDATE_PIECE_NUMBER()));
+    input->Set(Pipeline::UPDATE_NUMBER_OF_PIECES(), output->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()));
+    input->Set(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+  else
+  {
+    mrnav::RequestWholeInput(input);
+  }
   return 1;
 }
 
 int vtkMRNavCenterlineExtraction::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
-  if (outputVector->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const bool spread = Spread(outInfo);
+  if (!spread && outInfo->Get(Pipeline::UPDATE_PIECE_NUMBER()) > 0)
   {
     return 1; // the lines are process 0's; the others would only repeat them
   }
+  mrnav::ControllerProcesses many(vtkMultiProcessController::GetGlobalController());
+  mrnav::Processes one;
+  mrnav::Processes& group = spread ? static_cast<mrnav::Processes&>(many) : one;
   vtkDataArray* labels = input ? input->GetPointData()->GetArray("Label") : nullptr;
   if (!labels && input)
   {
     labels = input->GetPointData()->GetScalars();
   }
-  if (!labels)
+  int whole[6] = { 0, -1, 0, -1, 0, -1 };
+  inputVector[0]->GetInformationObject(0)->Get(Pipeline::WHOLE_EXTENT(), whole);
+  const Box held = input ? ExtentBox(input->GetExtent(), whole) : Box();
+  // A label is 0 (background) and 1 (lumen): anything else gives plausible nonsense (the raw
+  // angiogram connected directly reads as one lumen filling the image). The counts and the
+  // lumen's bounding box are over this process's piece, then over all (pieces that share a
+  // boundary plane count it twice, which none of the checks below minds).
+  enum Tally
+  {
+    Missing,
+    Lumen,
+    Background,
+    Invalid,
+    Largest,
+    Low,
+    High = Low + 3,
+    Count = High + 3
+  };
+  std::vector<double> tally(Count, 0.0);
+  std::fill(tally.begin() + Low, tally.begin() + High, HUGE_VAL);
+  std::fill(tally.begin() + High, tally.end(), -HUGE_VAL);
+  tally[Missing] = labels ? 0.0 : 1.0;
+  const vtkIdType nx = held.Size(0), ny = held.Size(1);
+  for (vtkIdType i = 0, n = labels ? labels->GetNumberOfTuples() : 0; i < n; ++i)
+  {
+    const double value = labels->GetComponent(i, 0);
+    if (!std::isfinite(value))
+    {
+      tally[Invalid] += 1.0;
+      continue;
+    }
+    tally[Largest] = std::max(tally[Largest], value);
+    if (value > 0.5)
+    {
+      tally[Lumen] += 1.0;
+      const double at[3] = { double(held.Lo[0] + i % nx), double(held.Lo[1] + i / nx % ny),
+        double(held.Lo[2] + i / (nx * ny)) };
+      for (int c = 0; c < 3; ++c)
+      {
+        tally[Low + c] = std::min(tally[Low + c], at[c]);
+        tally[High + c] = std::max(tally[High + c], at[c]);
+      }
+    }
+    else
+    {
+      tally[Background] += 1.0;
+    }
+  }
+  const std::vector<double> tallies = mrnav::GatherAll(group, tally);
+  std::copy(tallies.begin(), tallies.begin() + Count, tally.begin()); // process 0's, then the others'
+  for (std::size_t r = Count; r < tallies.size(); r += Count)
+  {
+    for (int t = Missing; t <= Invalid; ++t)
+    {
+      tally[t] += tallies[r + t];
+    }
+    tally[Largest] = std::max(tally[Largest], tallies[r + Largest]);
+    for (int c = 0; c < 3; ++c)
+    {
+      tally[Low + c] = std::min(tally[Low + c], tallies[r + Low + c]);
+      tally[High + c] = std::max(tally[High + c], tallies[r + High + c]);
+    }
+  }
+  const double lumen = tally[Lumen], background = tally[Background], invalid = tally[Invalid],
+               largest = tally[Largest];
+  const std::string name = labels && labels->GetName() ? labels->GetName() : "scalars";
+  if (tally[Missing] > 0.0)
   {
     vtkErrorMacro(
       "CenterlineExtraction: the input has no label array: connect VesselSegmentation's label image.");
     return 1;
   }
-  // A label is 0 (background) and 1 (lumen): anything else gives plausible nonsense (the raw
-  // angiogram connected directly reads as one lumen filling the image).
-  vtkIdType lumen = 0, background = 0, invalid = 0;
-  double largest = 0.0;
-  for (vtkIdType i = 0, n = labels->GetNumberOfTuples(); i < n; ++i)
-  {
-    const double value = labels->GetComponent(i, 0);
-    if (!std::isfinite(value))
-    {
-      ++invalid;
-      continue;
-    }
-    largest = std::max(largest, value);
-    ++(value > 0.5 ? lumen : background);
-  }
-  const std::string name = labels->GetName() ? labels->GetName() : "scalars";
   if (invalid > 0 || largest > 1.5)
   {
     vtkErrorMacro("CenterlineExtraction: the input's '"
-      << name << "' is not a label of 0 and 1 (" << invalid << " NaN or infinite voxels, largest value "
-      << largest << "): connect the Vessel Segmentation's output, not the angiogram itself.");
+      << name << "' is not a label of 0 and 1 (" << vtkIdType(invalid)
+      << " NaN or infinite voxels, largest value " << largest
+      << "): connect the Vessel Segmentation's output, not the angiogram itself.");
     return 1;
   }
   if (background == 0)
@@ -128,7 +230,7 @@ int vtkMRNavCenterlineExtraction::RequestData(
   if (lumen < 8)
   {
     vtkErrorMacro("CenterlineExtraction: the label holds "
-      << lumen
+      << vtkIdType(lumen)
       << " lumen voxels, too few for a centerline (at least 8): "
          "check the segmentation's seed point and threshold.");
     return 1;
@@ -139,9 +241,61 @@ int vtkMRNavCenterlineExtraction::RequestData(
       << this->CostPower << "; it must be a finite power >= 0 (2 by default).");
     return 1;
   }
+  // The lumen's bounding box and one voxel of background around it (within the image), gathered
+  // on process 0: the label at one byte per voxel, the lumen level when there is one.
+  Box crop;
+  for (int c = 0; c < 3; ++c)
+  {
+    crop.Lo[c] = std::max(0L, long(tally[Low + c]) - 1);
+    crop.Hi[c] = std::min(long(whole[2 * c + 1] - whole[2 * c] + 1), long(tally[High + c]) + 2);
+  }
+  std::vector<Box> pieces(group.Count(), held), targets(group.Count());
+  const std::vector<long> all = mrnav::GatherAll(
+    group, std::vector<long>{ held.Lo[0], held.Lo[1], held.Lo[2], held.Hi[0], held.Hi[1], held.Hi[2] });
+  for (int r = 0; r < group.Count(); ++r)
+  {
+    std::copy(all.begin() + 6 * r, all.begin() + 6 * r + 3, pieces[r].Lo.begin());
+    std::copy(all.begin() + 6 * r + 3, all.begin() + 6 * r + 6, pieces[r].Hi.begin());
+  }
+  targets[0] = crop;
+  std::vector<unsigned char> mine(held.Count());
+  for (vtkIdType i = 0; i < vtkIdType(mine.size()); ++i)
+  {
+    mine[i] = labels->GetComponent(i, 0) > 0.5;
+  }
+  std::vector<unsigned char> cropped(targets[group.Rank()].Count());
+  mrnav::Redistribute(group, pieces, pieces, mine.data(), targets, cropped.data());
+  std::vector<unsigned char>().swap(mine);
+  vtkDataArray* levelArray = input->GetPointData()->GetArray("LumenLevel");
+  vtkDataArray* edgeArray = input->GetFieldData()->GetArray("EdgeFraction");
+  const std::vector<int> haveLevel = mrnav::GatherAll(group, std::vector<int>{ levelArray && edgeArray });
+  std::vector<float> croppedLevel;
+  if (std::find(haveLevel.begin(), haveLevel.end(), 0) == haveLevel.end())
+  {
+    std::vector<float> levels(held.Count());
+    for (vtkIdType i = 0; i < vtkIdType(levels.size()); ++i)
+    {
+      levels[i] = static_cast<float>(levelArray->GetComponent(i, 0));
+    }
+    croppedLevel.resize(targets[group.Rank()].Count());
+    mrnav::Redistribute(group, pieces, pieces, levels.data(), targets, croppedLevel.data());
+  }
+  if (group.Rank() != 0)
+  {
+    return 1;
+  }
+
   try
   {
-    FloatImage::Pointer label = mrnav::ToITK(input, labels);
+    int extent[6];
+    for (int c = 0; c < 3; ++c)
+    {
+      extent[2 * c] = int(crop.Lo[c]) + whole[2 * c];
+      extent[2 * c + 1] = int(crop.Hi[c]) - 1 + whole[2 * c];
+    }
+    FloatImage::Pointer label = mrnav::ImageOfExtent(input, extent);
+    std::copy(cropped.begin(), cropped.end(), label->GetBufferPointer());
+    std::vector<unsigned char>().swap(cropped);
     // The distance (mm) from each voxel to the nearest background voxel: Danielsson's map of the
     // background (ITK 5.2's signed Maurer map gave inside distances short by about a voxel here).
     auto background = itk::BinaryThresholdImageFilter<FloatImage, MaskImage>::New();
@@ -218,9 +372,12 @@ int vtkMRNavCenterlineExtraction::RequestData(
     length->SetName("Length");
     // With Vessel Segmentation's lumen level the wall is found to a fraction of a voxel: each
     // point is centred on it and its radius is the shortest ray to it (LumenWall.h).
-    vtkDataArray* levelArray = input->GetPointData()->GetArray("LumenLevel");
-    vtkDataArray* edgeArray = input->GetFieldData()->GetArray("EdgeFraction");
-    FloatImage::Pointer level = levelArray && edgeArray ? mrnav::ToITK(input, levelArray) : nullptr;
+    FloatImage::Pointer level;
+    if (!croppedLevel.empty())
+    {
+      level = mrnav::ImageOfExtent(input, extent);
+      std::copy(croppedLevel.begin(), croppedLevel.end(), level->GetBufferPointer());
+    }
     mrnav::WallOptions wall;
     if (level)
     {

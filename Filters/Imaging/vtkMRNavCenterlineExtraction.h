@@ -15,8 +15,13 @@
  * across the vessel (within the plane normal to the path) by at most a voxel. Point array
  * MaximumInscribedSphereRadius (mm): D there less half the largest voxel spacing, because D reaches the first
  * background voxel's centre and the lumen's surface lies up to half a voxel nearer. Cell array Length (mm).
- * The output feeds CenterlinePCHIP. In parallel every process reads the whole label (a minimal
- * path is global) and process 0 outputs the lines, the others nothing.
+ * The output feeds CenterlinePCHIP. Only the label's bounding box (with one voxel of background
+ * around it) is used, so a vessel that fills a small part of a large image costs that part. In
+ * parallel (one piece per process, as pvbatch and pvserver under MPI ask) each process takes its
+ * piece of the label, the bounding box is reduced over the processes, and process 0 gathers just
+ * that box — the label at one byte per voxel, and the LumenLevel when there is one — and outputs
+ * the lines, the others nothing (a minimal path is global). The Vessel Segmentation upstream thus
+ * stays spread over the processes.
  */
 #ifndef vtkMRNavCenterlineExtraction_h
 #define vtkMRNavCenterlineExtraction_h

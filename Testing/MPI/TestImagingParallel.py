@@ -1,10 +1,9 @@
 """mpiexec -n 2 pvbatch: the image filters on a distributed image. The Medical Image Reader gives
-each process a piece of the bundled phantom angiogram; the Vessel Segmentation asks for the whole
-image as ghost region and outputs each process's piece of the label, which together equal the
-one-process label voxel for voxel, and their surfaces have the one-process surface's triangle
-count; the Centerline Extraction gathers
-the whole label and gives the one-process lines (Temporary/phantom-serial.npz, written by
-Python.ImageToCorridorPhantom)."""
+each process its slab of the bundled phantom angiogram; the Vessel Segmentation, spread over the
+processes, outputs each process's piece of the label, which together equal the one-process label
+voxel for voxel, and their surfaces have the one-process surface's triangle count; the
+Centerline Extraction gathers the label's bounding box on process 0 and gives the one-process
+lines (Temporary/phantom-serial.npz, written by Python.ImageToCorridorPhantom)."""
 
 import numpy as np
 

@@ -93,9 +93,9 @@ void CopyRegion(const T* source, const Box& sourceBox, T* target, const Box& tar
 }
 
 /// Moves an image from one spread to another: process r holds `source` over `sourceBoxes[r]`
-/// and gives the voxels of `from[r]` (the `from` boxes cut the image into disjoint parts, each in
-/// its process's source box); it receives into `target`, over `targetBoxes[r]`, every voxel of
-/// that box that some `from` part holds.
+/// and gives the voxels of `from[r]` (a part of its source box; parts that overlap must agree
+/// there, as pieces sharing a boundary plane do); it receives into `target`, over
+/// `targetBoxes[r]`, every voxel of that box that some `from` part holds.
 template <class T>
 void Redistribute(Processes& processes, const std::vector<Box>& from, const std::vector<Box>& sourceBoxes,
   const T* source, const std::vector<Box>& targetBoxes, T* target)
