@@ -10,10 +10,12 @@ open loop, SeedPID and Predictive, against a straightforward NumPy loop of the s
 the share that arrives cleanly, with controllers.png. DbDtCalculator: seconds for 10^7 samples. Imaging: Vessel Segmentation
 (defaults) plus Centerline Extraction on synthetic angiograms of 256^3 (one thread and two, the
 same-run comparison) and 512 x 512 x 200 voxels: seconds and peak memory against the aim of one
-minute and 4 GB. Times on shared machines are
+minute and 3 GB; the segmentation spread over 1 and 2 MPI processes (speed-up and memory per
+process). Times on shared machines are
 noisy; the ratios are what to read.
 """
 import glob
+import json
 import os
 import shutil
 import subprocess
@@ -153,7 +155,7 @@ def dbdt(build):
 
 def imaging(build):
     print("Imaging: Vessel Segmentation + Centerline Extraction (synthetic tree, 0.4 mm voxels); "
-          "aim for 512 x 512 x 200: under 60 s and 4 GB")
+          "aim for 512 x 512 x 200: under 60 s and 3 GB")
     print(f"  {'volume':14s} {'threads':>7s} {'segment s':>9s} {'centerline s':>12s} {'total s':>8s} "
           f"{'peak MB':>8s} {'MB/Mvoxel':>9s}")
     totals = {}
@@ -168,7 +170,7 @@ def imaging(build):
     one, two = totals[((256, 256, 256), 1)], totals[((256, 256, 256), 2)]
     print(f"  two threads on 256^3: {one / two:.2f}x one thread (parallel efficiency {one / two / 2:.0%})")
     summarise("Segmentation + centerline", "512 x 512 x 200, two threads", f"{totals[((512, 512, 200), 2)]:.0f} s, "
-              f"{peak / 1024:.1f} GB", "60 s, 4 GB", f"256^3: two threads {one / two:.2f}x one")
+              f"{peak / 1024:.2f} GB", "60 s, 3 GB", f"256^3: two threads {one / two:.2f}x one")
     r = run(build, "BenchmarkVesselness", 160, 160, 100)
     print(f"  vesselness of 160 x 160 x 100, three scales: ITK's filter {r['itk_seconds']:.2f} s, MRNav's "
           f"{r['mrnav_seconds']:.2f} s ({r['speedup']:.2f}x), largest difference {r['relative_difference']:.1e} "
@@ -177,13 +179,50 @@ def imaging(build):
               f"ITK's filter {r['speedup']:.2f}x slower, same values to {r['relative_difference']:.0e}")
 
 
+def spread_segmentation(build):
+    """The Vessel Segmentation spread over 1 and 2 pvbatch processes, one ITK thread each, on a
+    256 x 256 x 160 Synthetic Angiogram (Testing/MPI/segment_spread.py): seconds, and the peak
+    memory of the largest process (read by a helper that waits for mpiexec), whole and above what
+    process 0 held before the segmentation (ParaView, Python and the angiogram)."""
+    script = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "MPI", "segment_spread.py")
+    environment = dict(mpi_environment(build), ITK_GLOBAL_DEFAULT_NUMBER_OF_THREADS="1")
+    helper = ("import resource, subprocess, sys; subprocess.run(sys.argv[1:], check=True, capture_output=True); "
+              "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+    runs = {}
+    for processes in (1, 2):
+        out = os.path.join(build, f"segment_spread_{processes}.json")
+        peak = subprocess.run([sys.executable, "-c", helper, shutil.which("mpiexec"), "-n", str(processes),
+                               shutil.which("pvbatch"), "--force-offscreen-rendering", script, out, "256x256x160"],
+                              check=True, capture_output=True, text=True, env=environment).stdout
+        with open(out) as f:
+            runs[processes] = dict(json.load(f), peak=int(peak) / 1024)
+    one, two = runs[1], runs[2]
+    speedup = one["seconds"] / two["seconds"]
+    whole = two["peak"] / one["peak"]
+    own = (two["peak"] - two["megabytes_before"]) / (one["peak"] - one["megabytes_before"])
+    print("Vessel Segmentation spread over MPI processes, one thread each, 256 x 256 x 160 synthetic angiogram")
+    print(f"  {'processes':>9s} {'seconds':>8s} {'peak MB':>8s} {'before MB':>9s}")
+    for n, r in runs.items():
+        print(f"  {n:9d} {r['seconds']:8.2f} {r['peak']:8.0f} {r['megabytes_before']:9.0f}")
+    print(f"  2 processes: {speedup:.2f}x faster; peak memory per process {whole:.2f}x one process's "
+          f"({own:.2f}x of what the segmentation itself adds)")
+    summarise("Spread segmentation", "2 processes, 256 x 256 x 160", f"{speedup:.2f}x faster", "1.6x",
+              f"memory per process {whole:.2f}x (aim 0.65x), the segmentation's own {own:.2f}x")
+
+
+def mpi_environment(build):
+    """What pvbatch under a child mpiexec needs: the checkout's mrnav, the built plugin, root allowed."""
+    source = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    return dict({k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))},
+                OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+                PYTHONPATH=os.path.join(source, "pvpython"),
+                MRNAV_PLUGIN=glob.glob(os.path.join(build, "lib", "**", "plugins", "MRNav", "MRNav.so"),
+                                       recursive=True)[0])
+
+
 def ensemble(build):
     script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ensemble_benchmark.py")
-    source = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    environment = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-                       PYTHONPATH=os.path.join(source, "pvpython"),
-                       MRNAV_PLUGIN=glob.glob(os.path.join(build, "lib", "**", "plugins", "MRNav", "MRNav.so"),
-                                              recursive=True)[0])
+    environment = mpi_environment(build)
     rates = {}
     for processes in (1, 2):
         output = subprocess.run([shutil.which("mpiexec"), "-n", str(processes), shutil.which("pvbatch"), script],
@@ -229,6 +268,7 @@ def main():
     controllers(build)
     dbdt(build)
     imaging(build)
+    spread_segmentation(build)
     ensemble(build)
     print_summary()
 

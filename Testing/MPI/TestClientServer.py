@@ -1,7 +1,9 @@
 """A client-server session: `mpiexec -n 2 pvserver` on a free local port, pvpython connected to it
 (Connect), MRNav loaded on both sides (mrnav.load_plugin), and the study's stages (mrnav.pipeline:
 reader, segmentation from the start, extraction to both outlets, PCHIP path, the simulator) run
-on the bundled phantom on the server; the path and the navigation equal the built-in session's,
+on the server — the segmentation spread over its two processes — on the bundled phantom and on
+VMTK's aorta.mha (when the validation data is there); the paths and the navigations equal the
+built-in session's,
 and a bad input on the server gets the filter's sentence on the client (mrnav.update).
 Then the study command itself against the same server (`--server localhost:PORT`): its lines,
 scenarios and verdict equal a study run in the built-in session; a --server that is not HOST:PORT
@@ -22,17 +24,28 @@ import mrnav_testing as mt
 from paraview import simple
 from mrnav import pipeline
 
-START, TARGETS = (0.0, 1.0, 0.0), ((12.2, 122.0, 16.6), (-37.0, 105.0, 7.9))  # Data/phantom-study.json
+# Image, start and targets (mm): Data/phantom-study.json's, and the aorta's of Validation.StudyAorta.
+CASES = [(mrnav.sample_path("phantom-mra.mha"), (0.0, 1.0, 0.0), ((12.2, 122.0, 16.6), (-37.0, 105.0, 7.9)))]
+AORTA = os.path.join(mrnav.data_dir(), "vmtk-aorta", "aorta.mha")
+if os.path.exists(AORTA):
+    CASES.append((AORTA, (-222.1, -175.9, 21.7), ((-234.4, -101.3, 29.0), (-210.2, -103.0, 31.7))))
+else:
+    print(f"{AORTA} is absent: the phantom alone (set MRNAV_DATA_DIR to the validation data folder)")
 RESULTS = ("Reached", "EndReason", "TimeToTarget", "RMSError", "WallContacts")
 
 
 def build():
-    """The stages on the active connection; returns the fetched path and navigation."""
-    reader = simple.MedicalImageReader(FileName=mrnav.sample_path("phantom-mra.mha"))
-    vessel = pipeline.segment(reader, START)
-    path = pipeline.resample(pipeline.extract_centerline(vessel, START, TARGETS))
-    run = pipeline.navigate(path, pipeline.waveform("Normal"), MaxTime=20.0)
-    return simple.servermanager.Fetch(path), simple.servermanager.Fetch(run)
+    """The stages on the active connection, per case; returns the fetched paths and navigations."""
+    results = []
+    for image, start, targets in CASES:
+        reader = simple.MedicalImageReader(FileName=image)
+        vessel = pipeline.segment(reader, start)
+        path = pipeline.resample(pipeline.extract_centerline(vessel, start, targets))
+        run = pipeline.navigate(path, pipeline.waveform("Normal"), MaxTime=20.0)
+        results.append((simple.servermanager.Fetch(path), simple.servermanager.Fetch(run)))
+        for proxy in (run, path, vessel, reader):
+            simple.Delete(proxy)
+    return results
 
 
 def free_port():
@@ -62,7 +75,7 @@ try:
              and simple.servermanager.ActiveConnection.GetNumberOfDataPartitions() == 2,
              "connected to a pvserver of two processes")
     mrnav.load_plugin()  # on the client and on every server process
-    remote_path, remote_run = build()
+    remote_results = build()
     # A stage the server refuses: its one sentence reaches the client through the output window.
     _, errors = mrnav.update(pipeline.resample(simple.Line(), pipeline.StudyConfig(step_length=-1.0)))
     mt.check(any("StepLength is -1 mm" in e for e in errors),
@@ -78,13 +91,14 @@ finally:
         server.kill()
 
 simple.Connect()  # the built-in session
-local_path, local_run = build()
-mt.check(local_path.GetNumberOfPoints() > 100 and local_path.GetNumberOfPoints() == remote_path.GetNumberOfPoints()
-         and np.allclose(mt.points(local_path), mt.points(remote_path), atol=1e-9),
-         f"the remote path equals the built-in one ({remote_path.GetNumberOfPoints()} points)")
-remote, local = [[str(mt.field(r, n)) for n in RESULTS] for r in (remote_run, local_run)]
-print(f"navigation: remote {remote}, built-in {local}")
-mt.check(remote == local, "the remote navigation ends as the built-in one")
+for (image, _, _), (remote_path, remote_run), (local_path, local_run) in zip(CASES, remote_results, build()):
+    name = os.path.basename(image)
+    mt.check(local_path.GetNumberOfPoints() > 100 and local_path.GetNumberOfPoints() == remote_path.GetNumberOfPoints()
+             and np.allclose(mt.points(local_path), mt.points(remote_path), atol=1e-9),
+             f"{name}: the remote path equals the built-in one ({remote_path.GetNumberOfPoints()} points)")
+    remote, local = [[str(mt.field(r, n)) for n in RESULTS] for r in (remote_run, local_run)]
+    print(f"{name} navigation: remote {remote}, built-in {local}")
+    mt.check(remote == local, f"{name}: the remote navigation ends as the built-in one")
 
 local_study = mt.study("--output", os.path.join(work, "local"), timeout=900)
 mt.check(remote_study.returncode == local_study.returncode and remote_study.returncode in (0, 1),

@@ -4,11 +4,12 @@
 
 SOURCE is NXxNYxNZ (a Synthetic Angiogram of that size, made before the clock starts) or an image
 file (the Medical Image Reader, which reads each process's slab). Writes the seconds of the
-segmentation and, with `check`, digests of the Label, Vesselness and LumenLevel put together from
+segmentation, process 0's peak memory before it (MB) and, with `check`, digests of the Label, Vesselness and LumenLevel put together from
 every process's piece, their voxel counts and the surface's triangle count."""
 import hashlib
 import json
 import os
+import resource
 import sys
 import time
 
@@ -27,9 +28,10 @@ else:
     source = simple.SyntheticAngiogram(Dimensions=[int(n) for n in source_name.split("x")])
 source.UpdatePipeline()
 segmentation = simple.VesselSegmentation(Input=source)
+before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 start = time.perf_counter()
 segmentation.UpdatePipeline()
-result = {"seconds": time.perf_counter() - start,
+result = {"seconds": time.perf_counter() - start, "megabytes_before": before,
           "processes": simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()}
 if check:
     whole = segmentation.GetDataInformation().GetExtent()
