@@ -25,12 +25,13 @@ namespace mrnav
 {
 using FloatImage = itk::Image<float, 3>;
 
-/// A float ITK image (allocated, not filled) of the part `extent` of `image`'s grid, in its
-/// physical frame.
-inline FloatImage::Pointer ImageOfExtent(vtkImageData* image, const int extent[6])
+/// An ITK image (allocated, not filled) of the part `extent` of `image`'s grid, in its physical
+/// frame.
+template <class T = float>
+typename itk::Image<T, 3>::Pointer ImageOfExtent(vtkImageData* image, const int extent[6])
 {
-  auto out = FloatImage::New();
-  FloatImage::RegionType region;
+  auto out = itk::Image<T, 3>::New();
+  typename itk::Image<T, 3>::RegionType region;
   for (int c = 0; c < 3; ++c)
   {
     region.SetSize(c, std::max(0, extent[2 * c + 1] - extent[2 * c] + 1));
@@ -41,7 +42,7 @@ inline FloatImage::Pointer ImageOfExtent(vtkImageData* image, const int extent[6
   double origin[3];
   image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], origin);
   out->SetOrigin(origin);
-  FloatImage::DirectionType direction;
+  typename itk::Image<T, 3>::DirectionType direction;
   vtkMatrix3x3* d = image->GetDirectionMatrix();
   for (int r = 0; r < 3; ++r)
   {

@@ -5,7 +5,6 @@
 #include "mrnavITKBridge.h"
 #include "mrnavProcesses.h"
 
-#include "itkBinaryThresholdImageFilter.h"
 #include "itkDanielssonDistanceMapImageFilter.h"
 
 #include "vtkCellArray.h"
@@ -293,18 +292,14 @@ int vtkMRNavCenterlineExtraction::RequestData(
       extent[2 * c] = int(crop.Lo[c]) + whole[2 * c];
       extent[2 * c + 1] = int(crop.Hi[c]) - 1 + whole[2 * c];
     }
-    FloatImage::Pointer label = mrnav::ImageOfExtent(input, extent);
-    std::copy(cropped.begin(), cropped.end(), label->GetBufferPointer());
-    std::vector<unsigned char>().swap(cropped);
     // The distance (mm) from each voxel to the nearest background voxel: Danielsson's map of the
     // background (ITK 5.2's signed Maurer map gave inside distances short by about a voxel here).
-    auto background = itk::BinaryThresholdImageFilter<FloatImage, MaskImage>::New();
-    background->SetInput(label);
-    background->SetUpperThreshold(0.5f);
-    background->SetInsideValue(1);
-    background->SetOutsideValue(0);
+    MaskImage::Pointer background = mrnav::ImageOfExtent<unsigned char>(input, extent);
+    std::transform(cropped.begin(), cropped.end(), background->GetBufferPointer(),
+      [](unsigned char lumen) { return static_cast<unsigned char>(!lumen); });
+    std::vector<unsigned char>().swap(cropped);
     auto map = itk::DanielssonDistanceMapImageFilter<MaskImage, FloatImage>::New();
-    map->SetInput(background->GetOutput());
+    map->SetInput(background);
     map->InputIsBinaryOn();
     map->SetUseImageSpacing(true);
     mrnav::ForwardProgress(map, this, 0.0, 0.2);
@@ -375,7 +370,7 @@ int vtkMRNavCenterlineExtraction::RequestData(
     FloatImage::Pointer level;
     if (!croppedLevel.empty())
     {
-      level = mrnav::ImageOfExtent(input, extent);
+      level = mrnav::ImageOfExtent<float>(input, extent);
       std::copy(croppedLevel.begin(), croppedLevel.end(), level->GetBufferPointer());
     }
     mrnav::WallOptions wall;
