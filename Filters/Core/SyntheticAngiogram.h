@@ -36,6 +36,11 @@ std::vector<VesselSegment> SyntheticVesselTree(const SyntheticAngiogramOptions& 
 /// positive, or a negative or infinite noise.
 std::vector<float> MakeSyntheticAngiogram(const SyntheticAngiogramOptions& options);
 
+/// The part `extent` (first and last voxel along x, y, z, within the image) of the same image:
+/// each voxel's noise is drawn from its own index and the seed, so a part is the whole image's.
+std::vector<float> MakeSyntheticAngiogram(
+  const SyntheticAngiogramOptions& options, const std::array<int, 6>& extent);
+
 constexpr double MaximumSyntheticVoxels = 4e8;
 
 } // namespace mrnav

@@ -15,6 +15,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 vtkStandardNewMacro(vtkMRNavSyntheticAngiogram);
@@ -39,6 +40,7 @@ int vtkMRNavSyntheticAngiogram::RequestInformation(
     this->Dimensions[2] - 1 };
   const double spacing[3] = { this->Spacing, this->Spacing, this->Spacing }, origin[3] = { 0, 0, 0 };
   info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  info->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1); // a process makes just its part (under MPI)
   info->Set(vtkDataObject::SPACING(), spacing, 3);
   info->Set(vtkDataObject::ORIGIN(), origin, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 1);
@@ -58,17 +60,23 @@ int vtkMRNavSyntheticAngiogram::RequestData(
   options.RadiusScale = this->RadiusScale;
   options.Noise = this->Noise;
   options.Seed = static_cast<unsigned>(this->Seed);
+  std::array<int, 6> extent;
+  out->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent.data());
+  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
+  {
+    return 1; // nothing asked of this process
+  }
   std::vector<float> voxels;
   try
   {
-    voxels = mrnav::MakeSyntheticAngiogram(options);
+    voxels = mrnav::MakeSyntheticAngiogram(options, extent);
   }
   catch (const std::exception& e)
   {
     vtkErrorMacro("SyntheticAngiogram: " << e.what());
     return 1;
   }
-  image->SetDimensions(this->Dimensions);
+  image->SetExtent(extent.data());
   image->SetSpacing(this->Spacing, this->Spacing, this->Spacing);
   vtkNew<vtkFloatArray> intensity;
   intensity->SetName("Intensity");
@@ -76,7 +84,14 @@ int vtkMRNavSyntheticAngiogram::RequestData(
   std::copy(voxels.begin(), voxels.end(), intensity->GetPointer(0));
   image->GetPointData()->SetScalars(intensity);
 
-  // The true centerlines: inlet -> fork -> each outlet, a point per voxel spacing.
+  // The true centerlines: inlet -> fork -> each outlet, a point per voxel spacing (process 0's:
+  // the others would only repeat them).
+  vtkInformation* lineInfo = out->GetInformationObject(1);
+  if (lineInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
+    lineInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  {
+    return 1;
+  }
   const auto tree = mrnav::SyntheticVesselTree(options);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();

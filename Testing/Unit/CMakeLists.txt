@@ -15,6 +15,7 @@ add_executable(MRNavCoreTests
   TestNavigationPhysics.cxx
   TestPiecewiseCubic.cxx
   TestSmoothingSpline.cxx
+  TestSyntheticAngiogram.cxx
   TestVirtualFixture.cxx)
 target_link_libraries(MRNavCoreTests PRIVATE MRNavCore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(MRNavCoreTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
