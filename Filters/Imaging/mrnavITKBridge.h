@@ -1,5 +1,6 @@
-// The one place MRNav converts images between VTK and ITK: origin, spacing and the direction
-// matrix carried both ways; ITK's exceptions and progress reported through the VTK algorithm.
+// The one place MRNav maps images between VTK and ITK: origin, spacing and the direction matrix
+// carried both ways (for an image, or a part of it that processes gather or hand on); ITK's
+// exceptions and progress reported through the VTK algorithm.
 #ifndef mrnavITKBridge_h
 #define mrnavITKBridge_h
 

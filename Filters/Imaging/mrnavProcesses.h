@@ -1,17 +1,55 @@
 // The processes of ParaView's controller (pvbatch or pvserver under MPI; one process in a
-// built-in session) for the imaging algorithms, which know them only as mrnav::Processes.
+// built-in session) for the imaging algorithms, which know them only as mrnav::Processes, and
+// the boxes of voxels they exchange as VTK extents.
 #ifndef mrnavProcesses_h
 #define mrnavProcesses_h
 
 #include "Distribution.h"
 
+#include "vtkInformation.h"
 #include "vtkMultiProcessController.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <numeric>
 #include <vector>
 
 namespace mrnav
 {
+/// The voxels of a VTK extent as a box of the image whose whole extent is `whole`.
+inline Box ExtentBox(const int extent[6], const int whole[6])
+{
+  Box box;
+  for (int c = 0; c < 3; ++c)
+  {
+    box.Lo[c] = extent[2 * c] - whole[2 * c];
+    box.Hi[c] = extent[2 * c + 1] - whole[2 * c] + 1;
+  }
+  return box;
+}
+
+/// The VTK extent of a box of the image whose whole extent is `whole`.
+inline void BoxExtent(const Box& box, const int whole[6], int extent[6])
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    extent[2 * c] = int(box.Lo[c]) + whole[2 * c];
+    extent[2 * c + 1] = int(box.Hi[c]) - 1 + whole[2 * c];
+  }
+}
+
+/// True when an output is asked for one piece per process of ParaView's controller, this
+/// process's own (as pvbatch and pvserver under MPI ask): the request the filters spread their
+/// work over the processes for. Every process answers alike.
+inline bool OnePiecePerProcess(vtkInformation* output)
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int processes = controller ? controller->GetNumberOfProcesses() : 1;
+  return processes > 1 && output->Has(Pipeline::UPDATE_NUMBER_OF_PIECES()) &&
+    output->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()) == processes &&
+    output->Get(Pipeline::UPDATE_PIECE_NUMBER()) == controller->GetLocalProcessId();
+}
+
 class ControllerProcesses final : public Processes
 {
 public:

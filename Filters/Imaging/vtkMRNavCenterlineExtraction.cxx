@@ -61,32 +61,8 @@ int vtkMRNavCenterlineExtraction::FillInputPortInformation(int, vtkInformation* 
   return 1;
 }
 
-namespace
-{
 using mrnav::Box;
-
-/// True when the lines are computed by all the processes together: one piece per process.
-bool Spread(vtkInformation* output)
-{
-  using Pipeline = vtkStreamingDemandDrivenPipeline;
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const int processes = controller ? controller->GetNumberOfProcesses() : 1;
-  return processes > 1 && output->Has(Pipeline::UPDATE_NUMBER_OF_PIECES()) &&
-    output->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()) == processes &&
-    output->Get(Pipeline::UPDATE_PIECE_NUMBER()) == controller->GetLocalProcessId();
-}
-
-Box ExtentBox(const int extent[6], const int whole[6])
-{
-  Box box;
-  for (int c = 0; c < 3; ++c)
-  {
-    box.Lo[c] = extent[2 * c] - whole[2 * c];
-    box.Hi[c] = extent[2 * c + 1] - whole[2 * c] + 1;
-  }
-  return box;
-}
-} // namespace
+using mrnav::ExtentBox;
 
 int vtkMRNavCenterlineExtraction::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -94,7 +70,7 @@ int vtkMRNavCenterlineExtraction::RequestUpdateExtent(
   using Pipeline = vtkStreamingDemandDrivenPipeline;
   vtkInformation* input = inputVector[0]->GetInformationObject(0);
   vtkInformation* output = outputVector->GetInformationObject(0);
-  if (Spread(output))
+  if (mrnav::OnePiecePerProcess(output))
   {
     // This process's piece of the label, as the segmentation spreads it.
     int whole[6], piece[6];
@@ -120,7 +96,7 @@ int vtkMRNavCenterlineExtraction::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const bool spread = Spread(outInfo);
+  const bool spread = mrnav::OnePiecePerProcess(outInfo);
   if (!spread && outInfo->Get(Pipeline::UPDATE_PIECE_NUMBER()) > 0)
   {
     return 1; // the lines are process 0's; the others would only repeat them
@@ -136,10 +112,18 @@ int vtkMRNavCenterlineExtraction::RequestData(
   int whole[6] = { 0, -1, 0, -1, 0, -1 };
   inputVector[0]->GetInformationObject(0)->Get(Pipeline::WHOLE_EXTENT(), whole);
   const Box held = input ? ExtentBox(input->GetExtent(), whole) : Box();
+  std::vector<Box> pieces(group.Count(), held); // every process's, for the gathering below
+  const std::vector<long> all = mrnav::GatherAll(
+    group, std::vector<long>{ held.Lo[0], held.Lo[1], held.Lo[2], held.Hi[0], held.Hi[1], held.Hi[2] });
+  for (int r = 0; r < group.Count(); ++r)
+  {
+    std::copy(all.begin() + 6 * r, all.begin() + 6 * r + 3, pieces[r].Lo.begin());
+    std::copy(all.begin() + 6 * r + 3, all.begin() + 6 * r + 6, pieces[r].Hi.begin());
+  }
   // A label is 0 (background) and 1 (lumen): anything else gives plausible nonsense (the raw
   // angiogram connected directly reads as one lumen filling the image). The counts and the
-  // lumen's bounding box are over this process's piece, then over all (pieces that share a
-  // boundary plane count it twice, which none of the checks below minds).
+  // lumen's bounding box are over this process's piece, then over all; a voxel that a lower
+  // process's piece holds too (a shared boundary plane) is that process's to count.
   enum Tally
   {
     Missing,
@@ -158,6 +142,13 @@ int vtkMRNavCenterlineExtraction::RequestData(
   const vtkIdType nx = held.Size(0), ny = held.Size(1);
   for (vtkIdType i = 0, n = labels ? labels->GetNumberOfTuples() : 0; i < n; ++i)
   {
+    const std::array<long, 3> at{ held.Lo[0] + long(i % nx), held.Lo[1] + long(i / nx % ny),
+      held.Lo[2] + long(i / (nx * ny)) };
+    if (std::any_of(
+          pieces.begin(), pieces.begin() + group.Rank(), [&](const Box& b) { return b.Contains(at); }))
+    {
+      continue;
+    }
     const double value = labels->GetComponent(i, 0);
     if (!std::isfinite(value))
     {
@@ -168,12 +159,10 @@ int vtkMRNavCenterlineExtraction::RequestData(
     if (value > 0.5)
     {
       tally[Lumen] += 1.0;
-      const double at[3] = { double(held.Lo[0] + i % nx), double(held.Lo[1] + i / nx % ny),
-        double(held.Lo[2] + i / (nx * ny)) };
       for (int c = 0; c < 3; ++c)
       {
-        tally[Low + c] = std::min(tally[Low + c], at[c]);
-        tally[High + c] = std::max(tally[High + c], at[c]);
+        tally[Low + c] = std::min(tally[Low + c], double(at[c]));
+        tally[High + c] = std::max(tally[High + c], double(at[c]));
       }
     }
     else
@@ -199,63 +188,55 @@ int vtkMRNavCenterlineExtraction::RequestData(
   const double lumen = tally[Lumen], background = tally[Background], invalid = tally[Invalid],
                largest = tally[Largest];
   const std::string name = labels && labels->GetName() ? labels->GetName() : "scalars";
+  std::ostringstream problem;
   if (tally[Missing] > 0.0)
   {
-    vtkErrorMacro(
-      "CenterlineExtraction: the input has no label array: connect VesselSegmentation's label image.");
-    return 1;
+    problem << "the input has no label array: connect VesselSegmentation's label image.";
   }
-  if (invalid > 0 || largest > 1.5)
+  else if (invalid > 0 || largest > 1.5)
   {
-    vtkErrorMacro("CenterlineExtraction: the input's '"
-      << name << "' is not a label of 0 and 1 (" << vtkIdType(invalid)
-      << " NaN or infinite voxels, largest value " << largest
-      << "): connect the Vessel Segmentation's output, not the angiogram itself.");
-    return 1;
+    problem << "the input's '" << name << "' is not a label of 0 and 1 (" << vtkIdType(invalid)
+            << " NaN or infinite voxels, largest value " << largest
+            << "): connect the Vessel Segmentation's output, not the angiogram itself.";
   }
-  if (background == 0)
+  else if (background == 0)
   {
-    vtkErrorMacro(
-      "CenterlineExtraction: the label has no background voxel (every voxel is lumen), so no radius "
-      "can be measured: connect the Vessel Segmentation's output, not the angiogram itself.");
-    return 1;
+    problem << "the label has no background voxel (every voxel is lumen), so no radius can be measured: "
+               "connect the Vessel Segmentation's output, not the angiogram itself.";
   }
-  if (lumen == 0)
+  else if (lumen == 0)
   {
-    vtkErrorMacro("CenterlineExtraction: the label image has no lumen voxel (no value above 0.5): check the "
-                  "segmentation's seed point and threshold.");
-    return 1;
+    problem << "the label image has no lumen voxel (no value above 0.5): check the segmentation's seed "
+               "point and threshold.";
   }
-  if (lumen < 8)
+  else if (lumen < 8)
   {
-    vtkErrorMacro("CenterlineExtraction: the label holds "
-      << vtkIdType(lumen)
-      << " lumen voxels, too few for a centerline (at least 8): "
-         "check the segmentation's seed point and threshold.");
-    return 1;
+    problem << "the label holds " << vtkIdType(lumen)
+            << " lumen voxels, too few for a centerline (at least 8): check the segmentation's seed point "
+               "and threshold.";
   }
-  if (!(this->CostPower >= 0.0) || !std::isfinite(this->CostPower))
+  else if (!(this->CostPower >= 0.0) || !std::isfinite(this->CostPower))
   {
-    vtkErrorMacro("CenterlineExtraction: CostPower is "
-      << this->CostPower << "; it must be a finite power >= 0 (2 by default).");
+    problem << "CostPower is " << this->CostPower << "; it must be a finite power >= 0 (2 by default).";
+  }
+  if (!problem.str().empty())
+  {
+    if (group.Rank() == 0) // every process refuses alike; one says so
+    {
+      vtkErrorMacro("CenterlineExtraction: " << problem.str());
+    }
     return 1;
   }
-  // The lumen's bounding box and one voxel of background around it (within the image), gathered
-  // on process 0: the label at one byte per voxel, the lumen level when there is one.
+  // The lumen's bounding box and two voxels of background around it (within the image: the
+  // lumen level reaches a voxel beyond the label, and the wall's rays read it there), gathered on
+  // process 0: the label at one byte per voxel, the lumen level when there is one.
   Box crop;
   for (int c = 0; c < 3; ++c)
   {
-    crop.Lo[c] = std::max(0L, long(tally[Low + c]) - 1);
-    crop.Hi[c] = std::min(long(whole[2 * c + 1] - whole[2 * c] + 1), long(tally[High + c]) + 2);
+    crop.Lo[c] = std::max(0L, long(tally[Low + c]) - 2);
+    crop.Hi[c] = std::min(long(whole[2 * c + 1] - whole[2 * c] + 1), long(tally[High + c]) + 3);
   }
-  std::vector<Box> pieces(group.Count(), held), targets(group.Count());
-  const std::vector<long> all = mrnav::GatherAll(
-    group, std::vector<long>{ held.Lo[0], held.Lo[1], held.Lo[2], held.Hi[0], held.Hi[1], held.Hi[2] });
-  for (int r = 0; r < group.Count(); ++r)
-  {
-    std::copy(all.begin() + 6 * r, all.begin() + 6 * r + 3, pieces[r].Lo.begin());
-    std::copy(all.begin() + 6 * r + 3, all.begin() + 6 * r + 6, pieces[r].Hi.begin());
-  }
+  std::vector<Box> targets(group.Count());
   targets[0] = crop;
   std::vector<unsigned char> mine(held.Count());
   for (vtkIdType i = 0; i < vtkIdType(mine.size()); ++i)
@@ -287,11 +268,7 @@ int vtkMRNavCenterlineExtraction::RequestData(
   try
   {
     int extent[6];
-    for (int c = 0; c < 3; ++c)
-    {
-      extent[2 * c] = int(crop.Lo[c]) + whole[2 * c];
-      extent[2 * c + 1] = int(crop.Hi[c]) - 1 + whole[2 * c];
-    }
+    mrnav::BoxExtent(crop, whole, extent);
     // The distance (mm) from each voxel to the nearest background voxel: Danielsson's map of the
     // background (ITK 5.2's signed Maurer map gave inside distances short by about a voxel here).
     MaskImage::Pointer background = mrnav::ImageOfExtent<unsigned char>(input, extent);

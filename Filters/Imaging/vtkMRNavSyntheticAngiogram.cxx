@@ -60,29 +60,41 @@ int vtkMRNavSyntheticAngiogram::RequestData(
   options.RadiusScale = this->RadiusScale;
   options.Noise = this->Noise;
   options.Seed = static_cast<unsigned>(this->Seed);
-  std::array<int, 6> extent;
-  out->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent.data());
-  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
+  // The part asked for (a process's slab under MPI), within the image.
+  std::array<int, 6> extent{ 0, this->Dimensions[0] - 1, 0, this->Dimensions[1] - 1, 0,
+    this->Dimensions[2] - 1 };
+  vtkInformation* imageInfo = out->GetInformationObject(0);
+  if (imageInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
   {
-    return 1; // nothing asked of this process
+    int asked[6];
+    imageInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), asked);
+    for (int c = 0; c < 3; ++c)
+    {
+      extent[2 * c] = std::max(extent[2 * c], asked[2 * c]);
+      extent[2 * c + 1] = std::min(extent[2 * c + 1], asked[2 * c + 1]);
+    }
   }
-  std::vector<float> voxels;
-  try
+  if (extent[1] >= extent[0] && extent[3] >= extent[2] &&
+    extent[5] >= extent[4]) // else none is asked for here
   {
-    voxels = mrnav::MakeSyntheticAngiogram(options, extent);
+    std::vector<float> voxels;
+    try
+    {
+      voxels = mrnav::MakeSyntheticAngiogram(options, extent);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("SyntheticAngiogram: " << e.what());
+      return 1;
+    }
+    image->SetExtent(extent.data());
+    image->SetSpacing(this->Spacing, this->Spacing, this->Spacing);
+    vtkNew<vtkFloatArray> intensity;
+    intensity->SetName("Intensity");
+    intensity->SetNumberOfTuples(static_cast<vtkIdType>(voxels.size()));
+    std::copy(voxels.begin(), voxels.end(), intensity->GetPointer(0));
+    image->GetPointData()->SetScalars(intensity);
   }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("SyntheticAngiogram: " << e.what());
-    return 1;
-  }
-  image->SetExtent(extent.data());
-  image->SetSpacing(this->Spacing, this->Spacing, this->Spacing);
-  vtkNew<vtkFloatArray> intensity;
-  intensity->SetName("Intensity");
-  intensity->SetNumberOfTuples(static_cast<vtkIdType>(voxels.size()));
-  std::copy(voxels.begin(), voxels.end(), intensity->GetPointer(0));
-  image->GetPointData()->SetScalars(intensity);
 
   // The true centerlines: inlet -> fork -> each outlet, a point per voxel spacing (process 0's:
   // the others would only repeat them).

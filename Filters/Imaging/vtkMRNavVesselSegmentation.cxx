@@ -19,7 +19,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -30,23 +29,11 @@ vtkStandardNewMacro(vtkMRNavVesselSegmentation);
 namespace
 {
 using mrnav::Box;
+using mrnav::ExtentBox;
 using mrnav::FloatImage;
-using mrnav::MaskImage;
 // Below this the structure found is indistinguishable from noise (measured on the synthetic
 // families and noise-only images in Python.BadInputCatalogue; a TOF angiogram gives far more).
 constexpr double LeastContrastToNoise = 2.0;
-
-/// The voxels of a VTK extent as a box of the image whose whole extent is `whole`.
-Box ExtentBox(const int extent[6], const int whole[6])
-{
-  Box box;
-  for (int c = 0; c < 3; ++c)
-  {
-    box.Lo[c] = extent[2 * c] - whole[2 * c];
-    box.Hi[c] = extent[2 * c + 1] - whole[2 * c] + 1;
-  }
-  return box;
-}
 
 /// The ghost planes the steps after the vesselness need (a growth that is not a length yet, to
 /// be refused in RequestData, counts as none).
@@ -74,28 +61,20 @@ bool vtkMRNavVesselSegmentation::SpreadExtent(
   vtkInformation* input, vtkInformation* output, int extent[6]) const
 {
   using Pipeline = vtkStreamingDemandDrivenPipeline;
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const int processes = controller ? controller->GetNumberOfProcesses() : 1;
-  const int pieces =
-    output->Has(Pipeline::UPDATE_NUMBER_OF_PIECES()) ? output->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()) : 1;
-  const int piece =
-    output->Has(Pipeline::UPDATE_PIECE_NUMBER()) ? output->Get(Pipeline::UPDATE_PIECE_NUMBER()) : 0;
   int whole[6];
   input->Get(Pipeline::WHOLE_EXTENT(), whole);
-  const int planes = whole[5] - whole[4] + 1;
-  if (processes < 2 || pieces != processes || piece != controller->GetLocalProcessId() ||
-    planes < processes || whole[1] < whole[0] || whole[3] < whole[2] || !input->Has(vtkDataObject::SPACING()))
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  // At least a plane per process (else every process takes the whole image, as one would).
+  if (!mrnav::OnePiecePerProcess(output) || whole[5] - whole[4] + 1 < controller->GetNumberOfProcesses() ||
+    whole[1] < whole[0] || whole[3] < whole[2] || !input->Has(vtkDataObject::SPACING()))
   {
     return false;
   }
   const long ghost = GhostPlanes(input->Get(vtkDataObject::SPACING()), this->GrowToEdge, this->MaximumGrowth);
-  const Box local =
-    mrnav::Grow(mrnav::Slab(ExtentBox(whole, whole), 2, piece, processes), 2, ghost, ExtentBox(whole, whole));
-  for (int c = 0; c < 3; ++c)
-  {
-    extent[2 * c] = int(local.Lo[c]) + whole[2 * c];
-    extent[2 * c + 1] = int(local.Hi[c]) - 1 + whole[2 * c];
-  }
+  const Box all = ExtentBox(whole, whole);
+  const Box local = mrnav::Grow(
+    mrnav::Slab(all, 2, controller->GetLocalProcessId(), controller->GetNumberOfProcesses()), 2, ghost, all);
+  mrnav::BoxExtent(local, whole, extent);
   return true;
 }
 
@@ -129,16 +108,15 @@ int vtkMRNavVesselSegmentation::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
   surface->Initialize();
-  int whole[6], spreadExtent[6];
+  int whole[6], asked[6];
   inputInfo->Get(Pipeline::WHOLE_EXTENT(), whole);
-  const bool spread = this->SpreadExtent(inputInfo, outputVector->GetInformationObject(0), spreadExtent);
+  const bool spread = this->SpreadExtent(inputInfo, outputVector->GetInformationObject(0), asked);
   mrnav::ControllerProcesses many(vtkMultiProcessController::GetGlobalController());
   mrnav::Processes one;
   mrnav::Processes& group = spread ? static_cast<mrnav::Processes&>(many) : one;
   int piece[6]; // this process's part of the output (the whole image on one process)
   mrnav::RequestedPiece(outputVector->GetInformationObject(0), whole, piece);
   int dims[3];
-  input->GetDimensions(dims);
   for (int c = 0; c < 3; ++c)
   {
     dims[c] = whole[2 * c + 1] - whole[2 * c] + 1; // of the whole image, which a process may hold a slab of
@@ -155,7 +133,8 @@ int vtkMRNavVesselSegmentation::RequestData(
   vtkIdType first = 0, last = scalars ? scalars->GetNumberOfTuples() : 0;
   std::string problem;
   const mrnav::Spread slabs = mrnav::SpreadInSlabs(group, { dims[0], dims[1], dims[2] },
-    spread ? GhostPlanes(input->GetSpacing(), this->GrowToEdge, this->MaximumGrowth) : 0);
+    spread ? GhostPlanes(inputInfo->Get(vtkDataObject::SPACING()), this->GrowToEdge, this->MaximumGrowth)
+           : 0);
   // Missing scalars, a part not held (what was asked of the input is not what came), non-finite
   // voxels, the least and minus the largest voxel.
   double tally[5] = { 0.0, 0.0, 0.0, HUGE_VAL, HUGE_VAL };
@@ -164,9 +143,8 @@ int vtkMRNavVesselSegmentation::RequestData(
   {
     tally[0] = 1.0;
   }
-  else if (spread &&
-    !(mrnav::Intersection(held, slabs.Local()) == slabs.Local() && held.Size(0) == dims[0] &&
-      held.Size(1) == dims[1]))
+  else if (!(mrnav::Intersection(held, slabs.Local()) == slabs.Local() && held.Size(0) == dims[0] &&
+             held.Size(1) == dims[1]))
   {
     tally[1] = 1.0;
   }
@@ -206,7 +184,7 @@ int vtkMRNavVesselSegmentation::RequestData(
   }
   else if (lacking > 0.0)
   {
-    problem = "the input did not give this process the slab of the image it asked for; its source "
+    problem = "the input does not hold the part of the image that this filter asked it for; its source "
               "must produce the extents it is asked for.";
   }
   else if (dims[0] < 3 || dims[1] < 3 || dims[2] < 3)
@@ -217,7 +195,7 @@ int vtkMRNavVesselSegmentation::RequestData(
              std::isfinite(this->SigmaMaximum) && this->NumberOfSigmaSteps >= 1 &&
              this->NumberOfSigmaSteps <= 20))
   {
-    // each scale is a Hessian of the whole image: beyond 20 they cost minutes and change nothing
+    // each scale is a Hessian of the image: beyond 20 they cost minutes and change nothing
     problem =
       "SigmaMinimum must be > 0 mm, SigmaMaximum finite and >= SigmaMinimum, NumberOfSigmaSteps within 1-20.";
   }
@@ -279,12 +257,22 @@ int vtkMRNavVesselSegmentation::RequestData(
     // The input may hold more than was asked for (what an earlier request left upstream).
     const Box local = slabs.Local();
     int localExtent[6];
-    for (int c = 0; c < 3; ++c)
+    mrnav::BoxExtent(local, whole, localExtent);
+    // A process that cannot hold its part says so to the others, which would wait for it.
+    FloatImage::Pointer image;
+    try
     {
-      localExtent[2 * c] = int(local.Lo[c]) + whole[2 * c];
-      localExtent[2 * c + 1] = int(local.Hi[c]) - 1 + whole[2 * c];
+      image = mrnav::ToITK(input, scalars, localExtent);
     }
-    FloatImage::Pointer image = mrnav::ToITK(input, scalars, localExtent);
+    catch (const std::bad_alloc&)
+    {
+    }
+    const std::vector<char> allocated = mrnav::GatherAll(group, std::vector<char>{ image != nullptr });
+    if (std::find(allocated.begin(), allocated.end(), 0) != allocated.end())
+    {
+      throw std::runtime_error("a process lacks the memory for its part of the image: use more processes "
+                               "(or machines with more memory), or a smaller image.");
+    }
     const mrnav::Segmentation result = mrnav::SegmentVessel(slabs, image, options,
       [this](double done)
       {

@@ -9,6 +9,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -30,6 +31,7 @@ public:
     std::condition_variable Turn;
     int Waiting = 0;
     long Generation = 0;
+    bool Failed = false; // a thread left by an exception: the others must not wait for it
 
     void Barrier()
     {
@@ -42,7 +44,18 @@ public:
         this->Turn.notify_all();
         return;
       }
-      this->Turn.wait(lock, [&] { return this->Generation != generation; });
+      this->Turn.wait(lock, [&] { return this->Generation != generation || this->Failed; });
+      if (this->Generation == generation)
+      {
+        throw std::runtime_error("another process failed inside a collective call");
+      }
+    }
+
+    void Fail()
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Failed = true;
+      this->Turn.notify_all();
     }
   };
 
@@ -81,7 +94,8 @@ private:
   const int Me;
 };
 
-/// Runs `work` on `count` threads, each with its own rank; rethrows the first exception.
+/// Runs `work` on `count` threads, each with its own rank; rethrows the first exception (of the
+/// lowest rank: a thread that failed alone makes the others fail, not hang).
 inline void RunOnProcesses(int count, const std::function<void(Processes&)>& work)
 {
   ThreadProcesses::Shared shared(count);
@@ -100,6 +114,7 @@ inline void RunOnProcesses(int count, const std::function<void(Processes&)>& wor
         catch (...)
         {
           failures[r] = std::current_exception();
+          shared.Fail();
         }
       });
   }

@@ -157,7 +157,11 @@ TEST(SpreadSegmentation, SlabsGhostsAndExchangesCoverTheImage)
   {
     image[i] = float(i);
   }
-  for (int count : { 1, 2, 3, 8 })
+  // Fewer planes than processes: refused alike on every process.
+  EXPECT_THROW(
+    mrnav::RunOnProcesses(8, [&](mrnav::Processes& group) { mrnav::SpreadInSlabs(group, whole.Hi, 1); }),
+    std::invalid_argument);
+  for (int count : { 1, 2, 3, 7 })
   {
     mrnav::RunOnProcesses(count,
       [&](mrnav::Processes& group)

@@ -24,6 +24,10 @@ Box Spread::Whole() const
 
 Spread SpreadInSlabs(Processes& group, const std::array<long, 3>& size, long ghost)
 {
+  if (group.Count() > 1 && size[2] < group.Count())
+  {
+    throw std::invalid_argument("an image of fewer z planes than processes cannot be spread in slabs.");
+  }
   Spread spread;
   spread.Group = &group;
   Box whole;
@@ -43,7 +47,11 @@ long GhostPlanes(const FloatImage::SpacingType& spacing, const SegmentationOptio
   // The growth reaches MaximumGrowth from the core, the lumen level's shell 4 voxels beyond the
   // label (its blur runs along whole lines, as the vesselness does).
   const double reach = std::max(options.GrowToEdge ? options.MaximumGrowth : 0.0, 4.0 * largest);
-  return static_cast<long>(std::ceil(reach / z)) + 1;
+  if (!(z > 0.0) || !(reach >= 0.0))
+  {
+    return 1;
+  }
+  return static_cast<long>(std::ceil(std::min(reach / z, 1e9))) + 1; // Grow stops at the image anyway
 }
 
 namespace
@@ -568,11 +576,15 @@ Segmentation SegmentVessel(const Spread& s, FloatImage* image, const Segmentatio
   std::uint32_t keep = 0;
   if (options.UseSeedPoint)
   {
+    // The voxel is process 0's rounding (its local box starts at the image's first voxel, so it
+    // rounds as one process does), the same on every process.
     FloatImage::PointType point(options.SeedPoint.data());
     FloatImage::IndexType index;
     image->TransformPhysicalPointToIndex(point, index);
-    const std::array<long, 3> at{ index[0] + s.Local().Lo[0], index[1] + s.Local().Lo[1],
-      index[2] + s.Local().Lo[2] };
+    const std::vector<long> first = GatherAll(*s.Group,
+      std::vector<long>{
+        index[0] + s.Local().Lo[0], index[1] + s.Local().Lo[1], index[2] + s.Local().Lo[2] });
+    const std::array<long, 3> at{ first[0], first[1], first[2] };
     std::uint32_t mine = 0;
     if (s.Mine().Contains(at))
     {

@@ -38,7 +38,8 @@ struct Spread
   Box Whole() const;
 };
 
-/// `count` processes' slabs of an image of `size` voxels with `ghost` planes around each.
+/// The group's slabs of an image of `size` voxels, with `ghost` planes around each; throws
+/// std::invalid_argument (on every process alike) when there are fewer z planes than processes.
 Spread SpreadInSlabs(Processes& group, const std::array<long, 3>& size, long ghost);
 
 struct SegmentationOptions
@@ -54,8 +55,8 @@ struct SegmentationOptions
   bool FillHoles = true;
 };
 
-/// The ghost planes along z that the steps after the vesselness need (the growth, the lumen
-/// level's shell and blur); the vesselness itself needs none (Vesselness.h).
+/// The ghost planes along z that the steps after the vesselness need (the growth and the lumen
+/// level's shell); the vesselness and the lumen level's blur need none (Vesselness.h).
 long GhostPlanes(const FloatImage::SpacingType& spacing, const SegmentationOptions& options);
 
 /// This process's part of the segmentation, over its slab.

@@ -46,8 +46,9 @@ FloatImage::Pointer Vesselness(
   FloatImage* image, const VesselnessOptions& options, const std::function<bool(double)>& progress = nullptr);
 
 /// The same of an image spread over processes in slabs along z: process r holds the voxels of
-/// `slabs[r]` (disjoint, together the whole image) in `image` (of that size, with the image's
-/// spacing) and gets their vesselness. Each recursive Gaussian pass runs along whole lines of the
+/// `slabs[r]` (slabs of whole x-y planes, in rank order, together the whole image; as
+/// SpreadInSlabs cuts them) in `image` (of that size, with the image's spacing) and gets their
+/// vesselness. Each recursive Gaussian pass runs along whole lines of the
 /// image — the z passes on slabs along y, which the image is redistributed to, the y and x passes
 /// on the z slabs — so the result is the one-process result, voxel for voxel, at any number of
 /// processes. A stop asked for on any process stops all of them.
