@@ -107,6 +107,9 @@ paraview_add_client_tests(
 set_tests_properties(pv.CenterlinePCHIPMenu pv.StudyToolbar PROPERTIES LABELS gui TIMEOUT 300)
 # A trace of building the study in the GUI, replayed in pvpython (the test starts the GUI itself).
 mrnav_add_pvpython_test(GUI.TraceReplay Python/TestTraceReplay.py LABELS gui)
+# The GUI connected to `mpiexec -n 2 pvserver` plays the same study (the test starts both).
+mrnav_add_pvpython_test(GUI.ClientServer Python/TestGUIClientServer.py LABELS gui mpi)
+set_tests_properties(GUI.ClientServer PROPERTIES PROCESSORS 2)
 # The toolbar's button builds the study with mrnav.pipeline, in the GUI's Python.
 set_property(TEST pv.StudyToolbar APPEND PROPERTY ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/pvpython")
 

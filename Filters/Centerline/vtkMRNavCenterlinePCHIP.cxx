@@ -1,6 +1,7 @@
 #include "vtkMRNavCenterlinePCHIP.h"
 
 #include "CenterlineResampler.h"
+#include "mrnavEmptyPiece.h"
 #include "mrnavNewArray.h"
 #include "mrnavRadiusArray.h"
 
@@ -53,14 +54,12 @@ int vtkMRNavCenterlinePCHIP::RequestData(
   output->Initialize();
   // Errors leave the output empty and return 1: one clear message, not a second one
   // from the executive about a failed request.
+  if (mrnav::EmptyPieceOfMany(outputVector, input))
+  {
+    return 1;
+  }
   if (!input || input->GetNumberOfPoints() == 0)
   {
-    // Under MPI a process may hold no part of the lines: that is not an error.
-    vtkInformation* outInfo = outputVector->GetInformationObject(0);
-    if (outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
-    {
-      return 1;
-    }
     vtkErrorMacro("The input is empty: connect a polydata with centerline polylines "
                   "(e.g. a VMTK centerline).");
     return 1;

@@ -1,5 +1,6 @@
 #include "vtkMRNavNavigabilityMap.h"
 
+#include "mrnavEmptyPiece.h"
 #include "mrnavFieldData.h"
 #include "mrnavNavigationInput.h"
 
@@ -22,6 +23,10 @@ int vtkMRNavNavigabilityMap::RequestData(
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
+  if (mrnav::EmptyPieceOfMany(outputVector, vtkPolyData::GetData(inputVector[0], 0)))
+  {
+    return 1;
+  }
   mrnav::NavigationOptions o;
   std::vector<mrnav::NavigabilityPoint> map;
   mrnav::NavigabilityRequirements needs;

@@ -1,5 +1,6 @@
 #include "vtkMRNavNavigationSimulator.h"
 
+#include "mrnavEmptyPiece.h"
 #include "mrnavFieldData.h"
 #include "mrnavNavigationInput.h"
 
@@ -184,6 +185,10 @@ int vtkMRNavNavigationSimulator::RequestData(
   table->Initialize();
   sphere->Initialize();
   waveform->Initialize();
+  if (mrnav::EmptyPieceOfMany(outputVector, vtkPolyData::GetData(inputVector[0], 0)))
+  {
+    return 1;
+  }
   if (!this->Simulate(inputVector))
   {
     return 1; // the error is reported; the outputs stay empty

@@ -1,6 +1,7 @@
 #include "vtkMRNavVirtualFixtureTube.h"
 
 #include "VirtualFixture.h"
+#include "mrnavEmptyPiece.h"
 #include "mrnavRadiusArray.h"
 
 #include "vtkCellArray.h"
@@ -47,6 +48,10 @@ int vtkMRNavVirtualFixtureTube::RequestData(
   image->Initialize();
   std::string error;
   vtkDataArray* radius = input ? mrnav::FindRadiusArray(this, input, error) : nullptr;
+  if (mrnav::EmptyPieceOfMany(outputVector, input))
+  {
+    return 1;
+  }
   if (!input || input->GetNumberOfLines() == 0)
   {
     error =

@@ -35,6 +35,44 @@ def pvpython(*arguments, timeout=300, cwd=None, env=None):
                           cwd=cwd, env=env)
 
 
+GUI_RESULTS = ("Reached", "EndReason", "TimeToTarget", "RMSError", "MaxError", "WallContacts", "PeakGradient")
+
+
+def gui_study_trace(work, environment, *arguments):
+    """The ParaView GUI plays Testing/XML/StudyTrace.xml (Sources > Synthetic Angiogram, Apply,
+    the MRNav toolbar's study button) under its trace (record_gui_trace.py); returns the GUI's
+    run, the trace's path and the navigation's results (None when none was written)."""
+    import json
+    import shutil
+    import subprocess
+    here = os.path.dirname(os.path.abspath(__file__))
+    trace_file = os.path.join(work, "study-trace.py")
+    gui = subprocess.run([shutil.which("paraview"), "--dr", *arguments,
+                          f"--script={os.path.join(here, 'record_gui_trace.py')}",
+                          f"--test-script={os.path.join(here, '..', 'XML', 'StudyTrace.xml')}", "--exit"],
+                         env=dict(environment, PYTHONPATH=os.path.dirname(os.path.dirname(mrnav.__file__)),
+                                  MRNAV_TRACE_OUTPUT=trace_file),
+                         capture_output=True, text=True, timeout=300, cwd=work)
+    results = os.path.splitext(trace_file)[0] + ".json"
+    return gui, trace_file, json.load(open(results)) if os.path.isfile(trace_file) and os.path.isfile(results) else None
+
+
+def replay_trace(trace_file, environment, work):
+    """The trace replayed unchanged in a fresh built-in pvpython; returns the run and the
+    navigation's results (GUI_RESULTS, as strings) or None."""
+    with open(trace_file) as stream:
+        trace = stream.read()
+    replayed = os.path.join(work, "replayed-trace.py")
+    with open(replayed, "w") as stream:
+        stream.write(trace + "\nfrom paraview import servermanager\n"
+                     "data = servermanager.Fetch(FindSource('Navigation'))\n"
+                     f"print('RESULT', *[str(data.GetFieldData().GetAbstractArray(n).GetValue(0))\n"
+                     f"                  for n in {GUI_RESULTS!r}])\n")
+    run = pvpython("--force-offscreen-rendering", replayed, env=environment, cwd=work)
+    lines = [line.split()[1:] for line in run.stdout.splitlines() if line.startswith("RESULT")]
+    return run, lines[0] if lines else None
+
+
 def study(*arguments, **options):
     """`pvpython -m mrnav.study` without DISPLAY: the study starts an Xvfb of its own, so tests that
     run at once never share (and race for) one X server."""

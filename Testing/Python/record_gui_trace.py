@@ -2,7 +2,8 @@
 StudyTrace.xml --exit`): starts the GUI's trace (what Tools > Start Trace starts) before the XML
 plays the user's clicks. The XML's last click, Sources > Sphere, marks the end: when that sphere
 becomes the active source, the trace so far (the study, complete; the sphere's own creation not
-yet written) goes to $MRNAV_TRACE_OUTPUT (.py) and the navigation's results beside it (.json).
+yet written) goes to $MRNAV_TRACE_OUTPUT (.py) and the navigation's results beside it (.json,
+with whether the session is remote and its number of server processes).
 (Stopping the trace there, inside a traced call, would break the call.)"""
 import json
 import os
@@ -24,8 +25,10 @@ def study_built(model, event):
     with open(output, "w") as stream:
         stream.write(smtrace.get_current_trace_output())
     data = servermanager.Fetch(navigation)
+    connection = servermanager.ActiveConnection
     with open(os.path.splitext(output)[0] + ".json", "w") as stream:
-        json.dump({n: str(data.GetFieldData().GetAbstractArray(n).GetValue(0)) for n in RESULTS}, stream)
+        json.dump(dict({n: str(data.GetFieldData().GetAbstractArray(n).GetValue(0)) for n in RESULTS},
+                       remote=bool(connection.IsRemote()), partitions=connection.GetNumberOfDataPartitions()), stream)
 
 
 observer = selection.AddObserver("CurrentChangedEvent", study_built)
