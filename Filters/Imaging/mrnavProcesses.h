@@ -104,6 +104,7 @@ public:
         {
           this->Controller->Send(out[other].data(), length, other, DataTag);
         }
+        std::vector<char>().swap(out[other]); // sent: its memory is free for what comes in
       };
       auto receive = [&]
       {

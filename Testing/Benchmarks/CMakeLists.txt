@@ -10,6 +10,9 @@ target_link_libraries(BenchmarkDbDt PRIVATE MRNav::Safety MRNavCore)
 add_executable(BenchmarkImaging BenchmarkImaging.cxx)
 target_link_libraries(BenchmarkImaging PRIVATE MRNav::Imaging MRNavCore ${ITK_LIBRARIES})
 target_include_directories(BenchmarkImaging PRIVATE ${ITK_INCLUDE_DIRS})
+add_executable(BenchmarkSpreadSegmentation BenchmarkSpreadSegmentation.cxx)
+target_link_libraries(BenchmarkSpreadSegmentation PRIVATE MRNav::Imaging VTK::ParallelMPI ${ITK_LIBRARIES})
+target_include_directories(BenchmarkSpreadSegmentation PRIVATE ${ITK_INCLUDE_DIRS})
 add_executable(BenchmarkVesselness BenchmarkVesselness.cxx)
 target_link_libraries(BenchmarkVesselness PRIVATE MRNavImagingAlgorithms)
 target_include_directories(BenchmarkVesselness PRIVATE ../Support)
@@ -17,5 +20,5 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_custom_target(benchmark
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.py" "${CMAKE_BINARY_DIR}"
   DEPENDS BenchmarkCenterlinePCHIP BenchmarkNavigation BenchmarkControllers BenchmarkDbDt BenchmarkImaging
-    BenchmarkVesselness
+    BenchmarkSpreadSegmentation BenchmarkVesselness
   USES_TERMINAL)

@@ -183,7 +183,8 @@ def spread_segmentation(build):
     """The Vessel Segmentation spread over 1 and 2 pvbatch processes, one ITK thread each, on a
     256 x 256 x 160 Synthetic Angiogram (Testing/MPI/segment_spread.py): seconds, and the peak
     memory of the largest process (read by a helper that waits for mpiexec), whole and above what
-    process 0 held before the segmentation (ParaView, Python and the angiogram)."""
+    process 0 held before the segmentation (ParaView, Python and the angiogram); then the same in
+    a plain MPI program (BenchmarkSpreadSegmentation), without ParaView's cost per process."""
     script = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "MPI", "segment_spread.py")
     environment = dict(mpi_environment(build), ITK_GLOBAL_DEFAULT_NUMBER_OF_THREADS="1")
     helper = ("import resource, subprocess, sys; subprocess.run(sys.argv[1:], check=True, capture_output=True); "
@@ -206,8 +207,24 @@ def spread_segmentation(build):
         print(f"  {n:9d} {r['seconds']:8.2f} {r['peak']:8.0f} {r['megabytes_before']:9.0f}")
     print(f"  2 processes: {speedup:.2f}x faster; peak memory per process {whole:.2f}x one process's "
           f"({own:.2f}x of what the segmentation itself adds)")
-    summarise("Spread segmentation", "2 processes, 256 x 256 x 160", f"{speedup:.2f}x faster", "1.6x",
+    summarise("Spread segmentation", "2 pvbatch processes, 256 x 256 x 160", f"{speedup:.2f}x faster", "1.6x",
               f"memory per process {whole:.2f}x (aim 0.65x), the segmentation's own {own:.2f}x")
+    # The same without ParaView's cost per process: the filter in a plain MPI program.
+    plain = {}
+    for processes in (1, 2):
+        output = subprocess.run([shutil.which("mpiexec"), "-n", str(processes),
+                                 os.path.join(build, "bin", "BenchmarkSpreadSegmentation"), "256", "256", "160"],
+                                check=True, capture_output=True, text=True, env=environment).stdout
+        plain[processes] = dict((k, float(v)) for k, v in (line.split() for line in output.splitlines()
+                                                            if len(line.split()) == 2))
+    for n, r in plain.items():
+        print(f"  plain MPI program, {n} process(es): {r['seconds']:.2f} s, peak {r['peak_megabytes']:.0f} MB "
+              f"({r['before_megabytes']:.0f} MB before the segmentation)")
+    ratio = plain[2]["peak_megabytes"] / plain[1]["peak_megabytes"]
+    plain_speedup = plain[1]["seconds"] / plain[2]["seconds"]
+    print(f"  plain MPI program: 2 processes {plain_speedup:.2f}x faster, peak memory per process {ratio:.2f}x")
+    summarise("Spread segmentation", "2 processes of a plain MPI program", f"{plain_speedup:.2f}x faster", "1.6x",
+              f"memory per process {ratio:.2f}x (aim 0.65x)")
 
 
 def mpi_environment(build):

@@ -105,9 +105,19 @@ void Redistribute(Processes& processes, const std::vector<Box>& from, const std:
   {
     throw std::logic_error("Redistribute: one box per process is needed.");
   }
+  // This process's own part is copied straight across; the others' go through AllToAll.
+  const Box own = Intersection(from[me], targetBoxes[me]);
+  if (!own.Empty())
+  {
+    CopyRegion(source, sourceBoxes[me], target, targetBoxes[me], own);
+  }
   std::vector<std::vector<char>> out(count);
   for (int r = 0; r < count; ++r)
   {
+    if (r == me)
+    {
+      continue;
+    }
     const Box region = Intersection(from[me], targetBoxes[r]);
     out[r].resize(region.Count() * sizeof(T));
     if (!region.Empty())
@@ -119,7 +129,7 @@ void Redistribute(Processes& processes, const std::vector<Box>& from, const std:
   for (int r = 0; r < count; ++r)
   {
     const Box region = Intersection(from[r], targetBoxes[me]);
-    if (!region.Empty())
+    if (r != me && !region.Empty())
     {
       if (in[r].size() != region.Count() * sizeof(T))
       {

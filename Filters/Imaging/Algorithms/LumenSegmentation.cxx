@@ -503,8 +503,8 @@ FloatImage::Pointer LumenLevel(
   const double voxel = std::max({ spacing[0], spacing[1], spacing[2] });
   // Half a voxel of Gaussian blur takes most of the noise out of where the wall is crossed and
   // moves a wall of radius R by sigma^2 / 2R (0.02 mm for 2 mm at 0.5 mm voxels).
-  const FloatImage::Pointer blurred = SpreadSmoothing(*s.Group, s.Slabs, MineOf<float>(s, image, image),
-    0.5 * std::min({ spacing[0], spacing[1], spacing[2] }));
+  const FloatImage::Pointer blurred = SpreadSmoothing(
+    *s.Group, s.Slabs, image, s.Local(), 0.5 * std::min({ spacing[0], spacing[1], spacing[2] }));
   const float* intensity = blurred->GetBufferPointer(); // over the slab
   const double shell = SpreadMedian(s, image->GetBufferPointer(),
     [&](std::size_t o) { return !Within(outside[o], 2.0 * voxel) && Within(outside[o], 4.0 * voxel); });
@@ -543,8 +543,7 @@ Segmentation SegmentVessel(const Spread& s, FloatImage* image, const Segmentatio
   const std::function<bool(double)>& progress)
 {
   Segmentation result;
-  const FloatImage::Pointer own = MineOf<float>(s, image, image);
-  result.Vesselness = Vesselness(*s.Group, s.Slabs, own, options.Vesselness,
+  result.Vesselness = Vesselness(*s.Group, s.Slabs, image, s.Local(), options.Vesselness,
     [&progress](double done) { return !progress || progress(0.8 * done); });
   const float* v = result.Vesselness->GetBufferPointer();
   const std::size_t n = s.Mine().Count();
@@ -562,7 +561,7 @@ Segmentation SegmentVessel(const Spread& s, FloatImage* image, const Segmentatio
             << ": check BrightVessels and the sigmas against the vessels' size, or lower ThresholdValue.";
     throw std::invalid_argument(message.str());
   }
-  auto binary = ImageOver<unsigned char>(s.Mine(), own.GetPointer(), s.Mine());
+  auto binary = ImageOver<unsigned char>(s.Mine(), result.Vesselness.GetPointer(), s.Mine());
   unsigned char* b = binary->GetBufferPointer();
   const float threshold = static_cast<float>(result.Threshold);
   for (std::size_t i = 0; i < n; ++i)

@@ -123,11 +123,11 @@ FloatImage::Pointer Pass(FloatImage* image, unsigned int axis, Order order, doub
 }
 
 /// An image spread in z slabs, and its copy redistributed to slabs along y (whole z lines),
-/// where the z passes run.
+/// where the z passes run. `image` holds `held`, a box around this process's slab.
 class ZLines
 {
 public:
-  ZLines(Processes& processes, const std::vector<Box>& slabs, FloatImage* image)
+  ZLines(Processes& processes, const std::vector<Box>& slabs, FloatImage* image, const Box& held)
     : Group(processes)
     , Slabs(slabs)
     , Spacing(image->GetSpacing())
@@ -139,9 +139,16 @@ public:
     {
       this->Lines.push_back(Slab(whole, 1, r, processes.Count()));
     }
+    if (processes.Count() == 1 && held == whole)
+    {
+      this->Input = image; // the whole image is its own z lines
+      return;
+    }
+    std::vector<Box> sources = slabs;
+    sources[processes.Rank()] = held;
     this->Input = MakeImage(this->Lines[processes.Rank()], this->Spacing);
     Redistribute(
-      processes, slabs, slabs, image->GetBufferPointer(), this->Lines, this->Input->GetBufferPointer());
+      processes, slabs, sources, image->GetBufferPointer(), this->Lines, this->Input->GetBufferPointer());
   }
 
   /// The pass of `order` along z, back on this process's z slab.
@@ -149,6 +156,10 @@ public:
   {
     const Box& lines = this->Lines[this->Group.Rank()];
     FloatImage::Pointer z = lines.Empty() ? nullptr : mrnav::Pass(this->Input, 2, order, sigma);
+    if (this->Group.Count() == 1)
+    {
+      return z; // one process's lines are its slab
+    }
     FloatImage::Pointer mine = MakeImage(this->Slabs[this->Group.Rank()], this->Spacing);
     Redistribute(this->Group, this->Lines, this->Lines, z ? z->GetBufferPointer() : nullptr, this->Slabs,
       mine->GetBufferPointer());
@@ -173,31 +184,49 @@ FloatImage::Pointer Vesselness(
   {
     whole.Hi[c] = static_cast<long>(image->GetLargestPossibleRegion().GetSize(c));
   }
-  return Vesselness(one, { whole }, image, options, progress);
+  return Vesselness(one, { whole }, image, whole, options, progress);
 }
 
-FloatImage::Pointer SpreadSmoothing(
-  Processes& processes, const std::vector<Box>& slabs, FloatImage* image, double sigma)
+namespace
 {
-  const ZLines lines(processes, slabs, image);
+/// An image of this process's slab in the frame of `image`, which holds `held`.
+FloatImage::Pointer SlabImage(const Box& mine, FloatImage* image, const Box& held)
+{
+  FloatImage::Pointer out = MakeImage(mine, image->GetSpacing());
+  FloatImage::IndexType first;
+  for (int c = 0; c < 3; ++c)
+  {
+    first[c] = mine.Lo[c] - held.Lo[c];
+  }
+  FloatImage::PointType origin;
+  image->TransformIndexToPhysicalPoint(first, origin);
+  out->SetOrigin(origin);
+  out->SetDirection(image->GetDirection());
+  return out;
+}
+} // namespace
+
+FloatImage::Pointer SpreadSmoothing(
+  Processes& processes, const std::vector<Box>& slabs, FloatImage* image, const Box& held, double sigma)
+{
+  const ZLines lines(processes, slabs, image, held);
   FloatImage::Pointer z = lines.Pass(Order::ZeroOrder, sigma);
   if (slabs[processes.Rank()].Empty())
   {
     return z;
   }
   FloatImage::Pointer smooth = Pass(Pass(z, 1, Order::ZeroOrder, sigma), 0, Order::ZeroOrder, sigma);
-  smooth->CopyInformation(image);
+  smooth->CopyInformation(SlabImage(slabs[processes.Rank()], image, held));
   return smooth;
 }
 
 FloatImage::Pointer Vesselness(Processes& processes, const std::vector<Box>& slabs, FloatImage* image,
-  const VesselnessOptions& options, const std::function<bool(double)>& progress)
+  const Box& held, const VesselnessOptions& options, const std::function<bool(double)>& progress)
 {
   const Box& mine = slabs[processes.Rank()];
   const FloatImage::SpacingType spacing = image->GetSpacing();
-  const ZLines lines(processes, slabs, image);
-  auto output = MakeImage(mine, spacing);
-  output->CopyInformation(image);
+  const ZLines lines(processes, slabs, image, held);
+  FloatImage::Pointer output = SlabImage(mine, image, held);
   output->FillBuffer(0.0f);
   const std::vector<double> scales = VesselnessScales(options);
   const double sign = options.BrightVessels ? 1.0 : -1.0;
