@@ -5,7 +5,7 @@ on the server — the segmentation spread over its two processes — on the bund
 VMTK's aorta.mha (when the validation data is there); the paths and the navigations equal the
 built-in session's,
 and a bad input on the server gets the filter's sentence on the client (mrnav.update).
-Then the study command itself against the same server (`--server localhost:PORT`): its lines,
+Then the study command itself against the same server (`--server 127.0.0.1:PORT`): its lines,
 scenarios and verdict equal a study run in the built-in session; a --server that is not HOST:PORT
 or where no server answers gets exit 2 and one sentence."""
 import json
@@ -32,6 +32,7 @@ if os.path.exists(AORTA):
 else:
     print(f"{AORTA} is absent: the phantom alone (set MRNAV_DATA_DIR to the validation data folder)")
 RESULTS = ("Reached", "EndReason", "TimeToTarget", "RMSError", "WallContacts")
+HOST = "127.0.0.1"  # not "localhost": a minimal Debian root has no /etc/hosts to resolve it
 
 
 def build():
@@ -50,7 +51,7 @@ def build():
 
 def free_port():
     with socket.socket() as probe:
-        probe.bind(("localhost", 0))
+        probe.bind((HOST, 0))
         return probe.getsockname()[1]
 
 
@@ -68,7 +69,7 @@ try:
     while not any("Connection URL" in line for line in said) and time.time() < deadline and server.poll() is None:
         if select.select([server.stdout], [], [], 1.0)[0]:
             said.append(server.stdout.readline())
-    if simple.Connect("localhost", port, timeout=60) is None:
+    if simple.Connect(HOST, port, timeout=60) is None:
         said += server.stdout.readlines() if server.poll() is not None else []
         raise SystemExit(f"no connection to pvserver on port {port}: {''.join(said[-8:])}")
     mt.check(simple.servermanager.ActiveConnection.IsRemote()
@@ -82,7 +83,7 @@ try:
              f"a bad input on the server gets the filter's own sentence on the client ({errors[:1]})")
     simple.Disconnect()
     work = tempfile.mkdtemp()
-    remote_study = mt.study("--server", f"localhost:{port}", "--output", os.path.join(work, "remote"), timeout=900)
+    remote_study = mt.study("--server", f"{HOST}:{port}", "--output", os.path.join(work, "remote"), timeout=900)
 finally:
     server.terminate()
     try:
@@ -113,13 +114,13 @@ if all(studies):
         return [(s["Line"], s["ScannerProfile"], s["Flow"], s["TrackingPeriod"], s["Reached"], s["TimeToTarget"],
                  s["RMSError"], s["WallContacts"], s["PeakDbDt"]) for s in study["scenarios"]]
     remote_study, local_study = studies
-    mt.check(remote_study["software"]["server"] == f"localhost:{port}", "study.json names the server")
+    mt.check(remote_study["software"]["server"] == f"{HOST}:{port}", "study.json names the server")
     mt.check([l["length_mm"] for l in remote_study["lines"]] == [l["length_mm"] for l in local_study["lines"]]
              and scenarios(remote_study) == scenarios(local_study) and len(scenarios(local_study)) == 24
              and remote_study["verdict"] == local_study["verdict"],
              "the study on the server has the built-in study's lines, 24 scenarios and verdict")
 # Bad --server values: exit 2 and one sentence, before anything is written.
-for value, says in (("localhost", "is not HOST:PORT"), (f"localhost:{free_port()}", "no pvserver answers")):
+for value, says in ((HOST, "is not HOST:PORT"), (f"{HOST}:{free_port()}", "no pvserver answers")):
     bad = mt.study("--server", value, "--output", os.path.join(work, "bad"), timeout=120)
     mt.check(bad.returncode == 2 and says in bad.stderr and not os.path.exists(os.path.join(work, "bad")),
              f"--server {value}: exit 2 with '{says}' and no output ({bad.returncode}: "

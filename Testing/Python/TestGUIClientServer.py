@@ -1,5 +1,5 @@
 """The ParaView GUI connected to a pvserver: `mpiexec -n 2 pvserver` on a free local port and the
-GUI started with `--url=cs://localhost:PORT`, MRNav loaded at start-up on both sides (as the
+GUI started with `--url=cs://127.0.0.1:PORT`, MRNav loaded at start-up on both sides (as the
 installed package loads it, through PV_PLUGIN_CONFIG_FILE). The GUI plays the study of
 Testing/XML/StudyTrace.xml (Synthetic Angiogram, the toolbar's study button) on the server's two
 processes; no server process reports an error (a process that holds no part of the centerline
@@ -21,7 +21,7 @@ work = tempfile.mkdtemp()
 environment = {k: v for k, v in os.environ.items() if k not in ("MRNAV_PLUGIN", "PYTHONPATH")}
 environment["PV_PLUGIN_CONFIG_FILE"] = plugins_file
 with socket.socket() as probe:
-    probe.bind(("localhost", 0))
+    probe.bind(("127.0.0.1", 0))  # not "localhost": a minimal Debian root has no /etc/hosts
     port = probe.getsockname()[1]
 # Not this process's MPI (pvpython is an MPI singleton): a child mpiexec must start afresh.
 server_environment = {k: v for k, v in environment.items()
@@ -36,7 +36,7 @@ try:
             and time.time() < deadline and server.poll() is None:
         if select.select([server.stdout], [], [], 1.0)[0]:
             said.append(server.stdout.readline())
-    gui, trace_file, remote = mt.gui_study_trace(work, environment, f"--url=cs://localhost:{port}")
+    gui, trace_file, remote = mt.gui_study_trace(work, environment, f"--url=cs://127.0.0.1:{port}")
 finally:
     server.terminate()
     try:
