@@ -6,6 +6,8 @@
 #include "vtkMRNavCenterlineExtraction.h"
 #include "vtkMRNavVesselSegmentation.h"
 
+#include "PeakMemory.h"
+
 #include "SyntheticAngiogram.h"
 
 #include "vtkFloatArray.h"
@@ -16,23 +18,13 @@
 
 #include "itkMultiThreaderBase.h"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
-namespace
-{
-double PeakMegabytes()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
-}
-} // namespace
+using mrnav::PeakMegabytes;
 
 int main(int argc, char* argv[])
 {

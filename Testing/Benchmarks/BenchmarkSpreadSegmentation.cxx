@@ -6,6 +6,8 @@
 #include "vtkMRNavSyntheticAngiogram.h"
 #include "vtkMRNavVesselSegmentation.h"
 
+#include "PeakMemory.h"
+
 #include "vtkCommunicator.h"
 #include "vtkImageData.h"
 #include "vtkMPIController.h"
@@ -13,21 +15,11 @@
 
 #include "itkMultiThreaderBase.h"
 
-#include <sys/resource.h>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
-namespace
-{
-double PeakMegabytes()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
-}
-} // namespace
+using mrnav::PeakMegabytes;
 
 int main(int argc, char* argv[])
 {

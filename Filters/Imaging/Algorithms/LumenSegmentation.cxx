@@ -59,28 +59,6 @@ namespace
 template <class T>
 using ImageOf = itk::Image<T, 3>;
 
-/// An image over `box` in the frame of `like`, which lies over `likeBox`.
-template <class T, class Frame>
-typename ImageOf<T>::Pointer ImageOver(const Box& box, const Frame* like, const Box& likeBox)
-{
-  auto image = ImageOf<T>::New();
-  typename ImageOf<T>::RegionType region;
-  typename Frame::IndexType first;
-  for (int c = 0; c < 3; ++c)
-  {
-    region.SetSize(c, static_cast<itk::SizeValueType>(box.Size(c)));
-    first[c] = box.Lo[c] - likeBox.Lo[c];
-  }
-  typename Frame::PointType origin;
-  like->TransformIndexToPhysicalPoint(first, origin);
-  image->SetRegions(region);
-  image->SetSpacing(like->GetSpacing());
-  image->SetDirection(like->GetDirection());
-  image->SetOrigin(origin);
-  image->Allocate();
-  return image;
-}
-
 /// An image of this process's slab from one over its local box (the same when they are equal).
 template <class T>
 typename ImageOf<T>::Pointer MineOf(const Spread& s, ImageOf<T>* local, const FloatImage* frame)

@@ -187,25 +187,6 @@ FloatImage::Pointer Vesselness(
   return Vesselness(one, { whole }, image, whole, options, progress);
 }
 
-namespace
-{
-/// An image of this process's slab in the frame of `image`, which holds `held`.
-FloatImage::Pointer SlabImage(const Box& mine, FloatImage* image, const Box& held)
-{
-  FloatImage::Pointer out = MakeImage(mine, image->GetSpacing());
-  FloatImage::IndexType first;
-  for (int c = 0; c < 3; ++c)
-  {
-    first[c] = mine.Lo[c] - held.Lo[c];
-  }
-  FloatImage::PointType origin;
-  image->TransformIndexToPhysicalPoint(first, origin);
-  out->SetOrigin(origin);
-  out->SetDirection(image->GetDirection());
-  return out;
-}
-} // namespace
-
 FloatImage::Pointer SpreadSmoothing(
   Processes& processes, const std::vector<Box>& slabs, FloatImage* image, const Box& held, double sigma)
 {
@@ -216,7 +197,7 @@ FloatImage::Pointer SpreadSmoothing(
     return z;
   }
   FloatImage::Pointer smooth = Pass(Pass(z, 1, Order::ZeroOrder, sigma), 0, Order::ZeroOrder, sigma);
-  smooth->CopyInformation(SlabImage(slabs[processes.Rank()], image, held));
+  smooth->CopyInformation(ImageOver<float>(slabs[processes.Rank()], image, held));
   return smooth;
 }
 
@@ -226,7 +207,7 @@ FloatImage::Pointer Vesselness(Processes& processes, const std::vector<Box>& sla
   const Box& mine = slabs[processes.Rank()];
   const FloatImage::SpacingType spacing = image->GetSpacing();
   const ZLines lines(processes, slabs, image, held);
-  FloatImage::Pointer output = SlabImage(mine, image, held);
+  FloatImage::Pointer output = ImageOver<float>(mine, image, held);
   output->FillBuffer(0.0f);
   const std::vector<double> scales = VesselnessScales(options);
   const double sign = options.BrightVessels ? 1.0 : -1.0;

@@ -28,6 +28,28 @@ struct VesselnessOptions
   bool ScaleVesselness = false; // times the largest eigenvalue's magnitude (ITK's option)
 };
 
+/// An image (allocated, not filled) over `box` in the frame of `like`, which lies over `likeBox`.
+template <class T, class Frame>
+typename itk::Image<T, 3>::Pointer ImageOver(const Box& box, const Frame* like, const Box& likeBox)
+{
+  auto image = itk::Image<T, 3>::New();
+  typename itk::Image<T, 3>::RegionType region;
+  typename Frame::IndexType first;
+  for (int c = 0; c < 3; ++c)
+  {
+    region.SetSize(c, static_cast<itk::SizeValueType>(box.Size(c)));
+    first[c] = box.Lo[c] - likeBox.Lo[c];
+  }
+  typename Frame::PointType origin;
+  like->TransformIndexToPhysicalPoint(first, origin);
+  image->SetRegions(region);
+  image->SetSpacing(like->GetSpacing());
+  image->SetDirection(like->GetDirection());
+  image->SetOrigin(origin);
+  image->Allocate();
+  return image;
+}
+
 /// The scales the measure is taken at: ITK's logarithmic steps from SigmaMinimum to SigmaMaximum.
 std::vector<double> VesselnessScales(const VesselnessOptions& options);
 
