@@ -14,6 +14,17 @@ constexpr double Pi = 3.14159265358979323846;
 // stays for corrections across it.
 constexpr double PlanBudget = 0.8;
 
+// The bound on kappa |u - v| D in a bend (below). Braking against the flow u, the force points
+// back along the tangent of where the controller believes the sphere is; an error ds of that
+// belief along a bend of curvature kappa tilts it by kappa ds and pushes the sphere across the
+// lumen at |u - v| kappa ds, which off the axis meets slower blood and grows the error further.
+// Over the delay D in which nothing corrects it the push moves the sphere kappa |u - v| D ds
+// across. Measured on the controller suite: of the bounds 1, 1.5, 2, 3, 4 and 8 on its seeds 1-3,
+// 4 gave the most clean runs (below 3 the faster sphere lost more in the noise-free runs than
+// it gained); against no bound on seeds 1-12 it took the clean share from 84.0 to 85.9 % of 2592
+// runs, gaining most with 0.3 mm of tracking noise and at Tp 0.3 s.
+constexpr double BrakingTurnBound = 4.0;
+
 // The range [low, high] of push f along the unit tangent t (N) for which f t - W (the push plus
 // the force that holds the weight W) fits the per-axis force limits `limit`; empty when low > high.
 std::pair<double, double> PushRange(const Vector3& t, const Vector3& weight, const Vector3& limit)
@@ -51,34 +62,34 @@ double HeldSpeed(const NavigationModel& model, double axial, double push)
 }
 } // namespace
 
-std::vector<double> PlanSpeed(
-  const NavigationPath& path, const PeriodicFlow& flow, const NavigationModel& model)
+SpeedPlan PlanSpeed(const NavigationPath& path, const PeriodicFlow& flow, const NavigationModel& model)
 {
   const NavigationOptions& o = model.Options();
   const std::size_t n = path.NumberOfPoints();
-  std::vector<double> speed(n);
+  SpeedPlan plan{ std::vector<double>(n), std::vector<bool>(n, false) };
   if (o.Controller != ControllerMode::Predictive)
   {
     for (std::size_t i = 0; i < n; ++i)
     {
-      speed[i] = model.SeedSetpointSpeed(path.CurvatureAt(i));
+      plan.Speed[i] = model.SeedSetpointSpeed(path.CurvatureAt(i));
     }
-    return speed;
+    return plan;
   }
   const double delay = o.TrackingPeriod + o.TrackingLatency + o.GradientUpdatePeriod;
   const double slowest = 0.1 * o.V0;
-  std::vector<double> forced(n, 0.0); // the speed the flow imposes where the scanner cannot brake
+  std::vector<double> speed(n), forced(n, 0.0); // the plan without its floors; the floors
   for (std::size_t i = 0; i < n; ++i)
   {
     double v = o.V0;
     const double kappa = path.CurvatureAt(i);
+    const double axial = model.AxialVelocity(flow.Peak(), path.RadiusAt(i));
     if (kappa > 0.0)
     {
       v = std::min(v, std::sqrt(std::max(0.0, model.Corridor(path.RadiusAt(i))) / kappa) / delay);
+      forced[i] = axial - BrakingTurnBound / (kappa * delay);
     }
     if (model.Moment() > 0.0)
     {
-      const double axial = model.AxialVelocity(flow.Peak(), path.RadiusAt(i));
       auto range = PushRange(path.TangentAt(i), model.Weight(), PlanBudget * model.Moment() * o.MaxGradient);
       if (range.first > range.second)
       {
@@ -87,14 +98,15 @@ std::vector<double> PlanSpeed(
       if (range.first <= range.second)
       {
         v = std::min(v, HeldSpeed(model, axial, range.second));
-        forced[i] = HeldSpeed(model, axial, range.first);
+        const double braked = HeldSpeed(model, axial, range.first); // the flow's speed at full braking
+        forced[i] = std::max(forced[i], braked);
+        plan.Swept[i] = braked > o.V0 * (1.0 + 1e-9);
       }
     }
     speed[i] = v;
   }
   // Slow down before what lies within reach of one delay ahead.
   const double reach = o.V0 * delay;
-  std::vector<double> planned(n);
   for (std::size_t i = 0; i < n; ++i)
   {
     double v = speed[i];
@@ -102,9 +114,9 @@ std::vector<double> PlanSpeed(
     {
       v = std::min(v, speed[j]);
     }
-    planned[i] = std::max({ v, forced[i], slowest });
+    plan.Speed[i] = std::max({ v, forced[i], slowest });
   }
-  return planned;
+  return plan;
 }
 
 namespace
@@ -188,7 +200,7 @@ public:
     : Path(path)
     , Flow(flow)
     , Model(model)
-    , Speeds(PlanSpeed(path, flow, model))
+    , Speeds(PlanSpeed(path, flow, model).Speed)
     , Interval(updateInterval)
     , Push(pushInterval)
   {

@@ -42,9 +42,15 @@
 namespace mrnav
 {
 
-/// The planned speed (m/s) at each path point: Predictive's plan, or the seed's eq (3) otherwise.
-std::vector<double> PlanSpeed(
-  const NavigationPath& path, const PeriodicFlow& flow, const NavigationModel& model);
+/// The planned speed along a path, at peak flow.
+struct SpeedPlan
+{
+  std::vector<double> Speed; ///< m/s at each path point: Predictive's plan, or the seed's eq (3)
+  /// Per point, whether the scanner braking with all it has leaves the sphere faster than V0:
+  /// there it is swept along, not navigated (Predictive's plan only).
+  std::vector<bool> Swept;
+};
+SpeedPlan PlanSpeed(const NavigationPath& path, const PeriodicFlow& flow, const NavigationModel& model);
 
 class NavigationController
 {

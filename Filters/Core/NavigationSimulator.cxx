@@ -29,7 +29,7 @@ std::vector<NavigabilityPoint> AssessNavigability(
   ValidateNavigationOptions(o, path);
   const PeriodicFlow scaled = flow.Scaled(o.FlowFraction);
   const NavigationModel model(o);
-  const std::vector<double> speeds = PlanSpeed(path, scaled, model);
+  const SpeedPlan plan = PlanSpeed(path, scaled, model);
   const double toGradient = model.Moment() > 0.0 ? 1.0 / model.Moment() : 0.0;
   const bool levitates = model.CanLevitate(o.MaxGradient);
   std::vector<NavigabilityPoint> points(path.NumberOfPoints());
@@ -38,7 +38,7 @@ std::vector<NavigabilityPoint> AssessNavigability(
     NavigabilityPoint& p = points[i];
     const double R = path.RadiusAt(i);
     const Vector3 tangent = path.TangentAt(i);
-    p.SetpointSpeed = speeds[i];
+    p.SetpointSpeed = plan.Speed[i];
     const double axial = model.AxialVelocity(scaled.Peak(), R);
     p.PeakFlowVelocity = std::abs(axial);
     const Vector3 drag = model.Drag((axial - p.SetpointSpeed) * tangent, R);
@@ -49,9 +49,8 @@ std::vector<NavigabilityPoint> AssessNavigability(
     p.CurvatureGradient = centripetal.norm() * toGradient;
     p.RequiredGradient = (centripetal - drag - model.Weight()) * toGradient;
     p.Margin = (o.MaxGradient - p.RequiredGradient.cwiseAbs()).minCoeff();
-    // Under the Predictive plan a speed above V0 is one the flow imposes (the scanner cannot
-    // brake harder): the sphere is swept along, not navigated.
-    const bool held = o.Controller != ControllerMode::Predictive || p.SetpointSpeed <= o.V0 * (1.0 + 1e-9);
+    // Where the flow sweeps the sphere along however hard the scanner brakes, it is not navigated.
+    const bool held = !plan.Swept[i];
     p.Navigable = model.Moment() > 0.0 && levitates && held && p.Margin >= 0.0;
     p.Abscissa = path.AbscissaAt(i);
     p.CorridorRadius = model.Corridor(R);

@@ -162,13 +162,13 @@ TEST(SpeedPlan, CruiseCurvatureAndScannerLimits)
   o.Gravity = Vector3::Zero();
   const NavigationModel model(o);
   // A straight path in still blood: the cruising speed V0 everywhere.
-  for (double v : PlanSpeed(Straight(30.0, 2.0), PeriodicFlow(0.0), model))
+  for (double v : PlanSpeed(Straight(30.0, 2.0), PeriodicFlow(0.0), model).Speed)
   {
     EXPECT_DOUBLE_EQ(v, o.V0);
   }
   // Curvature 0.5 / mm: sqrt(corridor / kappa) / D with D = Tp + latency + update period.
   const double corridor = 2.0e-3 - 0.3e-3 - 0.1e-3, kappa = 500.0, delay = 0.2;
-  for (double v : PlanSpeed(Straight(30.0, 2.0, 0.5), PeriodicFlow(0.0), model))
+  for (double v : PlanSpeed(Straight(30.0, 2.0, 0.5), PeriodicFlow(0.0), model).Speed)
   {
     EXPECT_NEAR(v, std::sqrt(corridor / kappa) / delay, 1e-12);
   }
@@ -176,7 +176,7 @@ TEST(SpeedPlan, CruiseCurvatureAndScannerLimits)
   NavigationOptions against = o;
   against.FlowDirection = -1.0;
   const NavigationModel upstream(against);
-  for (double v : PlanSpeed(Straight(30.0, 1.0), PeriodicFlow(2.0), upstream))
+  for (double v : PlanSpeed(Straight(30.0, 1.0), PeriodicFlow(2.0), upstream).Speed)
   {
     EXPECT_DOUBLE_EQ(v, 0.1 * o.V0);
   }
@@ -185,7 +185,34 @@ TEST(SpeedPlan, CruiseCurvatureAndScannerLimits)
   seed.Controller = ControllerMode::SeedPID;
   const NavigationModel pid(seed);
   EXPECT_DOUBLE_EQ(
-    PlanSpeed(Straight(30.0, 2.0, 0.5), PeriodicFlow(0.0), pid)[3], pid.SeedSetpointSpeed(500.0));
+    PlanSpeed(Straight(30.0, 2.0, 0.5), PeriodicFlow(0.0), pid).Speed[3], pid.SeedSetpointSpeed(500.0));
+}
+
+TEST(SpeedPlan, InABendTheSphereIsNotBrakedHarderThanTheBoundAgainstTheFlow)
+{
+  NavigationOptions o;
+  o.Gravity = Vector3::Zero();
+  const NavigationModel model(o);
+  // 0.63 ml/s in a 2 mm lumen: about 0.1 m/s on the axis, which 80 % of 40 mT/m could brake to
+  // V0; in a bend of 0.5 / mm the plan keeps kappa (u - v) D at 4 (D = 0.2 s).
+  const double q = 0.63, kappa = 500.0, delay = 0.2;
+  const double axial = model.AxialVelocity(q, 2.0e-3);
+  const SpeedPlan bend = PlanSpeed(Straight(30.0, 2.0, 0.5), PeriodicFlow(q), model);
+  for (std::size_t i = 0; i < bend.Speed.size(); ++i)
+  {
+    EXPECT_NEAR(bend.Speed[i], axial - 4.0 / (kappa * delay), 1e-12);
+    EXPECT_FALSE(bend.Swept[i]); // faster by choice, not swept: the scanner could brake to V0
+  }
+  const SpeedPlan straight = PlanSpeed(Straight(30.0, 2.0), PeriodicFlow(q), model);
+  for (std::size_t i = 0; i < straight.Speed.size(); ++i)
+  {
+    EXPECT_DOUBLE_EQ(straight.Speed[i], o.V0);
+    EXPECT_FALSE(straight.Swept[i]);
+  }
+  // A flow no braking holds is marked as sweeping the sphere along.
+  const SpeedPlan flood = PlanSpeed(Straight(30.0, 2.0), PeriodicFlow(5.0), model);
+  EXPECT_TRUE(flood.Swept[3]);
+  EXPECT_GT(flood.Speed[3], o.V0);
 }
 
 TEST(SpeedPlan, TheNavigabilityMapHoldsThePlannedSpeed)
@@ -193,7 +220,7 @@ TEST(SpeedPlan, TheNavigabilityMapHoldsThePlannedSpeed)
   const NavigationOptions o;
   const NavigationPath path = Straight(30.0, 2.0, 0.2);
   const PeriodicFlow flow(0.5);
-  const std::vector<double> plan = PlanSpeed(path, flow, NavigationModel(o));
+  const std::vector<double> plan = PlanSpeed(path, flow, NavigationModel(o)).Speed;
   const auto map = AssessNavigability(path, flow, o);
   ASSERT_EQ(map.size(), plan.size());
   for (std::size_t i = 0; i < plan.size(); ++i)
