@@ -61,7 +61,8 @@ public:
   int Rank() const override { return this->Controller ? this->Controller->GetLocalProcessId() : 0; }
   int Count() const override { return this->Controller ? this->Controller->GetNumberOfProcesses() : 1; }
 
-  std::vector<std::vector<char>> AllGather(std::vector<char> mine) override
+protected:
+  std::vector<std::vector<char>> GatherParts(std::vector<char> mine) override
   {
     const int n = this->Count();
     if (n == 1)
@@ -83,7 +84,7 @@ public:
     return parts;
   }
 
-  std::vector<std::vector<char>> AllToAll(std::vector<std::vector<char>> out) override
+  std::vector<std::vector<char>> ExchangeParts(std::vector<std::vector<char>> out) override
   {
     // Pairwise, each process taking its partners in rank order and the lower rank of a pair
     // sending first: no cycle of processes waiting on each other can form.

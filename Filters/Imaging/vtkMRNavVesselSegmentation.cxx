@@ -254,78 +254,80 @@ int vtkMRNavVesselSegmentation::RequestData(
   }
   try
   {
-    // The input may hold more than was asked for (what an earlier request left upstream).
-    const Box local = slabs.Local();
-    int localExtent[6];
-    mrnav::BoxExtent(local, whole, localExtent);
-    // A process that cannot hold its part says so to the others, which would wait for it.
-    FloatImage::Pointer image;
-    try
-    {
-      image = mrnav::ToITK(input, scalars, localExtent);
-    }
-    catch (const std::bad_alloc&)
-    {
-    }
-    const std::vector<char> allocated = mrnav::GatherAll(group, std::vector<char>{ image != nullptr });
-    if (std::find(allocated.begin(), allocated.end(), 0) != allocated.end())
-    {
-      throw std::runtime_error("a process lacks the memory for its part of the image: use more processes "
-                               "(or machines with more memory), or a smaller image.");
-    }
-    const mrnav::Segmentation result = mrnav::SegmentVessel(slabs, image, options,
-      [this](double done)
+    // A failure on some of the processes (memory, ITK) stops all of them alike (Together).
+    mrnav::Together(group,
+      [&]
       {
-        this->UpdateProgress(done);
-        return !this->GetAbortExecute(); // ParaView's abort: stops after this scale
-      });
-    if (!(result.ContrastToNoise >= LeastContrastToNoise) && speaks)
-    {
-      vtkWarningMacro("VesselSegmentation: the structure found stands out from the rest of the image by a "
-                      "contrast-to-noise ratio of only "
-        << result.ContrastToNoise << " (vesselness " << result.VesselnessMinimum << " to "
-        << result.VesselnessMaximum << ", threshold " << result.Threshold
-        << "): the image may hold no vessel, only noise, or a vessel too faint in its noise for a reliable "
-           "wall; check the image, BrightVessels and the sigmas against the vessels' size.");
-    }
+        // The input may hold more than was asked for (what an earlier request left upstream).
+        const Box local = slabs.Local();
+        int localExtent[6];
+        mrnav::BoxExtent(local, whole, localExtent);
+        FloatImage::Pointer image;
+        try
+        {
+          image = mrnav::ToITK(input, scalars, localExtent);
+        }
+        catch (const std::bad_alloc&)
+        {
+          throw std::runtime_error("a process lacks the memory for its part of the image: use more processes "
+                                   "(or machines with more memory), or a smaller image.");
+        }
+        const mrnav::Segmentation result = mrnav::SegmentVessel(slabs, image, options,
+          [this](double done)
+          {
+            this->UpdateProgress(done);
+            return !this->GetAbortExecute(); // ParaView's abort: stops after this scale
+          });
+        if (!(result.ContrastToNoise >= LeastContrastToNoise) && speaks)
+        {
+          vtkWarningMacro(
+            "VesselSegmentation: the structure found stands out from the rest of the image by a "
+            "contrast-to-noise ratio of only "
+            << result.ContrastToNoise << " (vesselness " << result.VesselnessMinimum << " to "
+            << result.VesselnessMaximum << ", threshold " << result.Threshold
+            << "): the image may hold no vessel, only noise, or a vessel too faint in its noise for a "
+               "reliable "
+               "wall; check the image, BrightVessels and the sigmas against the vessels' size.");
+        }
 
-    // Port 0: Label then Vesselness on the input's grid, this process's piece of it, from the
-    // slabs that hold it.
-    std::vector<Box> pieces;
-    const std::vector<int> all = mrnav::GatherAll(group, std::vector<int>(piece, piece + 6));
-    for (std::size_t r = 0; r < all.size(); r += 6)
-    {
-      pieces.push_back(ExtentBox(&all[r], whole));
-    }
-    const Box mine = pieces[group.Rank()];
-    auto hand = [&](const auto* slab, auto* array)
-    {
-      array->SetNumberOfTuples(static_cast<vtkIdType>(mine.Count()));
-      mrnav::Redistribute(group, slabs.Slabs, slabs.Slabs, slab, pieces, array->GetPointer(0));
-    };
-    output->SetExtent(piece);
-    output->SetOrigin(input->GetOrigin());
-    output->SetSpacing(input->GetSpacing());
-    output->SetDirectionMatrix(input->GetDirectionMatrix());
-    vtkNew<vtkUnsignedCharArray> labels;
-    labels->SetName("Label");
-    hand(result.Label->GetBufferPointer(), labels.GetPointer());
-    vtkNew<vtkFloatArray> measure;
-    measure->SetName("Vesselness");
-    hand(result.Vesselness->GetBufferPointer(), measure.GetPointer());
-    output->GetPointData()->Initialize();
-    output->GetPointData()->SetScalars(labels);
-    output->GetPointData()->AddArray(measure);
-    output->GetFieldData()->Initialize();
-    if (result.Level)
-    {
-      // The wall to a fraction of a voxel, for the surface below and Centerline Extraction's radii.
-      vtkNew<vtkFloatArray> level;
-      level->SetName("LumenLevel");
-      hand(result.Level->GetBufferPointer(), level.GetPointer());
-      output->GetPointData()->AddArray(level);
-      mrnav::AddFieldValue(output->GetFieldData(), "EdgeFraction", this->EdgeFraction);
-    }
+        // Port 0: Label then Vesselness on the input's grid, this process's piece of it, from the
+        // slabs that hold it.
+        std::vector<Box> pieces;
+        const std::vector<int> all = mrnav::GatherAll(group, std::vector<int>(piece, piece + 6));
+        for (std::size_t r = 0; r < all.size(); r += 6)
+        {
+          pieces.push_back(ExtentBox(&all[r], whole));
+        }
+        const Box mine = pieces[group.Rank()];
+        auto hand = [&](const auto* slab, auto* array)
+        {
+          array->SetNumberOfTuples(static_cast<vtkIdType>(mine.Count()));
+          mrnav::Redistribute(group, slabs.Slabs, slabs.Slabs, slab, pieces, array->GetPointer(0));
+        };
+        output->SetExtent(piece);
+        output->SetOrigin(input->GetOrigin());
+        output->SetSpacing(input->GetSpacing());
+        output->SetDirectionMatrix(input->GetDirectionMatrix());
+        vtkNew<vtkUnsignedCharArray> labels;
+        labels->SetName("Label");
+        hand(result.Label->GetBufferPointer(), labels.GetPointer());
+        vtkNew<vtkFloatArray> measure;
+        measure->SetName("Vesselness");
+        hand(result.Vesselness->GetBufferPointer(), measure.GetPointer());
+        output->GetPointData()->Initialize();
+        output->GetPointData()->SetScalars(labels);
+        output->GetPointData()->AddArray(measure);
+        output->GetFieldData()->Initialize();
+        if (result.Level)
+        {
+          // The wall to a fraction of a voxel, for the surface below and Centerline Extraction's radii.
+          vtkNew<vtkFloatArray> level;
+          level->SetName("LumenLevel");
+          hand(result.Level->GetBufferPointer(), level.GetPointer());
+          output->GetPointData()->AddArray(level);
+          mrnav::AddFieldValue(output->GetFieldData(), "EdgeFraction", this->EdgeFraction);
+        }
+      });
   }
   catch (const itk::ExceptionObject& e)
   {

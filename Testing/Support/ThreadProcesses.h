@@ -67,13 +67,14 @@ public:
   int Rank() const override { return this->Me; }
   int Count() const override { return this->S.Count; }
 
-  std::vector<std::vector<char>> AllGather(std::vector<char> mine) override
+protected:
+  std::vector<std::vector<char>> GatherParts(std::vector<char> mine) override
   {
     std::vector<std::vector<char>> out(this->S.Count, mine);
-    return this->AllToAll(std::move(out));
+    return this->ExchangeParts(std::move(out));
   }
 
-  std::vector<std::vector<char>> AllToAll(std::vector<std::vector<char>> out) override
+  std::vector<std::vector<char>> ExchangeParts(std::vector<std::vector<char>> out) override
   {
     for (int r = 0; r < this->S.Count; ++r)
     {

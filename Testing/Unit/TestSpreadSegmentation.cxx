@@ -329,3 +329,64 @@ TEST(SpreadSegmentation, NoVesselIsOneErrorOnEveryProcess)
     EXPECT_THROW(Segment(c, count), std::invalid_argument);
   }
 }
+
+// What each of three processes threw when process `failing` failed before its second collective
+// (`late`: after its last one), under Together.
+std::vector<std::string> FailOn(int failing, bool late)
+{
+  std::vector<std::string> thrown(3);
+  EXPECT_ANY_THROW(mrnav::RunOnProcesses(3,
+    [&](mrnav::Processes& group)
+    {
+      try
+      {
+        mrnav::Together(group,
+          [&]
+          {
+            mrnav::GatherAll(group, std::vector<int>{ group.Rank() });
+            if (group.Rank() == failing)
+            {
+              throw std::runtime_error("no memory here");
+            }
+            if (!late)
+            {
+              mrnav::GatherAll(group, std::vector<int>{ group.Rank() });
+            }
+          });
+      }
+      catch (const mrnav::PeerFailure& e)
+      {
+        thrown[group.Rank()] = std::string("peer: ") + e.what();
+        throw;
+      }
+      catch (const std::exception& e)
+      {
+        thrown[group.Rank()] = e.what(); // a collective that waited in vain says so here
+        throw;
+      }
+    }));
+  return thrown;
+}
+
+TEST(SpreadSegmentation, AFailureOnOneProcessStopsEveryProcessAtItsNextCollective)
+{
+  for (bool late : { false, true })
+  {
+    const std::vector<std::string> thrown = FailOn(1, late);
+    EXPECT_EQ(thrown[0], "peer: process 1 of 3 failed: no memory here") << "late " << late;
+    EXPECT_EQ(thrown[1], "no memory here");
+    EXPECT_EQ(thrown[2], "peer: process 1 of 3 failed: no memory here");
+  }
+  // Without a failure the collectives go on as before.
+  std::vector<std::vector<int>> seen(3);
+  mrnav::RunOnProcesses(3,
+    [&](mrnav::Processes& group)
+    {
+      mrnav::Together(
+        group, [&] { seen[group.Rank()] = mrnav::GatherAll(group, std::vector<int>{ 10 * group.Rank() }); });
+    });
+  for (const std::vector<int>& s : seen)
+  {
+    EXPECT_EQ(s, (std::vector<int>{ 0, 10, 20 }));
+  }
+}

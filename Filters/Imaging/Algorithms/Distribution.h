@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace mrnav
@@ -40,8 +41,17 @@ Box Slab(const Box& whole, int axis, int rank, int ranks);
 /// `box` with `planes` more on both sides along `axis`, within `whole`.
 Box Grow(const Box& box, int axis, long planes, const Box& whole);
 
+/// Thrown by the collectives of the processes that did not fail when another did (Processes::Fail),
+/// so that all of them stop at the same call instead of waiting for one that has left.
+struct PeerFailure : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
 /// The processes a computation is spread over; this class is the one process that has it all.
-/// Every call is collective: all processes make it, in the same order.
+/// Every call is collective: all processes make it, in the same order. Each collective first
+/// asks whether a process has failed (one more small gather), so that a failure on some of the
+/// processes stops them all (see Together).
 class Processes
 {
 public:
@@ -49,10 +59,80 @@ public:
   virtual int Rank() const { return 0; }
   virtual int Count() const { return 1; }
   /// Every process's bytes, in rank order, on every process.
-  virtual std::vector<std::vector<char>> AllGather(std::vector<char> mine) { return { std::move(mine) }; }
+  std::vector<std::vector<char>> AllGather(std::vector<char> mine)
+  {
+    this->Check(nullptr);
+    return this->GatherParts(std::move(mine));
+  }
   /// `out[r]` goes to process r; returns what each process sent to this one, in rank order.
-  virtual std::vector<std::vector<char>> AllToAll(std::vector<std::vector<char>> out) { return out; }
+  std::vector<std::vector<char>> AllToAll(std::vector<std::vector<char>> out)
+  {
+    this->Check(nullptr);
+    return this->ExchangeParts(std::move(out));
+  }
+  /// The end of a run of collectives: throws PeerFailure if another process failed after its
+  /// last collective.
+  void Agree() { this->Check(nullptr); }
+  /// Said by a process that failed (`why`) in place of its next collective: the others throw
+  /// PeerFailure at the collective they are in or come to next, or at their Agree.
+  void Fail(const std::string& why) { this->Check(&why); }
+
+protected:
+  /// The exchanges themselves, as AllGather and AllToAll.
+  virtual std::vector<std::vector<char>> GatherParts(std::vector<char> mine) { return { std::move(mine) }; }
+  virtual std::vector<std::vector<char>> ExchangeParts(std::vector<std::vector<char>> out) { return out; }
+
+private:
+  void Check(const std::string* failure)
+  {
+    if (this->Count() == 1)
+    {
+      return;
+    }
+    std::vector<char> mine;
+    if (failure)
+    {
+      mine.push_back(1); // never empty: an empty part means "no failure here"
+      mine.insert(mine.end(), failure->begin(), failure->end());
+    }
+    const std::vector<std::vector<char>> all = this->GatherParts(std::move(mine));
+    for (int r = 0; r < this->Count() && !failure; ++r)
+    {
+      if (!all[r].empty())
+      {
+        throw PeerFailure("process " + std::to_string(r) + " of " + std::to_string(this->Count()) +
+          " failed: " + std::string(all[r].begin() + 1, all[r].end()));
+      }
+    }
+  }
 };
+
+/// Runs `work`, which makes collective calls on `processes`, so that an exception on any process
+/// stops them all alike: the failing one rethrows its own, the others throw PeerFailure at the
+/// collective they meet next or at the end of `work`, none waits for ever.
+template <class Work>
+void Together(Processes& processes, Work&& work)
+{
+  try
+  {
+    work();
+  }
+  catch (const PeerFailure&)
+  {
+    throw;
+  }
+  catch (const std::exception& e)
+  {
+    processes.Fail(e.what());
+    throw;
+  }
+  catch (...)
+  {
+    processes.Fail("an unknown error");
+    throw;
+  }
+  processes.Agree();
+}
 
 /// Every process's values, concatenated in rank order, on every process.
 template <class T>
