@@ -373,9 +373,9 @@ TEST(SpreadSegmentation, AFailureOnOneProcessStopsEveryProcessAtItsNextCollectiv
   for (bool late : { false, true })
   {
     const std::vector<std::string> thrown = FailOn(1, late);
-    EXPECT_EQ(thrown[0], "peer: process 1 of 3 failed: no memory here") << "late " << late;
+    EXPECT_EQ(thrown[0], "peer: the process of rank 1 (of 3) failed: no memory here") << "late " << late;
     EXPECT_EQ(thrown[1], "no memory here");
-    EXPECT_EQ(thrown[2], "peer: process 1 of 3 failed: no memory here");
+    EXPECT_EQ(thrown[2], "peer: the process of rank 1 (of 3) failed: no memory here");
   }
   // Without a failure the collectives go on as before.
   std::vector<std::vector<int>> seen(3);

@@ -100,8 +100,8 @@ private:
     {
       if (!all[r].empty())
       {
-        throw PeerFailure("process " + std::to_string(r) + " of " + std::to_string(this->Count()) +
-          " failed: " + std::string(all[r].begin() + 1, all[r].end()));
+        throw PeerFailure("the process of rank " + std::to_string(r) + " (of " +
+          std::to_string(this->Count()) + ") failed: " + std::string(all[r].begin() + 1, all[r].end()));
       }
     }
   }
