@@ -238,27 +238,53 @@ int vtkMRNavCenterlineExtraction::RequestData(
   }
   std::vector<Box> targets(group.Count());
   targets[0] = crop;
-  std::vector<unsigned char> mine(held.Count());
-  for (vtkIdType i = 0; i < vtkIdType(mine.size()); ++i)
-  {
-    mine[i] = labels->GetComponent(i, 0) > 0.5;
-  }
-  std::vector<unsigned char> cropped(targets[group.Rank()].Count());
-  mrnav::Redistribute(group, pieces, pieces, mine.data(), targets, cropped.data());
-  std::vector<unsigned char>().swap(mine);
+  std::vector<unsigned char> cropped;
+  std::vector<float> croppedLevel;
   vtkDataArray* levelArray = input->GetPointData()->GetArray("LumenLevel");
   vtkDataArray* edgeArray = input->GetFieldData()->GetArray("EdgeFraction");
-  const std::vector<int> haveLevel = mrnav::GatherAll(group, std::vector<int>{ levelArray && edgeArray });
-  std::vector<float> croppedLevel;
-  if (std::find(haveLevel.begin(), haveLevel.end(), 0) == haveLevel.end())
+  try
   {
-    std::vector<float> levels(held.Count());
-    for (vtkIdType i = 0; i < vtkIdType(levels.size()); ++i)
+    // Memory short on one process (process 0 takes the whole box) stops all of them alike.
+    mrnav::Together(group,
+      [&]
+      {
+        try
+        {
+          std::vector<unsigned char> mine(held.Count());
+          for (vtkIdType i = 0; i < vtkIdType(mine.size()); ++i)
+          {
+            mine[i] = labels->GetComponent(i, 0) > 0.5;
+          }
+          cropped.resize(targets[group.Rank()].Count());
+          mrnav::Redistribute(group, pieces, pieces, mine.data(), targets, cropped.data());
+          std::vector<unsigned char>().swap(mine);
+          const std::vector<int> haveLevel =
+            mrnav::GatherAll(group, std::vector<int>{ levelArray && edgeArray });
+          if (std::find(haveLevel.begin(), haveLevel.end(), 0) == haveLevel.end())
+          {
+            std::vector<float> levels(held.Count());
+            for (vtkIdType i = 0; i < vtkIdType(levels.size()); ++i)
+            {
+              levels[i] = static_cast<float>(levelArray->GetComponent(i, 0));
+            }
+            croppedLevel.resize(targets[group.Rank()].Count());
+            mrnav::Redistribute(group, pieces, pieces, levels.data(), targets, croppedLevel.data());
+          }
+        }
+        catch (const std::bad_alloc&)
+        {
+          throw std::runtime_error("a process lacks the memory to gather the lumen's bounding box (" +
+            std::to_string(crop.Count()) + " voxels): crop the image to the vessel, or use more memory.");
+        }
+      });
+  }
+  catch (const std::exception& e)
+  {
+    if (group.Rank() == 0)
     {
-      levels[i] = static_cast<float>(levelArray->GetComponent(i, 0));
+      vtkErrorMacro("CenterlineExtraction: " << e.what());
     }
-    croppedLevel.resize(targets[group.Rank()].Count());
-    mrnav::Redistribute(group, pieces, pieces, levels.data(), targets, croppedLevel.data());
+    return 1;
   }
   if (group.Rank() != 0)
   {
