@@ -221,10 +221,14 @@ int vtkMRNavVesselSegmentation::RequestData(
       << "vessels are brighter than their surroundings.";
     problem = s.str();
   }
+  const bool speaks = group.Rank() == 0; // warnings and errors once, not once per process
   if (!problem.empty())
   {
     output->Initialize();
-    vtkErrorMacro("VesselSegmentation: " << problem);
+    if (speaks) // every process refuses alike
+    {
+      vtkErrorMacro("VesselSegmentation: " << problem);
+    }
     return 1;
   }
 
@@ -247,7 +251,6 @@ int vtkMRNavVesselSegmentation::RequestData(
   options.FillHoles = this->FillHoles;
   const std::string ignored =
     this->UseSeedPoint ? "" : mrnav::IgnoredPoint("SeedPoint", this->SeedPoint, "UseSeedPoint");
-  const bool speaks = group.Rank() == 0; // warnings once, not once per process
   if (!ignored.empty() && speaks)
   {
     vtkWarningMacro("VesselSegmentation: " << ignored);
@@ -285,9 +288,9 @@ int vtkMRNavVesselSegmentation::RequestData(
             "contrast-to-noise ratio of only "
             << result.ContrastToNoise << " (vesselness " << result.VesselnessMinimum << " to "
             << result.VesselnessMaximum << ", threshold " << result.Threshold
-            << "): the image may hold no vessel, only noise, or a vessel too faint in its noise for a "
-               "reliable "
-               "wall; check the image, BrightVessels and the sigmas against the vessels' size.");
+            << "): the image may hold no vessel, only noise, or a vessel too faint in its noise "
+               "for a reliable wall; check the image, BrightVessels and the sigmas against the "
+               "vessels' size.");
         }
 
         // Port 0: Label then Vesselness on the input's grid, this process's piece of it, from the
@@ -329,16 +332,23 @@ int vtkMRNavVesselSegmentation::RequestData(
         }
       });
   }
+  // Said by process 0: another process's failure reaches it as a PeerFailure naming it.
   catch (const itk::ExceptionObject& e)
   {
     output->Initialize();
-    vtkErrorMacro("VesselSegmentation: " << mrnav::ITKFailure(e));
+    if (speaks)
+    {
+      vtkErrorMacro("VesselSegmentation: " << mrnav::ITKFailure(e));
+    }
     return 1;
   }
   catch (const std::exception& e)
   {
     output->Initialize();
-    vtkErrorMacro("VesselSegmentation: " << e.what());
+    if (speaks)
+    {
+      vtkErrorMacro("VesselSegmentation: " << e.what());
+    }
     return 1;
   }
 

@@ -70,10 +70,10 @@ FloatImage::Pointer Vesselness(
 /// The same of an image spread over processes in slabs along z: process r owns the voxels of
 /// `slabs[r]` (slabs of whole x-y planes, in rank order, together the whole image; as
 /// SpreadInSlabs cuts them), held in `image` over the box `held` around its slab (e.g. with ghost
-/// planes), and gets their vesselness, over its slab. Each recursive Gaussian pass runs along whole lines of
-/// the image — the z passes on slabs along y, which the image is redistributed to, the y and x passes on the
-/// z slabs — so the result is the one-process result, voxel for voxel, at any number of processes. A stop
-/// asked for on any process stops all of them.
+/// planes), and gets their vesselness, over its slab. Each recursive Gaussian pass runs along
+/// whole lines of the image — the z passes on slabs along y, which the image is redistributed to,
+/// the y and x passes on the z slabs — so the result is the one-process result, voxel for voxel,
+/// at any number of processes. A stop asked for on any process stops all of them.
 FloatImage::Pointer Vesselness(Processes& processes, const std::vector<Box>& slabs, FloatImage* image,
   const Box& held, const VesselnessOptions& options, const std::function<bool(double)>& progress = nullptr);
 
