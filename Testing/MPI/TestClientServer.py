@@ -56,9 +56,7 @@ def free_port():
 
 
 port = free_port()
-# Not this process's MPI (pvpython is an MPI singleton): a child mpiexec must start afresh.
-environment = {k: v for k, v in os.environ.items()
-               if not k.startswith(("OMPI_", "PMIX_", "OPAL_")) or k.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+environment = mt.child_mpi_environment()
 server = subprocess.Popen([shutil.which("mpiexec"), "-n", "2", shutil.which("pvserver"), f"--server-port={port}",
                            "--force-offscreen-rendering", "--multi-clients"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                           env=environment)

@@ -14,9 +14,7 @@ import mrnav
 import mrnav_testing as mt
 
 SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "segment_spread.py")
-# Not this process's MPI (pvpython is an MPI singleton): a child mpiexec must start afresh.
-ENVIRONMENT = {k: v for k, v in os.environ.items()
-               if not k.startswith(("OMPI_", "PMIX_", "OPAL_")) or k.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+ENVIRONMENT = mt.child_mpi_environment()
 
 
 def run(processes, source, folder):

@@ -23,9 +23,7 @@ environment["PV_PLUGIN_CONFIG_FILE"] = plugins_file
 with socket.socket() as probe:
     probe.bind(("127.0.0.1", 0))  # not "localhost": a minimal Debian root has no /etc/hosts
     port = probe.getsockname()[1]
-# Not this process's MPI (pvpython is an MPI singleton): a child mpiexec must start afresh.
-server_environment = {k: v for k, v in environment.items()
-                      if not k.startswith(("OMPI_", "PMIX_", "OPAL_")) or k.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+server_environment = mt.child_mpi_environment(environment)
 server = subprocess.Popen([shutil.which("mpiexec"), "-n", "2", shutil.which("pvserver"), f"--server-port={port}",
                            "--force-offscreen-rendering"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                           env=server_environment)

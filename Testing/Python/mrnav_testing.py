@@ -27,6 +27,14 @@ def shared_file(name):
     return os.path.join(folder, name)
 
 
+def child_mpi_environment(environment=None):
+    """`environment` (default this process's) for a child `mpiexec`: pvpython is an MPI singleton,
+    and a child mpiexec must start afresh, without this process's MPI variables (running as root
+    stays allowed)."""
+    return {k: v for k, v in (os.environ if environment is None else environment).items()
+            if not k.startswith(("OMPI_", "PMIX_", "OPAL_")) or k.startswith("OMPI_ALLOW_RUN_AS_ROOT")}
+
+
 def pvpython(*arguments, timeout=300, cwd=None, env=None):
     """Runs pvpython with these arguments (e.g. "-m", "mrnav.study", ...) in cwd, output captured."""
     import shutil
