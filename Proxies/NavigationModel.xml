@@ -34,6 +34,20 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>(s) Delay before a tracked position reaches the controller.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ReleaseTiming" label="Release Timing" command="SetReleaseTiming" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="AfterSystolicPeak"/>
+          <Entry value="0" text="AtOnce"/>
+        </EnumerationDomain>
+        <Documentation>When the guide catheter releases the sphere into a pulsatile flow. AfterSystolicPeak (default): the sphere waits at the catheter until Release Phase of a cardiac cycle after the systolic peak, so that the controller takes hold in falling flow rather than in the systolic surge (the wait counts in the time to target). AtOnce: at time 0, wherever the waveform starts (the presets start with ejection). Steady flow releases at once.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ReleasePhase" panel_visibility="advanced" label="Release Phase" command="SetReleasePhase" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="0.999"/>
+        <Documentation>Fraction of a cardiac cycle after the systolic peak at which the sphere is released, in [0, 1).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ReleaseTiming" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="ControllerMode" label="Controller Mode" command="SetControllerMode" number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="2" text="Predictive"/>
@@ -105,6 +119,10 @@
       <PropertyGroup label="Tracking">
         <Property name="TrackingNoise"/>
         <Property name="TrackingLatency"/>
+      </PropertyGroup>
+      <PropertyGroup label="Release">
+        <Property name="ReleaseTiming"/>
+        <Property name="ReleasePhase"/>
       </PropertyGroup>
       <PropertyGroup label="Controller">
         <Property name="ControllerMode"/>

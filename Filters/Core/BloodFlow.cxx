@@ -179,6 +179,22 @@ double PeriodicFlow::Peak() const
   return *std::max_element(this->Flow.begin(), this->Flow.end());
 }
 
+double PeriodicFlow::TimeAfterPeak(double phaseAfterPeak) const
+{
+  if (this->Constant || this->Peak() == *std::min_element(this->Flow.begin(), this->Flow.end()))
+  {
+    return 0.0; // a steady flow, or a table of one
+  }
+  const auto cycleEnd =
+    std::upper_bound(this->Time.begin(), this->Time.end(), this->Time.front() + this->CyclePeriod);
+  const std::size_t peak =
+    std::max_element(this->Flow.begin(), this->Flow.begin() + (cycleEnd - this->Time.begin())) -
+    this->Flow.begin();
+  const double t = this->Time[peak] + phaseAfterPeak * this->CyclePeriod;
+  const double wrapped = t - std::floor(t / this->CyclePeriod) * this->CyclePeriod;
+  return wrapped < this->CyclePeriod ? wrapped : 0.0; // rounding can land on the period itself
+}
+
 PeriodicFlow PeriodicFlow::Scaled(double factor) const
 {
   if (!(factor >= 0.0) || !std::isfinite(factor))

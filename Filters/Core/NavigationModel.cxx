@@ -221,6 +221,10 @@ void ValidateNavigationOptions(const NavigationOptions& o, const NavigationPath&
     "or "
     "lower MaxTime.");
   Require(o.SafetyMargin >= 0.0, "SafetyMargin must be >= 0 mm.");
+  Require(o.Release == ReleaseTiming::AtOnce || o.Release == ReleaseTiming::AfterSystolicPeak,
+    "Release must be AtOnce (0) or AfterSystolicPeak (1).");
+  Require(o.ReleasePhase >= 0.0 && o.ReleasePhase < 1.0,
+    "ReleasePhase must lie in [0, 1): the fraction of a cardiac cycle after the systolic peak.");
   Require(Finite(o.Gravity) && Finite(o.ConstantGradient), "Gravity and ConstantGradient must be finite.");
   Require(o.K0 > 0.0 && o.R0 > 0.0 && std::isfinite(o.V0), "K0 and R0 must be > 0 (V0 finite).");
   Require(o.Controller == ControllerMode::SeedPID || o.Controller == ControllerMode::OpenLoop ||

@@ -82,6 +82,13 @@ enum class ControllerMode
   Predictive = 2
 };
 
+/// When the guide catheter releases the sphere into a pulsatile flow.
+enum class ReleaseTiming
+{
+  AtOnce = 0,           ///< at t = 0, wherever the waveform starts
+  AfterSystolicPeak = 1 ///< at ReleasePhase of a cycle after the systolic peak (at once in steady flow)
+};
+
 struct NavigationOptions
 {
   SphereProperties Sphere;
@@ -105,10 +112,12 @@ struct NavigationOptions
   double TrackingNoise = 0.0;                     ///< m, standard deviation per axis
   double TrackingLatency = 0.0;                   ///< s
   unsigned NoiseSeed = 1;
-  double V0 = 0.010;   ///< m/s, seed eq (3); the cruising speed of the Predictive plan
-  double K0 = 50.0;    ///< 1/m
-  double R0 = 1.0;     ///< s: (Rs - R_GC) / R0 is a speed
-  double RGC = 0.3e-3; ///< m: radius of the guide catheter releasing the sphere
+  ReleaseTiming Release = ReleaseTiming::AfterSystolicPeak;
+  double ReleasePhase = 0.1; ///< fraction of a cycle after the systolic peak, [0, 1)
+  double V0 = 0.010;         ///< m/s, seed eq (3); the cruising speed of the Predictive plan
+  double K0 = 50.0;          ///< 1/m
+  double R0 = 1.0;           ///< s: (Rs - R_GC) / R0 is a speed
+  double RGC = 0.3e-3;       ///< m: radius of the guide catheter releasing the sphere
   ControllerMode Controller = ControllerMode::Predictive;
   double PredictionHorizon = 0.2;             ///< s, Predictive: whole update periods, at least one
   Vector3 ConstantGradient = Vector3::Zero(); ///< T/m, OpenLoop

@@ -161,7 +161,7 @@ public:
     : Result(result)
     , Output{ every, 1 % every } // fires after each `every` steps
   {
-    result.Samples.reserve(static_cast<std::size_t>(std::min(maxSteps / every, 100000LL)) + 2);
+    result.Samples.reserve(static_cast<std::size_t>(std::min(maxSteps / every, 100000LL)) + 3);
   }
   /// One step's corridor clearance and squared distance from the path (m, m^2).
   void Step(double clearance, double squaredError, double t, double abscissa)
@@ -224,7 +224,10 @@ NavigationResult SimulateNavigation(const NavigationPath& path, const PeriodicFl
     return result;
   }
 
-  const long long maxSteps = static_cast<long long>(std::ceil(o.MaxTime / dt));
+  // The catheter holds the sphere until the release; the wait counts in MaxTime and the time to target.
+  const double release =
+    o.Release == ReleaseTiming::AfterSystolicPeak ? flow.TimeAfterPeak(o.ReleasePhase) : 0.0;
+  const long long maxSteps = std::max(1LL, static_cast<long long>(std::ceil((o.MaxTime - release) / dt)));
   const long long trackingEvery = std::max(1LL, std::llround(o.TrackingPeriod / dt));
   const long long updateEvery = std::max(1LL, std::llround(o.GradientUpdatePeriod / dt));
   const long long pushSteps = std::max(1LL, std::llround(o.PropulsionDutyCycle * updateEvery));
@@ -241,15 +244,20 @@ NavigationResult SimulateNavigation(const NavigationPath& path, const PeriodicFl
   start.Position = x;
   start.CorridorClearance = model.Corridor(here.Radius);
   recorder.Keep(start);
+  if (release > 0.0)
+  {
+    start.Time = release;
+    recorder.Keep(start);
+  }
 
-  double best = 0.0, bestTime = 0.0;
+  double best = 0.0, bestTime = release;
   bool inContact = false;
   Clock trackingClock{ trackingEvery }, updateClock{ updateEvery },
     progressClock{ std::max(1LL, maxSteps / 100) };
   long long step = 0;
   for (;; ++step)
   {
-    const double t = step * dt;
+    const double t = release + step * dt;
     const long long intoUpdate = updateClock.Phase;
     const bool sample = trackingClock.Tick(), update = updateClock.Tick();
     tracker.Advance(sample, t, dt, x);
@@ -331,7 +339,7 @@ NavigationResult SimulateNavigation(const NavigationPath& path, const PeriodicFl
     }
   }
   result.Steps = step + 1;
-  result.GradientWaveform = ramp.Waveform((step + 1) * dt);
+  result.GradientWaveform = ramp.Waveform(release + (step + 1) * dt);
   result.PeakGradient = ramp.PeakGradient();
   result.PeakSlewRate = ramp.PeakSlewRate();
   recorder.Close();

@@ -105,6 +105,8 @@ void vtkMRNavNavigationSimulator::FillNavigationOptions(mrnav::NavigationOptions
   o.TrackingNoise = this->TrackingNoise * 1e-3;
   o.TrackingLatency = this->TrackingLatency;
   o.NoiseSeed = static_cast<unsigned>(this->NoiseSeed);
+  o.Release = static_cast<mrnav::ReleaseTiming>(this->ReleaseTiming);
+  o.ReleasePhase = this->ReleasePhase;
   o.Controller = static_cast<mrnav::ControllerMode>(this->ControllerMode);
   o.PredictionHorizon = this->PredictionHorizon;
   o.ConstantGradient =

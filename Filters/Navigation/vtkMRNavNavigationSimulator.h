@@ -69,6 +69,18 @@ public:
   vtkGetMacro(TrackingLatency, double);
   vtkSetMacro(NoiseSeed, int);
   vtkGetMacro(NoiseSeed, int);
+  enum ReleaseTimings
+  {
+    RELEASE_AT_ONCE = 0,
+    RELEASE_AFTER_SYSTOLIC_PEAK = 1
+  };
+  /// When the guide catheter releases the sphere into a pulsatile flow: at t = 0 (wherever the
+  /// waveform starts) or ReleasePhase of a cycle after the systolic peak; the wait counts in the
+  /// time to target. Steady flow releases at once.
+  vtkSetClampMacro(ReleaseTiming, int, RELEASE_AT_ONCE, RELEASE_AFTER_SYSTOLIC_PEAK);
+  vtkGetMacro(ReleaseTiming, int);
+  vtkSetMacro(ReleasePhase, double);
+  vtkGetMacro(ReleasePhase, double);
   vtkSetClampMacro(ControllerMode, int, 0, 2);
   vtkGetMacro(ControllerMode, int);
   /// (s) Predictive: how far ahead the controller plans, in whole gradient update periods.
@@ -109,6 +121,8 @@ protected:
   double SafetyDistance = 0.5;
   double TrackingPeriod = 0.1, TrackingNoise = 0.0, TrackingLatency = 0.0;
   int NoiseSeed = 1;
+  int ReleaseTiming = RELEASE_AFTER_SYSTOLIC_PEAK;
+  double ReleasePhase = 0.1;
   int ControllerMode = PREDICTIVE;
   double PredictionHorizon = 0.2;
   double ConstantGradient[3] = { 0.0, 0.0, 0.0 };

@@ -23,8 +23,8 @@ EXPERT = {
     "SyntheticAngiogram": "Seed",
     "SphereModel": "BloodDensity BloodViscosity CarreauViscosity DragModel SeedDragCoefficient WallEffect "
                    "FlowProfile K0 R0 RGC",
-    "NavigationModel": "SafetyDistance GradientUpdatePeriod PropulsionDutyCycle TrackingLatency PredictionHorizon "
-                       "Kr Kp Ki Kd TimeStep StallTime",
+    "NavigationModel": "SafetyDistance GradientUpdatePeriod PropulsionDutyCycle TrackingLatency ReleasePhase "
+                       "PredictionHorizon Kr Kp Ki Kd TimeStep StallTime",
     "MRbotNavigationSimulator": "NoiseSeed OutputEvery",
     "EnsembleStudy": "NoiseSeeds RandomSeed",
     "CenterlinePCHIP": "SplineTolerance SmoothingIterations SmoothingFactor",

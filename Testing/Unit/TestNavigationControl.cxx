@@ -205,6 +205,10 @@ TEST(NavigationInput, BadInputIsRefusedWithAReason)
     "is longer than MaxTime");
   refuse(
     [](NavigationOptions& o) { o.Controller = static_cast<ControllerMode>(7); }, "ControllerMode must be");
+  refuse([](NavigationOptions& o) { o.Release = static_cast<ReleaseTiming>(2); }, "Release must be");
+  refuse([](NavigationOptions& o) { o.ReleasePhase = 1.0; }, "ReleasePhase must lie in [0, 1)");
+  refuse([](NavigationOptions& o) { o.ReleasePhase = std::numeric_limits<double>::quiet_NaN(); },
+    "ReleasePhase must lie in [0, 1)");
   NavigationOptions o = SeedScenario(0.1);
   ExpectRefused([&] { ApplyScannerProfile(static_cast<ScannerProfile>(5), o); }, "ScannerProfile must be");
   ApplyScannerProfile(ScannerProfile::HighGradientInsert, o);
@@ -218,6 +222,47 @@ TEST(NavigationInput, BadInputIsRefusedWithAReason)
       o.OutputEvery = 1;
     },
     "more than 2e6 samples");
+}
+// A release gated to the cardiac phase is the release at once into the waveform that starts at
+// that phase, later by the wait: the sphere waits at the catheter, and the wait is in the time.
+TEST(Release, AfterTheSystolicPeakIsAtOnceIntoTheShiftedWaveformLaterByTheWait)
+{
+  const CurvedVessel vessel;
+  const NavigationPath path = vessel.Path();
+  FlowWaveform pulse; // one 1 s cycle peaking at 0.3 s, every 10 ms
+  for (int i = 0; i <= 100; ++i)
+  {
+    pulse.Time.push_back(0.01 * i);
+    pulse.FlowRate.push_back(0.6 + 0.5 * std::exp(-std::pow((0.01 * i - 0.3) / 0.08, 2)));
+  }
+  const double wait = 0.3 + 0.15; // the peak, then 0.15 of the cycle
+  FlowWaveform shifted = pulse;
+  for (std::size_t i = 0; i < pulse.Time.size(); ++i)
+  {
+    shifted.FlowRate[i] = pulse.FlowRate[(i + 45) % 100];
+  }
+  NavigationOptions o;
+  o.Gravity = Vector3::Zero();
+  o.TrackingPeriod = 0.2;
+  o.ReleasePhase = 0.15;
+  ASSERT_EQ(o.Release, ReleaseTiming::AfterSystolicPeak) << "the default";
+  const NavigationResult gated = SimulateNavigation(path, PeriodicFlow(pulse), o);
+  o.Release = ReleaseTiming::AtOnce;
+  const NavigationResult atOnce = SimulateNavigation(path, PeriodicFlow(shifted), o);
+  ASSERT_TRUE(gated.Reached && atOnce.Reached);
+  EXPECT_NEAR(gated.TimeToTarget, atOnce.TimeToTarget + wait, 1e-3);
+  EXPECT_NEAR(gated.RMSError, atOnce.RMSError, 1e-3 * atOnce.RMSError);
+  EXPECT_EQ(gated.WallContacts, atOnce.WallContacts);
+  ASSERT_GE(gated.Samples.size(), 2u);
+  EXPECT_EQ(gated.Samples[0].Time, 0.0);
+  EXPECT_NEAR(gated.Samples[1].Time, wait, 1e-12) << "held at the catheter until the release";
+  EXPECT_EQ(gated.Samples[1].Position, path.PointAt(0));
+  EXPECT_GE(gated.GradientWaveform.front().first, wait - 1e-9) << "no gradient before the release";
+  // Steady flow has no cycle: released at once.
+  o.Release = ReleaseTiming::AfterSystolicPeak;
+  const NavigationResult steady = SimulateNavigation(path, PeriodicFlow(0.6), o);
+  EXPECT_GT(steady.Samples[1].Time, 0.0);
+  EXPECT_LT(steady.Samples[1].Time, 0.2);
 }
 } // namespace
 

@@ -229,4 +229,24 @@ TEST(BloodFlow, PeriodicTableRepeats)
   w.Time = { 0.0, 0.5, 0.5 };
   EXPECT_THROW(PeriodicFlow{ w }, std::invalid_argument) << "times must increase";
 }
+
+TEST(BloodFlow, TheTimeAfterTheSystolicPeakIsTheFirstAtThatPhase)
+{
+  FlowWaveform w;
+  w.Time = { 0.0, 0.2, 0.6, 0.8 }; // the peak at 0.2 s of a 0.8 s cycle
+  w.FlowRate = { 1.0, 3.0, 1.5, 1.0 };
+  const PeriodicFlow flow(w);
+  EXPECT_DOUBLE_EQ(flow.TimeAfterPeak(0.0), 0.2);
+  EXPECT_DOUBLE_EQ(flow.TimeAfterPeak(0.5), 0.6);
+  EXPECT_NEAR(flow.TimeAfterPeak(0.9), 0.12, 1e-12) << "past the cycle's end: the next cycle's, from 0";
+  EXPECT_NEAR(PeriodicFlow(w, 0.4).TimeAfterPeak(0.75), 0.1, 1e-12) << "a table longer than its period";
+  EXPECT_DOUBLE_EQ(PeriodicFlow(2.0).TimeAfterPeak(0.3), 0.0) << "steady flow has no cycle";
+  const FlowWaveform steady = MakeFlowWaveform(FlowPreset::Steady, 70.0, 2.0, 120.0, 0.5);
+  EXPECT_DOUBLE_EQ(PeriodicFlow(steady).TimeAfterPeak(0.3), 0.0) << "nor has a table of steady flow";
+  const double hr = 70.0;
+  const PeriodicFlow normal(MakeFlowWaveform(FlowPreset::Normal, hr, 1.0, 60.0 / hr, 1e-3));
+  const double peak = normal.TimeAfterPeak(0.0);
+  EXPECT_NEAR(peak, EjectionTime(hr) / 3.0, 0.02) << "the preset peaks at a third of ejection";
+  EXPECT_DOUBLE_EQ(normal.At(peak), normal.Peak());
+}
 } // namespace
