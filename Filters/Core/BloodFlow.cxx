@@ -179,11 +179,16 @@ double PeriodicFlow::Peak() const
   return *std::max_element(this->Flow.begin(), this->Flow.end());
 }
 
+bool PeriodicFlow::Steady() const
+{
+  return this->Constant || this->Peak() == *std::min_element(this->Flow.begin(), this->Flow.end());
+}
+
 double PeriodicFlow::TimeAfterPeak(double phaseAfterPeak) const
 {
-  if (this->Constant || this->Peak() == *std::min_element(this->Flow.begin(), this->Flow.end()))
+  if (this->Steady())
   {
-    return 0.0; // a steady flow, or a table of one
+    return 0.0;
   }
   const auto cycleEnd =
     std::upper_bound(this->Time.begin(), this->Time.end(), this->Time.front() + this->CyclePeriod);

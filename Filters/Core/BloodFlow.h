@@ -52,9 +52,10 @@ public:
   double At(double t) const;
   double Mean() const;
   double Peak() const;
+  /// Whether the flow is steady: constant, or a table of one value.
+  bool Steady() const;
   /// The first time t >= 0 at which the cycle is `phaseAfterPeak` of a period past its peak
-  /// (the first largest sample of the first cycle); 0 for a steady flow (constant, or a table
-  /// of one value), which has no cycle.
+  /// (the first largest sample of the first cycle); 0 for a steady flow, which has no cycle.
   double TimeAfterPeak(double phaseAfterPeak) const;
   /// The same waveform times `factor` (>= 0): the flow left by an occlusion upstream.
   PeriodicFlow Scaled(double factor) const;

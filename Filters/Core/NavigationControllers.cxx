@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
 
 namespace mrnav
 {
@@ -60,6 +61,33 @@ double HeldSpeed(const NavigationModel& model, double axial, double push)
     o.Drag, o.SeedDragCoefficient, o.BloodDensity, o.BloodViscosity, model.SphereRadius(), std::abs(push));
   return axial + (push >= 0.0 ? slip : -slip);
 }
+// Raises each speed to every floor that lies within one delay's travel at that floor's speed
+// ahead: speed[i] >= floor[j] wherever s_j - floor[j] D <= s_i <= s_j. Braked below the speed at
+// which the flow will sweep it on just ahead, the sphere sits at an unstable balance where the
+// flow quickens along the path (the narrowing daughter of a bifurcation: a little ahead the
+// faster flow sweeps it on, a little behind the same brake pushes it back). A sweep from the end
+// with a heap of the floors still in reach, O(n log n).
+void RaiseBeforeFloors(
+  const NavigationPath& path, const std::vector<double>& floor, double delay, std::vector<double>& speed)
+{
+  std::priority_queue<std::pair<double, double>> reach; // (floor, the abscissa where its reach starts)
+  for (std::size_t i = floor.size(); i-- > 0;)
+  {
+    const double s = path.AbscissaAt(i);
+    if (floor[i] > 0.0)
+    {
+      reach.emplace(floor[i], s - floor[i] * delay);
+    }
+    while (!reach.empty() && reach.top().second > s)
+    {
+      reach.pop(); // out of reach here, and so everywhere before
+    }
+    if (!reach.empty())
+    {
+      speed[i] = std::max(speed[i], reach.top().first);
+    }
+  }
+}
 } // namespace
 
 SpeedPlan PlanSpeed(const NavigationPath& path, const PeriodicFlow& flow, const NavigationModel& model)
@@ -115,6 +143,13 @@ SpeedPlan PlanSpeed(const NavigationPath& path, const PeriodicFlow& flow, const 
       v = std::min(v, speed[j]);
     }
     plan.Speed[i] = std::max({ v, forced[i], slowest });
+  }
+  // Only in steady flow: in pulsatile flow the floors, taken at the peak, hold in systole alone,
+  // and raising the speed before them lost clean runs in the benchmark suite (seeds 1-3: 84 to
+  // 72 %; in steady flow it gained on each of the 18 seeds' sets).
+  if (flow.Steady())
+  {
+    RaiseBeforeFloors(path, forced, delay, plan.Speed);
   }
   return plan;
 }

@@ -32,7 +32,8 @@
 //    80 % of its per-axis limits once the weight is held; never below V0 / 10 (slower than that a
 //    path is better called not navigable), nor below the speed at which the flow carries the
 //    sphere on the axis when the scanner brakes with all it has (at peak flow); then the least
-//    over the stretch D V0 ahead, so the sphere slows before a bend rather than in it.
+//    over the stretch D V0 ahead, so the sphere slows before a bend rather than in it; in
+//    steady flow, not below a floor that lies within one delay's travel at its speed ahead.
 #pragma once
 
 #include "NavigationParts.h"

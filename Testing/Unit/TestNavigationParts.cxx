@@ -215,6 +215,41 @@ TEST(SpeedPlan, InABendTheSphereIsNotBrakedHarderThanTheBoundAgainstTheFlow)
   EXPECT_GT(flood.Speed[3], o.V0);
 }
 
+TEST(SpeedPlan, InSteadyFlowTheSphereIsNotBrakedBelowTheSpeedAtWhichTheFlowAheadSweepsItOn)
+{
+  NavigationOptions o;
+  o.Gravity = Vector3::Zero();
+  const NavigationModel model(o);
+  // 60 mm along x, a 2 mm lumen narrowing to 1.2 mm at 40 mm: 0.63 ml/s is held to V0 in the
+  // wide part and sweeps the sphere on at a floor f in the narrow one.
+  std::vector<double> xyz, radius;
+  for (int i = 0; i <= 60; ++i)
+  {
+    xyz.insert(xyz.end(), { double(i), 0.0, 0.0 });
+    radius.push_back(i < 40 ? 2.0 : 1.2);
+  }
+  const NavigationPath path(xyz.data(), radius.data(), nullptr, radius.size());
+  const double q = 0.63, delay = 0.2;
+  const SpeedPlan steady = PlanSpeed(path, PeriodicFlow(q), model);
+  const double floor = steady.Speed[50];
+  ASSERT_TRUE(steady.Swept[50]);
+  ASSERT_GT(floor, 10.0 * o.V0);
+  const double reach = floor * delay * 1e3; // mm before the narrowing
+  ASSERT_LT(reach, 39.0);
+  for (int i = 0; i < 40; ++i)
+  {
+    EXPECT_FALSE(steady.Swept[i]) << i;
+    EXPECT_DOUBLE_EQ(steady.Speed[i], i >= 40.0 - reach ? floor : o.V0) << i << " mm";
+  }
+  // A pulsatile flow of that peak has the floor in systole alone: no raise before it.
+  FlowWaveform pulse;
+  pulse.Time = { 0.0, 0.5, 1.0 };
+  pulse.FlowRate = { q, 0.3 * q, q };
+  const SpeedPlan pulsatile = PlanSpeed(path, PeriodicFlow(pulse), model);
+  EXPECT_DOUBLE_EQ(pulsatile.Speed[50], floor);
+  EXPECT_DOUBLE_EQ(pulsatile.Speed[39], o.V0);
+}
+
 TEST(SpeedPlan, TheNavigabilityMapHoldsThePlannedSpeed)
 {
   const NavigationOptions o;
