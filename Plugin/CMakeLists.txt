@@ -12,6 +12,7 @@ set(mrnav_proxies
   "${PROJECT_SOURCE_DIR}/Proxies/NavigationModel.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/MRbotNavigationSimulator.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/EnsembleStudy.xml"
+  "${PROJECT_SOURCE_DIR}/Proxies/NavigationPredictor.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/NavigabilityMap.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/BloodFlowWaveform.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/DbDtCalculator.xml"

@@ -4,6 +4,7 @@
 include(GoogleTest)
 add_subdirectory(Unit)
 add_subdirectory(Benchmarks)
+add_subdirectory(Predictor)
 
 set(mrnav_test_environment
   "PYTHONPATH=${PROJECT_SOURCE_DIR}/pvpython:${CMAKE_CURRENT_SOURCE_DIR}/Python"
@@ -57,6 +58,7 @@ mrnav_add_pvpython_test(Validation.StudyAorta Python/TestStudyAorta.py LABELS va
 set_tests_properties(Python.StudyCommand PROPERTIES TIMEOUT 1200)
 mrnav_add_pvpython_test(MPI.CenterlinePCHIPParallel MPI/TestCenterlinePCHIPParallel.py LABELS mpi MPI 2)
 mrnav_add_pvpython_test(Python.EnsembleStudy Python/TestEnsembleStudy.py LABELS python)
+mrnav_add_pvpython_test(Python.NavigationPredictor Python/TestNavigationPredictor.py LABELS python)
 mrnav_add_pvpython_test(MPI.EnsembleStudyParallel MPI/TestEnsembleStudyParallel.py LABELS mpi MPI 2)
 # The two-process table is compared with the one the serial test wrote.
 set_tests_properties(Python.EnsembleStudy PROPERTIES FIXTURES_SETUP ensemble_serial)

@@ -7,6 +7,7 @@ add_library(MRNavCore SHARED
   FlowWaveform.cxx
   GradientSafety.cxx
   NavigationControllers.cxx
+  NavigationFeatures.cxx
   NavigationModel.cxx
   NavigationParts.cxx
   NavigationSimulator.cxx
@@ -21,3 +22,15 @@ target_link_libraries(MRNavCore PUBLIC Eigen3::Eigen)
 target_compile_options(MRNavCore PRIVATE -Wall -Wextra)
 # Beside the plugin's modules, which find it through their $ORIGIN run path.
 install(TARGETS MRNavCore LIBRARY DESTINATION "${MRNAV_PLUGINS_DIR}/MRNav" COMPONENT runtime)
+
+# The Navigation Predictor: XGBoost's C API on the core's features, a library of its own so that
+# the core needs no XGBoost.
+# Not find_package(xgboost): Debian 12's config also imports the command-line tool /usr/bin/xgboost,
+# which libxgboost-dev does not install, and fails without it.
+find_path(XGBOOST_INCLUDE_DIR xgboost/c_api.h REQUIRED)
+find_library(XGBOOST_LIBRARY xgboost REQUIRED)
+add_library(MRNavPredictor SHARED NavigationPredictor.cxx)
+target_include_directories(MRNavPredictor PRIVATE "${XGBOOST_INCLUDE_DIR}")
+target_link_libraries(MRNavPredictor PUBLIC MRNavCore PRIVATE "${XGBOOST_LIBRARY}")
+target_compile_options(MRNavPredictor PRIVATE -Wall -Wextra)
+install(TARGETS MRNavPredictor LIBRARY DESTINATION "${MRNAV_PLUGINS_DIR}/MRNav" COMPONENT runtime)

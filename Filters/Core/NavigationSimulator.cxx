@@ -50,8 +50,8 @@ std::vector<NavigabilityPoint> AssessNavigability(
     p.RequiredGradient = (centripetal - drag - model.Weight()) * toGradient;
     p.Margin = (o.MaxGradient - p.RequiredGradient.cwiseAbs()).minCoeff();
     // Where the flow sweeps the sphere along however hard the scanner brakes, it is not navigated.
-    const bool held = !plan.Swept[i];
-    p.Navigable = model.Moment() > 0.0 && levitates && held && p.Margin >= 0.0;
+    p.Swept = plan.Swept[i];
+    p.Navigable = model.Moment() > 0.0 && levitates && !p.Swept && p.Margin >= 0.0;
     p.Abscissa = path.AbscissaAt(i);
     p.CorridorRadius = model.Corridor(R);
     p.MaxSphereRadius = R - o.SafetyMargin;

@@ -70,6 +70,7 @@ struct NavigabilityPoint
   Vector3 RequiredGradient = Vector3::Zero(); ///< T/m, the three together
   double Margin = 0.0;                        ///< T/m, min over axes of MaxGradient - |required|
   bool Navigable = false;
+  bool Swept = false;           ///< the flow sweeps the sphere on however hard the scanner brakes
   double CorridorRadius = 0.0;  ///< m: lumen - sphere - safety margin
   double MaxSphereRadius = 0.0; ///< m: lumen - safety margin
 };

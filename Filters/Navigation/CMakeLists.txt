@@ -1,6 +1,7 @@
 set(classes
   vtkMRNavBloodFlowWaveform
   vtkMRNavEnsembleStudy
+  vtkMRNavNavigationPredictor
   vtkMRNavNavigationSimulator
   vtkMRNavNavigabilityMap
   vtkMRNavSphereModel
@@ -8,5 +9,8 @@ set(classes
 vtk_module_add_module(MRNav::Navigation
   CLASSES ${classes}
   PRIVATE_HEADERS mrnavNavigationInput.h)
-vtk_module_link(MRNav::Navigation PRIVATE MRNavCore)
+vtk_module_link(MRNav::Navigation PRIVATE MRNavCore MRNavPredictor ${CMAKE_DL_LIBS})
+# The bundled model of the Navigation Predictor, when the plugin runs from the build tree.
+vtk_module_definitions(MRNav::Navigation PRIVATE
+  MRNAV_PREDICTOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}/Data/NavigationPredictor")
 vtk_module_include(MRNav::Navigation PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Support")

@@ -80,8 +80,10 @@ const char* GeometryName(Geometry g)
       return "helix";
     case Geometry::Stenosis:
       return "stenosis";
-    default:
+    case Geometry::Branch:
       return "branch";
+    default:
+      return "random tube";
   }
 }
 
@@ -192,6 +194,35 @@ SuitePath MakePath(Geometry geometry, unsigned seed)
       for (double s = 0.0; s <= 25.0; s += 0.5)
       {
         add(end + s * direction, daughter);
+      }
+      break;
+    }
+    case Geometry::RandomTube:
+    {
+      const double length = d.Uniform(40.0, 80.0);
+      double amplitude[2][3], wavelength[2][3], phase[2][3];
+      for (int axis = 0; axis < 2; ++axis)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          amplitude[axis][k] = d.Uniform(0.0, 6.0) / (k + 1);
+          wavelength[axis][k] = d.Uniform(20.0, 80.0);
+          phase[axis][k] = d.Uniform(0.0, 2.0 * Pi);
+        }
+      }
+      const double swell = d.Uniform(-0.2, 0.2), swellLength = d.Uniform(20.0, 60.0);
+      for (double s = 0.0; s <= length; s += 0.5)
+      {
+        double across[2] = { 0.0, 0.0 };
+        for (int axis = 0; axis < 2; ++axis)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            across[axis] +=
+              amplitude[axis][k] * std::sin(2.0 * Pi * s / wavelength[axis][k] + phase[axis][k]);
+          }
+        }
+        add(Vector3(s, across[0], across[1]), lumen * (1.0 + swell * std::sin(2.0 * Pi * s / swellLength)));
       }
       break;
     }

@@ -4,8 +4,10 @@
 // Geometries (lumen 2-2.5 mm, each turned by a random rotation so that the path meets the
 // gradient axes at any angle): S-bends, non-planar bends, U-turns, helices, stenoses (the lumen
 // narrowing by 30-50 %), and the daughter of a bifurcation (a 30-60 degree turn into a narrower
-// branch). Conditions: the seed's sphere, gravity off, mean flow 0.3-1 ml/s with the direction of
-// travel, Steady / Normal / Tachycardia waveforms, tracking period and noise as given.
+// branch); besides them, for the Navigation Predictor's training, random smooth tubes (three
+// random sinusoids across each of two axes, the lumen varying by up to 20 % along the path). Conditions: the
+// seed's sphere, gravity off, mean flow 0.3-1 ml/s with the direction of travel, Steady / Normal /
+// Tachycardia waveforms, tracking period and noise as given.
 #pragma once
 
 #include "NavigationSimulator.h"
@@ -23,8 +25,10 @@ enum class Geometry
   UTurn,
   Helix,
   Stenosis,
-  Branch
+  Branch,
+  RandomTube ///< the Navigation Predictor's training family only (not in AllGeometries)
 };
+/// The suite's six families (RandomTube is not one of them).
 const std::vector<Geometry>& AllGeometries();
 const char* GeometryName(Geometry g);
 

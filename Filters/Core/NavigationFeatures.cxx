@@ -1,0 +1,123 @@
+#include "NavigationFeatures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mrnav
+{
+
+const std::vector<std::string>& NavigationFeatureNames()
+{
+  static const std::vector<std::string> names = { "LengthMm", "Tortuosity", "MaxCurvaturePerMm",
+    "MeanCurvaturePerMm", "TotalTurningRad", "MinRadiusMm", "MedianRadiusMm", "StenosisDepth",
+    "TightestCorridorMm", "MeanFlowMlPerS", "Pulsatility", "HeartRateBpm", "PeakAxialVelocityMmPerS",
+    "MaxBrakingTurn", "MeanBrakingTurn", "HardBendLengthMm", "MaxFlowRisePerS", "TrackingPeriodS",
+    "TrackingNoiseMm", "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "GravityAcrossMPerS2",
+    "PeakRequiredGradientMTPerM", "SmallestMarginMTPerM", "SweptShare", "NotNavigableShare", "PlannedTimeS" };
+  return names;
+}
+
+namespace
+{
+double Median(std::vector<double> values)
+{
+  const std::size_t middle = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + middle, values.end());
+  return values[middle];
+}
+} // namespace
+
+std::vector<double> NavigationFeatures(
+  const NavigationPath& path, const PeriodicFlow& fullFlow, const NavigationOptions& o)
+{
+  const std::vector<NavigabilityPoint> map = AssessNavigability(path, fullFlow, o); // validates
+  const PeriodicFlow flow = fullFlow.Scaled(o.FlowFraction);
+  const NavigationModel model(o);
+  const std::size_t n = path.NumberOfPoints();
+  const double delay = o.TrackingPeriod + o.TrackingLatency + o.GradientUpdatePeriod;
+
+  double maxCurvature = 0.0, turning = 0.0, minRadius = std::numeric_limits<double>::infinity();
+  double brakingTurn = 0.0, brakingTurnIntegral = 0.0, hardBend = 0.0, flowRise = 0.0, peakAxial = 0.0,
+         gravityAcross = 0.0;
+  double required = 0.0, margin = std::numeric_limits<double>::infinity(), plannedTime = 0.0;
+  std::size_t swept = 0, notNavigable = 0;
+  std::vector<double> radius(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double kappa = path.CurvatureAt(i), R = path.RadiusAt(i);
+    const double axial = std::abs(model.AxialVelocity(flow.Peak(), R));
+    radius[i] = R;
+    maxCurvature = std::max(maxCurvature, kappa);
+    minRadius = std::min(minRadius, R);
+    peakAxial = std::max(peakAxial, axial);
+    brakingTurn = std::max(brakingTurn, kappa * axial * delay);
+    const Vector3 t = path.TangentAt(i);
+    gravityAcross += (o.Gravity - o.Gravity.dot(t) * t).norm();
+    const NavigabilityPoint& p = map[i];
+    required = std::max(required, p.RequiredGradient.cwiseAbs().maxCoeff());
+    margin = std::min(margin, p.Margin);
+    swept += p.Swept;
+    notNavigable += !p.Navigable;
+    if (i + 1 < n)
+    {
+      const double ds = path.AbscissaAt(i + 1) - path.AbscissaAt(i);
+      turning += 0.5 * (kappa + path.CurvatureAt(i + 1)) * ds;
+      brakingTurnIntegral += kappa * axial * delay * ds;
+      hardBend += kappa * axial * delay > 2.0 ? ds : 0.0; // half the plan's braking bound
+      plannedTime += ds / std::max(0.5 * (map[i].SetpointSpeed + map[i + 1].SetpointSpeed), 1e-9);
+      const double ahead = std::abs(model.AxialVelocity(flow.Peak(), path.RadiusAt(i + 1)));
+      flowRise = std::max(flowRise, (ahead - axial) / std::max(ds, 1e-12));
+    }
+  }
+  const double length = path.Length();
+  const double chord = (path.PointAt(n - 1) - path.PointAt(0)).norm();
+  const double median = Median(radius);
+  const double heartRate = flow.Steady() ? 0.0 : 60.0 / flow.Period();
+  return { length * 1e3, chord > 0.0 ? length / chord : 1e3, maxCurvature * 1e-3,
+    turning / std::max(length, 1e-12) * 1e-3, turning, minRadius * 1e3, median * 1e3,
+    1.0 - minRadius / median, model.Corridor(minRadius) * 1e3, flow.Mean(),
+    flow.Mean() > 0.0 ? flow.Peak() / flow.Mean() : 1.0, heartRate, peakAxial * 1e3, brakingTurn,
+    brakingTurnIntegral / std::max(length, 1e-12), hardBend * 1e3, flowRise, o.TrackingPeriod,
+    o.TrackingNoise * 1e3, o.Sphere.Radius * 1e3, o.MaxGradient.minCoeff() * 1e3, o.MaxSlewRate,
+    gravityAcross / n, required * 1e3, margin * 1e3, double(swept) / n, double(notNavigable) / n,
+    plannedTime };
+}
+
+std::string UntrainedOptions(const NavigationOptions& o)
+{
+  const NavigationOptions d; // what the training set ran with
+  // Equal but for the rounding of a unit conversion (the properties are in mm, mPa s, ...).
+  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
+  const std::vector<std::pair<const char*, bool>> kept = {
+    { "ControllerMode", o.Controller == d.Controller },
+    { "ReleaseTiming", o.Release == d.Release && same(o.ReleasePhase, d.ReleasePhase) },
+    { "TrackingLatency", same(o.TrackingLatency, d.TrackingLatency) },
+    { "GradientUpdatePeriod", same(o.GradientUpdatePeriod, d.GradientUpdatePeriod) },
+    { "PropulsionDutyCycle", same(o.PropulsionDutyCycle, d.PropulsionDutyCycle) },
+    { "PredictionHorizon", same(o.PredictionHorizon, d.PredictionHorizon) },
+    { "SafetyMode", o.RampSafety == d.RampSafety },
+    { "DragModel", o.Drag == d.Drag },
+    { "FlowProfile", o.Profile == d.Profile },
+    { "FlowDirection", same(o.FlowDirection, d.FlowDirection) },
+    { "CarreauViscosity", o.CarreauBlood == d.CarreauBlood },
+    { "WallEffect", o.WallEffect == d.WallEffect },
+    { "BloodDensity", same(o.BloodDensity, d.BloodDensity) },
+    { "BloodViscosity", same(o.BloodViscosity, d.BloodViscosity) },
+    { "SphereDensity", same(o.Sphere.Density, d.Sphere.Density) },
+    { "Magnetization", same(o.Sphere.Magnetization, d.Sphere.Magnetization) },
+    { "V0", same(o.V0, d.V0) },
+    { "SafetyMargin", same(o.SafetyMargin, d.SafetyMargin) },
+  };
+  std::string changed;
+  for (const auto& [name, same] : kept)
+  {
+    if (!same)
+    {
+      changed += (changed.empty() ? "" : ", ") + std::string(name);
+    }
+  }
+  return changed.empty() ? changed : "the training set kept " + changed + " at the default";
+}
+
+} // namespace mrnav

@@ -1,0 +1,176 @@
+// The Navigation Predictor's training set: seeded path families under seeded conditions, each
+// simulated by the default controller, written as one CSV row of features and outcomes.
+//
+//   MRNavTrainingSet OUT.csv FIRST_SEED LAST_SEED DRAWS [FAMILY ...]
+//
+// For every family (default: the controller suite's six and the random tubes), seed and draw:
+// the path of MakePath(family, seed) and conditions drawn from the seed and the draw within the
+// ranges below (written in the data card by the training script). Two worker threads; the rows
+// come out in the same order, and with the same values, whatever the threads do.
+#include "ControllerSuite.h"
+#include "NavigationFeatures.h"
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace
+{
+using namespace mrnav;
+using namespace mrnav::suite;
+
+struct Row
+{
+  std::vector<double> Features;
+  bool Clean = false, Reached = false;
+  double Time = -1.0, RMS = 0.0, Max = 0.0;
+};
+
+struct Draw
+{
+  Geometry Family;
+  unsigned Seed, Index;
+};
+
+// The drawn conditions' ranges, in the features' units (the seed's sphere size class, the
+// clinical gradient class; gravity off and the slew rate at its default, 200 T/m/s).
+struct Range
+{
+  const char* Feature;
+  double Low, High;
+};
+constexpr Range MeanFlow{ "MeanFlowMlPerS", 0.1, 1.2 }, TrackingPeriod{ "TrackingPeriodS", 0.05, 0.3 },
+  TrackingNoise{ "TrackingNoiseMm", 0.0, 0.3 }, MaxGradient{ "MaxGradientMTPerM", 20.0, 80.0 },
+  SphereRadius{ "SphereRadiusMm", 0.2, 0.4 }, SlewRate{ "MaxSlewRateTPerMPerS", 200.0, 200.0 },
+  GravityAcross{ "GravityAcrossMPerS2", 0.0, 0.0 };
+
+Row Simulate(const Draw& draw)
+{
+  std::mt19937 random(draw.Seed * 104729u + draw.Index * 7907u + static_cast<unsigned>(draw.Family) * 31u);
+  auto uniform = [&](const Range& r)
+  { return std::uniform_real_distribution<double>(r.Low, r.High)(random); };
+  const FlowPreset preset = static_cast<FlowPreset>(std::uniform_int_distribution<int>(0, 2)(random));
+  const double meanFlow = uniform(MeanFlow);
+  NavigationOptions o;
+  o.Gravity = Vector3::Zero();
+  o.TrackingPeriod = uniform(TrackingPeriod);
+  o.TrackingNoise = uniform(TrackingNoise) * 1e-3;
+  o.MaxGradient = Vector3::Constant(uniform(MaxGradient) * 1e-3);
+  o.Sphere.Radius = uniform(SphereRadius) * 1e-3;
+  o.NoiseSeed = draw.Seed * 16u + draw.Index;
+  o.MaxTime = 60.0;
+  o.OutputEvery = 1 << 30;
+  const SuitePath geometry = MakePath(draw.Family, draw.Seed);
+  const NavigationPath path = geometry.Path();
+  const double heartRate = EffectiveHeartRate(preset, 0.0);
+  const PeriodicFlow flow = preset == FlowPreset::Steady
+    ? PeriodicFlow(meanFlow)
+    : PeriodicFlow(
+        MakeFlowWaveform(preset, heartRate, meanFlow, PresetPeriod(preset, heartRate, 1.0), 0.005));
+  Row row;
+  row.Features = NavigationFeatures(path, flow, o);
+  const NavigationResult r = SimulateNavigation(path, flow, o);
+  row.Reached = r.Reached;
+  row.Clean = r.Reached && r.WallContacts == 0 && r.Violations.empty();
+  row.Time = r.TimeToTarget;
+  row.RMS = r.RMSError * 1e3;
+  row.Max = r.MaxError * 1e3;
+  return row;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 5)
+  {
+    std::fprintf(stderr,
+      "usage: %s OUT.csv FIRST_SEED LAST_SEED DRAWS [FAMILY ...] (families by name, e.g. "
+      "helix; default all seven)\n",
+      argv[0]);
+    return 2;
+  }
+  const unsigned first = std::strtoul(argv[2], nullptr, 10), last = std::strtoul(argv[3], nullptr, 10);
+  const unsigned draws = std::strtoul(argv[4], nullptr, 10);
+  std::vector<Geometry> families = AllGeometries();
+  families.push_back(Geometry::RandomTube);
+  if (argc > 5)
+  {
+    std::vector<Geometry> chosen;
+    for (int a = 5; a < argc; ++a)
+    {
+      bool known = false;
+      for (Geometry g : families)
+      {
+        if (argv[a] == std::string(GeometryName(g)))
+        {
+          chosen.push_back(g);
+          known = true;
+        }
+      }
+      if (!known)
+      {
+        std::fprintf(stderr, "unknown family '%s'\n", argv[a]);
+        return 2;
+      }
+    }
+    families = chosen;
+  }
+  if (first > last || draws == 0 || draws > 1000 || last - first > 100000)
+  {
+    std::fprintf(stderr, "FIRST_SEED <= LAST_SEED and 1 <= DRAWS <= 1000, please\n");
+    return 2;
+  }
+  std::vector<Draw> todo;
+  for (Geometry g : families)
+    for (unsigned seed = first; seed <= last; ++seed)
+      for (unsigned k = 0; k < draws; ++k)
+        todo.push_back({ g, seed, k });
+  std::vector<Row> rows(todo.size());
+  std::atomic<std::size_t> next{ 0 };
+  auto work = [&]
+  {
+    for (std::size_t i = next++; i < todo.size(); i = next++)
+    {
+      rows[i] = Simulate(todo[i]);
+    }
+  };
+  std::thread helper(work);
+  work();
+  helper.join();
+
+  FILE* out = std::fopen(argv[1], "w");
+  if (!out)
+  {
+    std::fprintf(stderr, "cannot write %s\n", argv[1]);
+    return 1;
+  }
+  std::fprintf(out, "# condition ranges:");
+  for (const Range& r :
+    { MeanFlow, TrackingPeriod, TrackingNoise, MaxGradient, SphereRadius, SlewRate, GravityAcross })
+  {
+    std::fprintf(out, " %s %.17g %.17g;", r.Feature, r.Low, r.High);
+  }
+  std::fprintf(out, "\nfamily,seed,draw");
+  for (const std::string& name : NavigationFeatureNames())
+  {
+    std::fprintf(out, ",%s", name.c_str());
+  }
+  std::fprintf(out, ",Clean,Reached,TimeToTargetS,RMSErrorMm,MaxErrorMm\n");
+  for (std::size_t i = 0; i < rows.size(); ++i)
+  {
+    std::fprintf(out, "%s,%u,%u", GeometryName(todo[i].Family), todo[i].Seed, todo[i].Index);
+    for (double f : rows[i].Features)
+    {
+      std::fprintf(out, ",%.9g", f);
+    }
+    std::fprintf(
+      out, ",%d,%d,%.6f,%.6f,%.6f\n", rows[i].Clean, rows[i].Reached, rows[i].Time, rows[i].RMS, rows[i].Max);
+  }
+  std::fclose(out);
+  std::printf("%zu runs written to %s\n", rows.size(), argv[1]);
+  return 0;
+}

@@ -1,0 +1,190 @@
+"""Trains the Navigation Predictor's gradient-boosted trees (XGBoost) on a training set written by
+MRNavTrainingSet and validates them on sets it never saw.
+
+    python3 train_predictor.py --training T.csv --validation V.csv --out DIR [--seed 1] [--rounds 100]
+                               [--held-out-family branch]
+
+Writes to DIR: CleanArrival.json (binary:logistic, the probability of a clean arrival),
+TimeToTarget.json and RMSError.json (regressions of log time and log RMS error on the runs that
+arrive), TimeToTargetSpread.json and RMSErrorSpread.json (the absolute error of those on folds they
+were not fitted on: the uncertainty the filter reports), card.json (the feature names, the
+conditions' training ranges, the hyper-parameters, the set's size and seeds, the validation report)
+and calibration.png. The held-out family is left out of training entirely; the validation set's
+seeds are not the training set's. Deterministic for a given seed: one thread, exact trees.
+"""
+import argparse
+import csv
+import json
+import os
+import sys
+
+import numpy as np
+import xgboost as xgb
+
+# The features that are conditions, not geometry: a query outside their training range is refused.
+CONDITIONS = ["MeanFlowMlPerS", "Pulsatility", "HeartRateBpm", "TrackingPeriodS", "TrackingNoiseMm",
+              "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "GravityAcrossMPerS2"]
+OUTCOMES = ["Clean", "Reached", "TimeToTargetS", "RMSErrorMm", "MaxErrorMm"]
+
+
+def read(path):
+    """The set's features, outcomes, families and seeds, and the ranges its conditions were drawn
+    from (its first line: "# condition ranges: Name low high; ...")."""
+    with open(path) as f:
+        header = f.readline()
+        rows = list(csv.DictReader(f))
+    if not header.startswith("# condition ranges:") or not rows:
+        sys.exit(f"{path}: not a training set written by MRNavTrainingSet")
+    drawn = {}
+    for entry in header.split(":", 1)[1].split(";"):
+        if entry.strip():
+            name, low, high = entry.split()
+            drawn[name] = [float(low), float(high)]
+    names = [k for k in rows[0] if k not in ("family", "seed", "draw") and k not in OUTCOMES]
+    X = np.array([[float(r[k]) for k in names] for r in rows])
+    Y = {k: np.array([float(r[k]) for r in rows]) for k in OUTCOMES}
+    return names, X, Y, [r["family"] for r in rows], [int(r["seed"]) for r in rows], drawn
+
+
+def auc(labels, scores):
+    """The area under the ROC curve: the chance that a clean run scores above an unclean one
+    (ties count one half), by ranks."""
+    order = np.argsort(scores, kind="mergesort")
+    ranks = np.empty(len(scores))
+    sorted_scores = scores[order]
+    i = 0
+    while i < len(scores):
+        j = i
+        while j + 1 < len(scores) and sorted_scores[j + 1] == sorted_scores[i]:
+            j += 1
+        ranks[order[i:j + 1]] = 0.5 * (i + j) + 1
+        i = j + 1
+    positive = labels == 1
+    n_pos, n_neg = positive.sum(), (~positive).sum()
+    if n_pos == 0 or n_neg == 0:
+        return float("nan")
+    return float((ranks[positive].sum() - n_pos * (n_pos + 1) / 2) / (n_pos * n_neg))
+
+
+def params(seed, objective):
+    return {"objective": objective, "max_depth": 5, "eta": 0.08, "subsample": 0.8, "colsample_bytree": 0.8,
+            "min_child_weight": 2, "lambda": 1.0, "tree_method": "exact", "nthread": 1, "seed": seed}
+
+
+def fit(X, y, seed, objective, rounds, names):
+    return xgb.train(params(seed, objective), xgb.DMatrix(X, label=y, feature_names=names), num_boost_round=rounds)
+
+
+def out_of_fold(X, y, seed, rounds, names, folds=5):
+    """Each row's prediction by a model fitted without its fold (the spread models learn from these)."""
+    index = np.random.default_rng(seed).permutation(len(y))
+    predicted = np.empty(len(y))
+    for k in range(folds):
+        held = index[k::folds]
+        kept = np.setdiff1d(index, held)
+        model = fit(X[kept], y[kept], seed + k + 1, "reg:squarederror", rounds, names)
+        predicted[held] = model.predict(xgb.DMatrix(X[held], feature_names=names))
+    return predicted
+
+
+def report(models, names, X, Y):
+    d = xgb.DMatrix(X, feature_names=names)
+    probability = models["CleanArrival"].predict(d)
+    reached = Y["Reached"] == 1
+    time = np.exp(models["TimeToTarget"].predict(d))
+    rms = np.exp(models["RMSError"].predict(d))
+    relative_time = np.abs(time[reached] - Y["TimeToTargetS"][reached]) / Y["TimeToTargetS"][reached]
+    relative_rms = np.abs(rms[reached] - Y["RMSErrorMm"][reached]) / Y["RMSErrorMm"][reached]
+    bins = np.linspace(0, 1, 6)
+    calibration = []
+    for low, high in zip(bins[:-1], bins[1:]):
+        inside = (probability >= low) & (probability < high if high < 1 else probability <= high)
+        if inside.any():
+            calibration.append({"predicted": float(probability[inside].mean()),
+                                "observed": float(Y["Clean"][inside].mean()), "runs": int(inside.sum())})
+    return {"runs": int(len(probability)), "clean_share": float(Y["Clean"].mean()),
+            "auc_clean": auc(Y["Clean"], probability),
+            "median_relative_error_time": float(np.median(relative_time)) if reached.any() else None,
+            "median_relative_error_rms": float(np.median(relative_rms)) if reached.any() else None,
+            "calibration": calibration}, probability
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--training", required=True)
+    parser.add_argument("--validation", required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--rounds", type=int, default=100)
+    parser.add_argument("--held-out-family", default="branch")
+    parser.add_argument("--no-figure", action="store_true")
+    a = parser.parse_args()
+
+    names, X, Y, families, seeds, drawn = read(a.training)
+    keep = np.array([f != a.held_out_family for f in families])
+    held_family = ~keep
+    Xt, Yt = X[keep], {k: v[keep] for k, v in Y.items()}
+    reached = Yt["Reached"] == 1
+    models = {"CleanArrival": fit(Xt, Yt["Clean"], a.seed, "binary:logistic", a.rounds, names)}
+    for name, column in (("TimeToTarget", "TimeToTargetS"), ("RMSError", "RMSErrorMm")):
+        target = np.log(np.maximum(Yt[column][reached], 1e-6))
+        models[name] = fit(Xt[reached], target, a.seed, "reg:squarederror", a.rounds, names)
+        residual = np.abs(out_of_fold(Xt[reached], target, a.seed, a.rounds, names) - target)
+        models[name + "Spread"] = fit(Xt[reached], residual, a.seed, "reg:squarederror", a.rounds // 2, names)
+
+    vnames, VX, VY, vfamilies, _, _ = read(a.validation)
+    if vnames != names:
+        sys.exit("the validation set's features are not the training set's")
+    unseen_seeds = np.array([f != a.held_out_family for f in vfamilies])
+    validation = {}
+    validation["seeds not used, trained families"], probability = report(
+        models, names, VX[unseen_seeds], {k: v[unseen_seeds] for k, v in VY.items()})
+    family_X = np.vstack([X[held_family], VX[~unseen_seeds]])
+    family_Y = {k: np.concatenate([Y[k][held_family], VY[k][~unseen_seeds]]) for k in OUTCOMES}
+    validation[f"family not used ({a.held_out_family})"], family_probability = report(models, names, family_X, family_Y)
+
+    os.makedirs(a.out, exist_ok=True)
+    # The ranges the conditions were drawn from; those that follow from the draws (the flow's
+    # pulsatility and heart rate) as the training set spans them.
+    conditions = {n: drawn.get(n, [float(Xt[:, names.index(n)].min()), float(Xt[:, names.index(n)].max())])
+                  for n in CONDITIONS}
+    # What the filter reads from each model: its role, and the conditions' training ranges.
+    ranges = ";".join(f"{n} {low!r} {high!r}" for n, (low, high) in conditions.items())
+    for name, model in models.items():
+        model.set_attr(mrnav_role=name, mrnav_condition_ranges=ranges)
+        model.save_model(os.path.join(a.out, name + ".json"))
+    card = {
+        "model": "XGBoost " + xgb.__version__ + " gradient-boosted trees",
+        "features": names,
+        "condition_ranges": conditions,
+        "hyper_parameters": dict(params(a.seed, "see each model"), rounds=a.rounds, spread_rounds=a.rounds // 2),
+        "training": {"file": os.path.basename(a.training), "runs": int(keep.sum()),
+                     "families": sorted(set(f for f, k in zip(families, keep) if k)),
+                     "seeds": [int(min(seeds)), int(max(seeds))], "clean_share": float(Yt["Clean"].mean())},
+        "validation": validation,
+    }
+    with open(os.path.join(a.out, "card.json"), "w") as f:
+        json.dump(card, f, indent=1, sort_keys=True)
+        f.write("\n")
+    if not a.no_figure:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(4.5, 4.5))
+        for title, rep in validation.items():
+            points = rep["calibration"]
+            ax.plot([p["predicted"] for p in points], [p["observed"] for p in points], "o-",
+                    label=f"{title}: AUC {rep['auc_clean']:.3f}")
+        ax.plot([0, 1], [0, 1], "k:", lw=1)
+        ax.set_xlabel("predicted probability of a clean arrival")
+        ax.set_ylabel("observed share of clean arrivals")
+        ax.legend(fontsize=7, loc="upper left")
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.out, "calibration.png"), dpi=110)
+    for title, rep in validation.items():
+        print(f"{title}: {rep['runs']} runs, AUC {rep['auc_clean']:.3f}, median relative error of the time "
+              f"{rep['median_relative_error_time']:.3f}, of the RMS error {rep['median_relative_error_rms']:.3f}")
+
+
+if __name__ == "__main__":
+    main()

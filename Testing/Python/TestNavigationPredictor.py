@@ -1,0 +1,89 @@
+"""The Navigation Predictor filter in pvpython: three lines (straight, S-bend, tight helix) through
+CenterlinePCHIP, gravity off as in the bundled model's training.
+
+- Its XGBoost C API predictions equal XGBoost's Python ones on the features the filter reports,
+  and each line's contributions sum to the log-odds of its probability.
+- The straight line's predicted time to target lies within 15 % of the simulator's, and within the
+  predicted range; the straight line is more likely to arrive cleanly than the tight helix.
+- Bad input: a missing model folder, a file that is not an XGBoost model, a model of another kind,
+  conditions outside the training ranges (gravity on: the field OutsideTrainingRanges says which and
+  OutsideTrainingRangesBy by how much), an option the training kept at its default (SeedPID), and
+  lines without a radius: each one error naming it and an empty output.
+"""
+import math
+import os
+import shutil
+import tempfile
+
+import numpy as np
+import xgboost as xgb
+
+import mrnav
+import mrnav_testing as mt
+
+mrnav.load_plugin()
+from paraview import simple  # noqa: E402
+
+MODEL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data", "NavigationPredictor")
+straight = np.array([[s, 0.0, 0.0] for s in np.arange(0.0, 60.0, 1.0)])
+sbend = np.array([[s, 8.0 * math.sin(2 * math.pi * s / 60.0), 0.0] for s in np.arange(0.0, 75.0, 0.5)])
+helix = np.array([[6 * math.cos(a), 6 * math.sin(a), 15 * a / (2 * math.pi)] for a in np.arange(0, 3 * math.pi, 0.08)])
+lines = [straight, sbend, helix]
+radius = [np.full(len(line), r) for line, r in zip(lines, (2.3, 2.2, 2.1))]
+reader = simple.XMLPolyDataReader(FileName=[mt.write_vtp(mt.polylines(lines, {"Radius": radius}))])
+path = simple.CenterlinePCHIPResample(Input=reader, StepLength=0.1)
+conditions = dict(Gravity=[0, 0, 0], MeanFlowRate=0.5, TrackingPeriod=0.1, MaxGradient=[40, 40, 40])
+
+predictor = simple.NavigationPredictor(Path=path, **conditions)
+data, errors = mrnav.update(predictor)
+mt.check(not errors and data.GetNumberOfCells() == 3, f"three lines predicted ({errors})")
+probability = mt.cell_array(data, "CleanArrivalProbability")
+time = mt.cell_array(data, "PredictedTimeToTarget")
+time_range = mt.cell_array(data, "PredictedTimeToTargetRange")
+contributions = mt.cell_array(data, "CleanArrivalContributions")
+features = mt.cell_array(data, "NavigationFeatures")
+print("probability", probability, "time", time, "range", time_range.tolist())
+
+booster = xgb.Booster()
+booster.load_model(os.path.join(MODEL, "CleanArrival.json"))
+names = [data.GetCellData().GetArray("NavigationFeatures").GetComponentName(k) for k in range(features.shape[1])]
+python = booster.predict(xgb.DMatrix(features.astype(np.float32), feature_names=names))
+mt.check(np.allclose(probability, python, atol=1e-6), f"the C API's probabilities are XGBoost's ({python})")
+logit = np.log(probability / (1 - probability))
+mt.check(np.allclose(contributions.sum(axis=1), logit, atol=1e-3),
+         f"the contributions sum to the log-odds ({contributions.sum(axis=1)} vs {logit})")
+mt.check(probability[0] > probability[2], "the straight line is likelier to arrive cleanly than the tight helix")
+
+simulated = simple.servermanager.Fetch(simple.MRbotNavigationSimulator(Path=path, PathIndex=0, OutputEvery=1000,
+                                                                        **conditions))
+truth = mt.field(simulated, "TimeToTarget")
+mt.check(abs(time[0] - truth) <= 0.15 * truth and time_range[0, 0] <= truth * 1.15 and time_range[0, 1] >= truth * 0.85,
+         f"the straight line's time: predicted {time[0]:.2f} s (range {time_range[0]}), simulated {truth:.2f} s")
+
+
+def expect_error(what, fragment, **properties):
+    settings = dict(conditions, **properties)
+    data, errors = mrnav.update(simple.NavigationPredictor(Path=settings.pop("Path", path), **settings))
+    mt.check(len(errors) == 1 and fragment in errors[0] and data.GetNumberOfCells() == 0,
+             f"{what}: one error naming '{fragment}' and an empty output ({errors})")
+    return data
+
+
+work = tempfile.mkdtemp(prefix="mrnav-predictor-")
+expect_error("a missing model folder", "is missing", ModelDirectory=os.path.join(work, "none"))
+broken = os.path.join(work, "broken")
+shutil.copytree(MODEL, broken)
+shutil.copy(os.path.join(MODEL, "card.json"), os.path.join(broken, "TimeToTarget.json"))
+expect_error("a file that is not an XGBoost model", "is not an XGBoost model", ModelDirectory=broken)
+other = os.path.join(work, "other")
+shutil.copytree(MODEL, other)
+shutil.copy(os.path.join(MODEL, "RMSError.json"), os.path.join(other, "TimeToTarget.json"))
+expect_error("a model of another role", "is not a Navigation Predictor TimeToTarget model", ModelDirectory=other)
+outside = expect_error("gravity on, which the training never saw", "lies outside the training range",
+                       Gravity=[0, -9.81, 0])
+mt.check("GravityAcrossMPerS2" in mt.field(outside, "OutsideTrainingRanges") and
+         mt.field(outside, "OutsideTrainingRangesBy") > 0, "the field data say which condition and by how much")
+expect_error("the seed's controller, which the training kept at the default", "ControllerMode", ControllerMode="SeedPID")
+bare = simple.XMLPolyDataReader(FileName=[mt.write_vtp(mt.polylines([straight]))])
+expect_error("a line without a radius", "radius", Path=bare)
+mt.finish()
