@@ -41,3 +41,6 @@ set_target_properties(MRNav PROPERTIES AUTOMOC ON)
 # The toolbar's button runs mrnav.pipeline in ParaView's embedded Python.
 target_link_libraries(MRNav PRIVATE ParaView::pqApplicationComponents ParaView::pqComponents ParaView::pqCore
   ParaView::pqPython VTK::PythonInterpreter Qt5::Widgets)
+# The Navigation Predictor's bundled model, beside the plugin, where the filter looks first.
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/Data/NavigationPredictor" DESTINATION "${MRNAV_PLUGINS_DIR}/MRNav"
+  COMPONENT runtime)

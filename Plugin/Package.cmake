@@ -16,9 +16,10 @@ set(CPACK_COMPONENTS_GROUPING ALL_COMPONENTS_IN_ONE)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 # Debian 12's runtime packages of what the plugin links (ParaView 5.11 with its VTK and Qt 5, ITK
-# 5.2, zlib) and of what the mrnav package imports; xvfb and xauth for pictures without a display.
+# 5.2, zlib, XGBoost for the Navigation Predictor) and of what the mrnav package imports; xvfb and
+# xauth for pictures without a display.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "paraview (>= 5.11), paraview (<< 5.12), python3-paraview, libinsighttoolkit5.2, libqt5widgets5, zlib1g, python3-numpy, python3-matplotlib, xvfb, xauth")
+  "paraview (>= 5.11), paraview (<< 5.12), python3-paraview, libinsighttoolkit5.2, libqt5widgets5, zlib1g, libxgboost0, python3-numpy, python3-matplotlib, xvfb, xauth")
 # The profile script is the administrator's to edit: a conffile.
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA "${CMAKE_CURRENT_LIST_DIR}/conffiles")
 include(CPack)

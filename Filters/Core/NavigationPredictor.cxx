@@ -134,7 +134,7 @@ std::string NavigationPredictor::OutsideTrainingRanges(
 }
 
 std::vector<NavigationPrediction> NavigationPredictor::Predict(
-  const std::vector<std::vector<double>>& rows) const
+  const std::vector<std::vector<double>>& rows, bool withContributions) const
 {
   std::vector<NavigationPrediction> out(rows.size());
   if (rows.empty())
@@ -173,7 +173,9 @@ std::vector<NavigationPrediction> NavigationPredictor::Predict(
       std::string("predicting with ") + Roles[model]);
     return std::vector<double>(result, result + rows.size() * width);
   };
-  const std::vector<double> clean = predict(0, 0, 1), contributions = predict(0, 2, columns + 1);
+  const std::vector<double> clean = predict(0, 0, 1);
+  const std::vector<double> contributions =
+    withContributions ? predict(0, 2, columns + 1) : std::vector<double>();
   const std::vector<double> time = predict(1, 0, 1), timeSpread = predict(2, 0, 1);
   const std::vector<double> rms = predict(3, 0, 1), rmsSpread = predict(4, 0, 1);
   for (std::size_t i = 0; i < rows.size(); ++i)
@@ -184,8 +186,11 @@ std::vector<NavigationPrediction> NavigationPredictor::Predict(
     p.TimeToTargetSpread = std::exp(std::max(0.0, timeSpread[i]));
     p.RMSError = std::exp(rms[i]);
     p.RMSErrorSpread = std::exp(std::max(0.0, rmsSpread[i]));
-    p.Contributions.assign(
-      contributions.begin() + i * (columns + 1), contributions.begin() + (i + 1) * (columns + 1));
+    if (withContributions)
+    {
+      p.Contributions.assign(
+        contributions.begin() + i * (columns + 1), contributions.begin() + (i + 1) * (columns + 1));
+    }
   }
   return out;
 }

@@ -42,9 +42,11 @@ public:
   /// largest distance outside, as a share of that condition's range.
   std::string OutsideTrainingRanges(const std::vector<double>& features, double* excess = nullptr) const;
 
-  /// One prediction per row of features (NavigationFeatures). Throws std::runtime_error with
-  /// XGBoost's message if it fails.
-  std::vector<NavigationPrediction> Predict(const std::vector<std::vector<double>>& rows) const;
+  /// One prediction per row of features (NavigationFeatures), with the contributions if asked
+  /// (XGBoost's TreeSHAP: about 30 times the cost of the predictions themselves). Throws
+  /// std::runtime_error with XGBoost's message if it fails.
+  std::vector<NavigationPrediction> Predict(
+    const std::vector<std::vector<double>>& rows, bool contributions = true) const;
 
 private:
   struct Boosters;

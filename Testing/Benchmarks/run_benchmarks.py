@@ -7,7 +7,9 @@ PchipInterpolator (construction and evaluation) on the same job is the baseline 
 MRbotNavigationSimulator: integration steps per second of a 100 s navigation at 1e-4 s steps,
 open loop, SeedPID and Predictive, against a straightforward NumPy loop of the same open-loop model
 (numpy_navigation.py). Controller suite: 648 seeded cases per controller (BenchmarkControllers),
-the share that arrives cleanly, with controllers.png. DbDtCalculator: seconds for 10^7 samples. Imaging: Vessel Segmentation
+the share that arrives cleanly, with controllers.png. Navigation Predictor: paths per second of the
+bundled model (with and without its contributions, and with the features) against the simulator's
+paths per second in the same run (BenchmarkPredictor). DbDtCalculator: seconds for 10^7 samples. Imaging: Vessel Segmentation
 (defaults) plus Centerline Extraction on synthetic angiograms of 256^3 (one thread and two, the
 same-run comparison) and 512 x 512 x 200 voxels: seconds and peak memory against the aim of one
 minute and 3 GB; the segmentation spread over 1 and 2 MPI processes (speed-up and memory per
@@ -254,6 +256,22 @@ def ensemble(build):
               f"1 process {rates[1]:.1f}: efficiency {efficiency:.0%}")
 
 
+def predictor(build):
+    """The Navigation Predictor against the simulation it stands in for, in the same run."""
+    model = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data", "NavigationPredictor")
+    results = run(build, "BenchmarkPredictor", model)
+    simulated = results["simulation_paths_per_second"]
+    print("NavigationPredictor: paths per second, one core (the suite's 24 paths, 0.6 ml/s steady)")
+    for name in ("model", "model_with_contributions", "features_and_model", "simulation"):
+        rate = results[name + "_paths_per_second"]
+        print(f"  {name:26s} {rate:10.0f} paths/s, {rate / simulated:7.0f}x the simulation")
+    summarise("Navigation Predictor", "paths per second (the model, a batch of 10^4)",
+              f"{results['model_paths_per_second']:.2g}", "1e5",
+              f"{results['model_paths_per_second'] / simulated:.0f}x the simulation ({simulated:.0f}/s); with the "
+              f"features {results['features_and_model_paths_per_second']:.0f}/s, with the contributions "
+              f"{results['model_with_contributions_paths_per_second']:.0f}/s")
+
+
 def print_summary():
     print("\nSummary: every figure against its aim")
     widths = [max(len(str(row[i])) for row in SUMMARY + [("benchmark", "figure", "value", "aim", "compared with")])
@@ -283,6 +301,7 @@ def main():
               f"memory floor {floor / 1e6:.0f} Mpts/s")
     navigation(build)
     controllers(build)
+    predictor(build)
     dbdt(build)
     imaging(build)
     spread_segmentation(build)

@@ -11,6 +11,7 @@ add_executable(MRNavCoreTests
   TestFlowWaveform.cxx
   TestGradientSafety.cxx
   TestNavigationControl.cxx
+  TestNavigationFeatures.cxx
   TestNavigationParts.cxx
   TestNavigationPhysics.cxx
   TestPiecewiseCubic.cxx
