@@ -4,12 +4,13 @@
 //   MRNavTrainingSet OUT.csv FIRST_SEED LAST_SEED DRAWS [FAMILY ...]
 //
 // For every family (default: the controller suite's six and the random tubes), seed and draw:
-// the path of MakePath(family, seed) and conditions drawn from the seed and the draw within the
-// ranges below (written in the data card by the training script). Two worker threads; the rows
-// come out in the same order, and with the same values, whatever the threads do.
+// the path of MakePath(family, seed) with its lumen scaled, and conditions drawn from the seed and
+// the draw within the ranges below (written in the data card by the training script). Two worker threads; the
+// rows come out in the same order, and with the same values, whatever the threads do.
 #include "ControllerSuite.h"
 #include "NavigationFeatures.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -47,6 +48,7 @@ constexpr Range MeanFlow{ "MeanFlowMlPerS", 0.1, 1.2 }, TrackingPeriod{ "Trackin
   TrackingNoise{ "TrackingNoiseMm", 0.0, 0.3 }, MaxGradient{ "MaxGradientMTPerM", 20.0, 80.0 },
   SphereRadius{ "SphereRadiusMm", 0.2, 0.4 }, SlewRate{ "MaxSlewRateTPerMPerS", 200.0, 200.0 },
   GravityAcross{ "GravityAcrossMPerS2", 0.0, 0.0 };
+constexpr Range LumenScale{ "", 0.3, 2.5 }; // of the families' lumen: geometry, not a condition
 
 Row Simulate(const Draw& draw)
 {
@@ -64,7 +66,15 @@ Row Simulate(const Draw& draw)
   o.NoiseSeed = draw.Seed * 16u + draw.Index;
   o.MaxTime = 60.0;
   o.OutputEvery = 1 << 30;
-  const SuitePath geometry = MakePath(draw.Family, draw.Seed);
+  // The family's shape with its lumen scaled (0.6-6 mm for the suite's 2-2.5 mm, from cerebral
+  // arteries to the aorta's branches), never so narrow that the sphere lacks 0.25 mm of room.
+  SuitePath geometry = MakePath(draw.Family, draw.Seed);
+  const double narrowest = *std::min_element(geometry.Radius.begin(), geometry.Radius.end());
+  const double scale = std::max(uniform(LumenScale), (o.Sphere.Radius * 1e3 + 0.25) / narrowest);
+  for (double& r : geometry.Radius)
+  {
+    r *= scale;
+  }
   const NavigationPath path = geometry.Path();
   const double heartRate = EffectiveHeartRate(preset, 0.0);
   const PeriodicFlow flow = preset == FlowPreset::Steady

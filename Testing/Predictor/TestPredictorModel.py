@@ -1,11 +1,11 @@
 """The bundled Navigation Predictor on runs it never saw, and retraining's determinism (plain
 Python with XGBoost; the training-set program is the first argument).
 
-- Fresh runs: seeds 2001-2040 of every family, two draws of conditions each, simulated now. On
-  the families it was trained on, the area under the ROC curve of the clean-arrival probability
-  and the median relative error of the time to target must hold what the card reports for unseen
-  seeds (AUC >= 0.93, time within 10 %); on the family left out of training the AUC must stay
-  above chance by the margin the card reports (>= 0.7).
+- Fresh runs: seeds 2001-2040 of every family, two draws of conditions each, simulated now. The
+  area under the ROC curve of the clean-arrival probability must reach 0.97 on the families it was
+  trained on and the issue's 0.95 on the family left out of training, and the median relative
+  error of the time to target the issue's 10 % (measured when the model was trained: 0.991, 0.978
+  and 1.9 %).
 - Retraining twice with one seed gives the same model files, byte for byte; another seed does not.
 """
 import filecmp
@@ -47,10 +47,10 @@ held = np.array([f not in card["training"]["families"] for f in families])
 trained, _ = tp.report(models, names, X[~held], {k: v[~held] for k, v in Y.items()})
 left_out, _ = tp.report(models, names, X[held], {k: v[held] for k, v in Y.items()})
 print(json.dumps({"trained families": trained, "family left out": left_out}, indent=1))
-check(trained["auc_clean"] >= 0.93, f"AUC on fresh seeds of the trained families {trained['auc_clean']:.3f} >= 0.93")
+check(trained["auc_clean"] >= 0.97, f"AUC on fresh seeds of the trained families {trained['auc_clean']:.3f} >= 0.97")
 check(trained["median_relative_error_time"] <= 0.10,
       f"median relative error of the time {trained['median_relative_error_time']:.3f} <= 0.10")
-check(left_out["auc_clean"] >= 0.7, f"AUC on the family left out {left_out['auc_clean']:.3f} >= 0.7")
+check(left_out["auc_clean"] >= 0.95, f"AUC on the family left out {left_out['auc_clean']:.3f} >= 0.95")
 
 # Determinism: a small model trained twice with one seed, and once with another.
 small = os.path.join(work, "small.csv")

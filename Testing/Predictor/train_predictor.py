@@ -145,9 +145,13 @@ def main():
 
     os.makedirs(a.out, exist_ok=True)
     # The ranges the conditions were drawn from; those that follow from the draws (the flow's
-    # pulsatility and heart rate) as the training set spans them.
-    conditions = {n: drawn.get(n, [float(Xt[:, names.index(n)].min()), float(Xt[:, names.index(n)].max())])
-                  for n in CONDITIONS}
+    # pulsatility and heart rate) as the training set spans them, 1 % wider: the same preset
+    # sampled at another interval peaks up to 0.2 % higher.
+    def spanned(n):
+        column = Xt[:, names.index(n)]
+        low, high = float(column.min()), float(column.max())
+        return [low - 0.01 * abs(low), high + 0.01 * abs(high)]
+    conditions = {n: drawn.get(n) or spanned(n) for n in CONDITIONS}
     # What the filter reads from each model: its role, and the conditions' training ranges.
     ranges = ";".join(f"{n} {low!r} {high!r}" for n, (low, high) in conditions.items())
     for name, model in models.items():
