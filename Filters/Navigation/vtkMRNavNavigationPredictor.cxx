@@ -77,7 +77,6 @@ int vtkMRNavNavigationPredictor::RequestData(
       this->ModelDirectory.empty() ? BundledModelDirectory() : this->ModelDirectory;
     if (!this->Model || directory != this->LoadedDirectory)
     {
-      this->Model.reset();
       this->Model = std::make_unique<mrnav::NavigationPredictor>(directory);
       this->LoadedDirectory = directory;
     }
