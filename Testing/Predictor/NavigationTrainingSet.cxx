@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -46,9 +47,9 @@ struct Range
   double Low, High;
 };
 constexpr Range MeanFlow{ "MeanFlowMlPerS", 0.1, 1.2 }, TrackingPeriod{ "TrackingPeriodS", 0.05, 0.3 },
-  TrackingNoise{ "TrackingNoiseMm", 0.0, 0.3 }, MaxGradient{ "MaxGradientMTPerM", 20.0, 80.0 },
+  TrackingNoise{ "TrackingNoiseMm", 0.0, 0.3 }, MaxGradient{ "MaxGradientMTPerM", 20.0, 450.0 },
   SphereRadius{ "SphereRadiusMm", 0.2, 0.4 }, SlewRate{ "MaxSlewRateTPerMPerS", 200.0, 200.0 },
-  GravityAcross{ "GravityAcrossMPerS2", 0.0, 0.0 };
+  GravityAcross{ "GravityAcrossMPerS2", 0.0, 9.81 };
 constexpr Range LumenScale{ "", 0.3, 2.5 }; // of the families' lumen: geometry, not a condition
 
 Row Simulate(const Draw& draw)
@@ -59,10 +60,13 @@ Row Simulate(const Draw& draw)
   const FlowPreset preset = static_cast<FlowPreset>(std::uniform_int_distribution<int>(0, 2)(random));
   const double meanFlow = uniform(MeanFlow);
   NavigationOptions o;
-  o.Gravity = Vector3::Zero();
+  // Half the runs supine (gravity along the scanner's y axis, the path turned at random in it).
+  o.Gravity = std::uniform_int_distribution<int>(0, 1)(random) ? Vector3(0.0, -9.81, 0.0) : Vector3::Zero();
   o.TrackingPeriod = uniform(TrackingPeriod);
   o.TrackingNoise = uniform(TrackingNoise) * 1e-3;
-  o.MaxGradient = Vector3::Constant(uniform(MaxGradient) * 1e-3);
+  // Log-uniform: the clinical class (20-80 mT/m) as often as the inserts' (to 450 mT/m).
+  o.MaxGradient = Vector3::Constant(
+    MaxGradient.Low * std::pow(MaxGradient.High / MaxGradient.Low, uniform({ "", 0.0, 1.0 })) * 1e-3);
   o.Sphere.Radius = uniform(SphereRadius) * 1e-3;
   o.NoiseSeed = draw.Seed * 16u + draw.Index;
   o.MaxTime = 60.0;

@@ -4,8 +4,8 @@ Python with XGBoost; the training-set program is the first argument).
 - Fresh runs: seeds 2001-2040 of every family, two draws of conditions each, simulated now. The
   area under the ROC curve of the clean-arrival probability must reach 0.97 on the families it was
   trained on and the issue's 0.95 on the family left out of training, and the median relative
-  error of the time to target the issue's 10 % (measured when the model was trained: 0.991, 0.978
-  and 1.9 %); the calibration bins of 50 runs or more within 0.05 of the observed share.
+  error of the time to target the issue's 10 % (measured when the model was trained: 0.996, 0.998
+  and 2.5 %); the calibration bins of 50 runs or more within 0.05 of the observed share.
 - Retraining twice with one seed gives the same model files, byte for byte; another seed does not.
 """
 import filecmp
@@ -52,7 +52,7 @@ check(trained["median_relative_error_time"] <= 0.10,
       f"median relative error of the time {trained['median_relative_error_time']:.3f} <= 0.10")
 check(left_out["auc_clean"] >= 0.95, f"AUC on the family left out {left_out['auc_clean']:.3f} >= 0.95")
 # Calibration where there are runs enough to tell (the middle bins hold a few each: there the
-# model was measured under-confident, 0.3-0.7 predicted against 0.56-1.0 observed).
+# model was measured under-confident, 0.3-0.7 predicted against 0.33-1.0 observed).
 for title, rep in (("trained families", trained), ("family left out", left_out)):
     for b in rep["calibration"]:
         if b["runs"] >= 50:

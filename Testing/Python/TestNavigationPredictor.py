@@ -1,14 +1,15 @@
 """The Navigation Predictor filter in pvpython: three lines (straight, S-bend, tight helix) through
-CenterlinePCHIP, gravity off as in the bundled model's training.
+CenterlinePCHIP, gravity off.
 
 - Its XGBoost C API predictions equal XGBoost's Python ones on the features the filter reports,
   and each line's contributions sum to the log-odds of its probability.
 - The straight line's predicted time to target lies within 15 % of the simulator's, and within the
   predicted range; the straight line is more likely to arrive cleanly than the tight helix.
 - Bad input: a missing model folder, a file that is not an XGBoost model, a model of another kind,
-  conditions outside the training ranges (gravity on: the field OutsideTrainingRanges says which and
+  conditions outside the training ranges (600 mT/m: the field OutsideTrainingRanges says which and
   OutsideTrainingRangesBy by how much), an option the training kept at its default (SeedPID), and
-  lines without a radius: each one error naming it and an empty output.
+  lines without a radius: each one error naming it and an empty output. Supine (the default
+  gravity) is inside the training.
 """
 import math
 import os
@@ -79,10 +80,13 @@ other = os.path.join(work, "other")
 shutil.copytree(MODEL, other)
 shutil.copy(os.path.join(MODEL, "RMSError.json"), os.path.join(other, "TimeToTarget.json"))
 expect_error("a model of another role", "is not a Navigation Predictor TimeToTarget model", ModelDirectory=other)
-outside = expect_error("gravity on, which the training never saw", "lies outside the training range",
-                       Gravity=[0, -9.81, 0])
-mt.check("GravityAcrossMPerS2" in mt.field(outside, "OutsideTrainingRanges") and
-         mt.field(outside, "OutsideTrainingRangesBy") > 0, "the field data say which condition and by how much")
+outside = expect_error("a gradient limit beyond the training's 450 mT/m", "lies outside the training range",
+                       MaxGradient=[600, 600, 600])
+mt.check("MaxGradientMTPerM" in mt.field(outside, "OutsideTrainingRanges") and
+         abs(mt.field(outside, "OutsideTrainingRangesBy") - 150 / 430) < 1e-6,
+         "the field data say which condition and by how much (150 mT/m past a 430 mT/m range)")
+supine, errors = mrnav.update(simple.NavigationPredictor(Path=path, **dict(conditions, Gravity=[0, -9.81, 0])))
+mt.check(not errors and supine.GetNumberOfCells() == 3, f"supine (the filter's default gravity) is predicted ({errors})")
 expect_error("the seed's controller, which the training kept at the default", "ControllerMode", ControllerMode="SeedPID")
 bare = simple.XMLPolyDataReader(FileName=[mt.write_vtp(mt.polylines([straight]))])
 expect_error("a line without a radius", "radius", Path=bare)
