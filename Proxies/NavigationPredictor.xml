@@ -23,7 +23,7 @@
       </DoubleVectorProperty>
       <StringVectorProperty name="ModelDirectory" label="Model Directory" command="SetModelDirectory" number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
-        <Documentation>Folder of a model written by train_predictor.py (scripts/train-predictor.sh). Empty (default): the bundled model, trained with gravity off on the clinical gradient class (20-80 mT/m).</Documentation>
+        <Documentation>Folder of a model written by train_predictor.py (scripts/train-predictor.sh). Empty (default): the bundled model, trained with gravity off and supine, 20-450 mT/m (its card.json gives every range).</Documentation>
         <Hints>
           <UseDirectoryName/>
         </Hints>

@@ -39,8 +39,8 @@ struct Draw
   unsigned Seed, Index;
 };
 
-// The drawn conditions' ranges, in the features' units (the seed's sphere size class, the
-// clinical gradient class; gravity off and the slew rate at its default, 200 T/m/s).
+// The drawn conditions' ranges, in the features' units (the seed's sphere size class; from the
+// clinical gradient class to the steering inserts'; the slew rate at its default, 200 T/m/s).
 struct Range
 {
   const char* Feature;
