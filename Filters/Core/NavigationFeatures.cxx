@@ -1,5 +1,7 @@
 #include "NavigationFeatures.h"
 
+#include "GradientSafety.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,8 +15,9 @@ const std::vector<std::string>& NavigationFeatureNames()
     "MeanCurvaturePerMm", "TotalTurningRad", "MinRadiusMm", "MedianRadiusMm", "StenosisDepth",
     "TightestCorridorMm", "MeanFlowMlPerS", "Pulsatility", "HeartRateBpm", "PeakAxialVelocityMmPerS",
     "MaxBrakingTurn", "MeanBrakingTurn", "HardBendLengthMm", "MaxFlowRisePerS", "TrackingPeriodS",
-    "TrackingNoiseMm", "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "GravityAcrossMPerS2",
-    "PeakRequiredGradientMTPerM", "SmallestMarginMTPerM", "SweptShare", "NotNavigableShare", "PlannedTimeS" };
+    "TrackingNoiseMm", "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "FullRampMs",
+    "GravityAcrossMPerS2", "PeakRequiredGradientMTPerM", "SmallestMarginMTPerM", "SweptShare",
+    "NotNavigableShare", "PlannedTimeS" };
   return names;
 }
 
@@ -74,14 +77,18 @@ std::vector<double> NavigationFeatures(
   const double chord = (path.PointAt(n - 1) - path.PointAt(0)).norm();
   const double median = Median(radius);
   const double heartRate = flow.Steady() ? 0.0 : 60.0 / flow.Period();
+  // The ramp from zero to full scale as the safety mode plans it: how the IEC limits slow the
+  // gradient's answer (the slew rate's alone when no mode is asked for).
+  const double fullRamp =
+    ShortestSafeRamp(o.MaxGradient.minCoeff(), o.MaxSlewRate, o.RampSafety, o.SafetyDistance);
   return { length * 1e3, chord > 0.0 ? length / chord : 1e3, maxCurvature * 1e-3,
     turning / std::max(length, 1e-12) * 1e-3, turning, minRadius * 1e3, median * 1e3,
     1.0 - minRadius / median, model.Corridor(minRadius) * 1e3, flow.Mean(),
     flow.Mean() > 0.0 ? flow.Peak() / flow.Mean() : 1.0, heartRate, peakAxial * 1e3, brakingTurn,
     brakingTurnIntegral / std::max(length, 1e-12), hardBend * 1e3, flowRise, o.TrackingPeriod,
     o.TrackingNoise * 1e3, o.Sphere.Radius * 1e3, o.MaxGradient.minCoeff() * 1e3, o.MaxSlewRate,
-    gravityAcross / n, required * 1e3, margin * 1e3, double(swept) / n, double(notNavigable) / n,
-    plannedTime };
+    fullRamp * 1e3, gravityAcross / n, required * 1e3, margin * 1e3, double(swept) / n,
+    double(notNavigable) / n, plannedTime };
 }
 
 std::string UntrainedOptions(const NavigationOptions& o)
@@ -96,7 +103,6 @@ std::string UntrainedOptions(const NavigationOptions& o)
     { "GradientUpdatePeriod", same(o.GradientUpdatePeriod, d.GradientUpdatePeriod) },
     { "PropulsionDutyCycle", same(o.PropulsionDutyCycle, d.PropulsionDutyCycle) },
     { "PredictionHorizon", same(o.PredictionHorizon, d.PredictionHorizon) },
-    { "SafetyMode", o.RampSafety == d.RampSafety },
     { "DragModel", o.Drag == d.Drag },
     { "FlowProfile", o.Profile == d.Profile },
     { "FlowDirection", same(o.FlowDirection, d.FlowDirection) },

@@ -18,6 +18,13 @@ namespace
 const std::array<const char*, 5> Roles = { "CleanArrival", "TimeToTarget", "TimeToTargetSpread", "RMSError",
   "RMSErrorSpread" };
 
+// The feature that the time model's factor multiplies: the speed plan's time.
+std::size_t PlannedTimeIndex()
+{
+  const std::vector<std::string>& names = NavigationFeatureNames();
+  return std::find(names.begin(), names.end(), "PlannedTimeS") - names.begin();
+}
+
 // XGBoost's last error, its first line (the rest is its stack trace).
 std::string LastError()
 {
@@ -84,10 +91,14 @@ NavigationPredictor::NavigationPredictor(const std::string& directory)
     const bool sameFeatures = count == names.size() &&
       std::equal(
         names.begin(), names.end(), features, [](const std::string& a, const char* b) { return a == b; });
-    if (Attribute(h, "mrnav_role") != Roles[k] || !sameFeatures)
+    // The time is predicted as a factor on the speed plan's time (train_predictor.py).
+    const bool knownTarget = Roles[k] != std::string("TimeToTarget") ||
+      Attribute(h, "mrnav_target") == "log(TimeToTargetS / PlannedTimeS)";
+    if (Attribute(h, "mrnav_role") != Roles[k] || !sameFeatures || !knownTarget)
     {
       throw std::invalid_argument(file + " is not a Navigation Predictor " + Roles[k] +
-        " model of this MRNav (its role or its features differ): retrain with scripts/train-predictor.sh.");
+        " model of this MRNav (its role, features or target differ): retrain with "
+        "scripts/train-predictor.sh.");
     }
   }
   std::istringstream ranges(Attribute(this->Models->Handles[0], "mrnav_condition_ranges"));
@@ -178,11 +189,12 @@ std::vector<NavigationPrediction> NavigationPredictor::Predict(
     withContributions ? predict(0, 2, columns + 1) : std::vector<double>();
   const std::vector<double> time = predict(1, 0, 1), timeSpread = predict(2, 0, 1);
   const std::vector<double> rms = predict(3, 0, 1), rmsSpread = predict(4, 0, 1);
+  const std::size_t planned = PlannedTimeIndex();
   for (std::size_t i = 0; i < rows.size(); ++i)
   {
     NavigationPrediction& p = out[i];
     p.CleanArrivalProbability = clean[i];
-    p.TimeToTarget = std::exp(time[i]);
+    p.TimeToTarget = std::exp(time[i]) * rows[i][planned];
     p.TimeToTargetSpread = std::exp(std::max(0.0, timeSpread[i]));
     p.RMSError = std::exp(rms[i]);
     p.RMSErrorSpread = std::exp(std::max(0.0, rmsSpread[i]));

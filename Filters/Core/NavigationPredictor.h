@@ -3,9 +3,10 @@
 // API (VTK-free; a library of its own, MRNavPredictor, so that the core does not need XGBoost).
 //
 // A model directory holds five boosters: CleanArrival (the probability of arriving with no wall
-// contact and no corridor violation), TimeToTarget and RMSError (log seconds and log mm, fitted
-// on the runs that arrive) and their Spread models (the absolute error of those in log units, fitted
-// on folds they did not see). Each booster carries its role and the conditions' training ranges
+// contact and no corridor violation), TimeToTarget and RMSError (the log of the time over the
+// features' PlannedTimeS, the speed plan's own time, and log mm, fitted on the runs that arrive)
+// and their Spread models (the absolute error of those in log units, fitted on folds they did not
+// see). Each booster carries its role and the conditions' training ranges
 // as attributes, and the feature names of NavigationFeatureNames().
 #pragma once
 

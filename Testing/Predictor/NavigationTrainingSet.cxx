@@ -4,10 +4,10 @@
 //   MRNavTrainingSet OUT.csv FIRST_SEED LAST_SEED DRAWS [FAMILY ...]
 //
 // For every family (default: the controller suite's six and the random tubes), seed and draw:
-// the path of MakePath(family, seed) with its lumen scaled, and conditions drawn from the seed
-// and the draw within the ranges below (the CSV's first line; the training script writes them in
-// the data card). Two worker threads; the rows come out in the same order, and with the same
-// values, whatever the threads do.
+// the path of MakePath(family, seed) with its lumen scaled, half the time a window of it, and conditions
+// drawn from the seed and the draw within the ranges below (the CSV's first line; the training script writes
+// them in the data card). Two worker threads; the rows come out in the same order, and with the same values,
+// whatever the threads do.
 #include "ControllerSuite.h"
 #include "NavigationFeatures.h"
 
@@ -40,7 +40,8 @@ struct Draw
 };
 
 // The drawn conditions' ranges, in the features' units (the seed's sphere size class; from the
-// clinical gradient class to the steering inserts'; the slew rate at its default, 200 T/m/s).
+// clinical gradient class to the steering inserts'; the slew rate at its default, 200 T/m/s, and
+// the ramps planned in any IEC mode at the default 0.5 m).
 struct Range
 {
   const char* Feature;
@@ -68,6 +69,8 @@ Row Simulate(const Draw& draw)
   o.MaxGradient = Vector3::Constant(
     MaxGradient.Low * std::pow(MaxGradient.High / MaxGradient.Low, uniform({ "", 0.0, 1.0 })) * 1e-3);
   o.Sphere.Radius = uniform(SphereRadius) * 1e-3;
+  // Each IEC mode of the ramps (and none) a third of the runs: the study plans them in Normal mode.
+  o.RampSafety = static_cast<SafetyMode>(std::uniform_int_distribution<int>(0, 2)(random));
   o.NoiseSeed = draw.Seed * 16u + draw.Index;
   o.MaxTime = 60.0;
   o.OutputEvery = 1 << 30;
@@ -79,6 +82,25 @@ Row Simulate(const Draw& draw)
   for (double& r : geometry.Radius)
   {
     r *= scale;
+  }
+  // Half the runs on a window of the path (a fifth of it to all of it, anywhere along it): the
+  // filter is asked about windows of real centerlines, shorter than the families' 50-90 mm.
+  if (uniform({ "", 0.0, 1.0 }) < 0.5)
+  {
+    const std::size_t n = geometry.Radius.size();
+    const std::size_t kept =
+      std::max<std::size_t>(20, static_cast<std::size_t>(n * uniform({ "", 0.2, 1.0 })));
+    const std::size_t first = std::uniform_int_distribution<std::size_t>(0, n - std::min(kept, n))(random);
+    auto window = [&](std::vector<double>& v, std::size_t width)
+    {
+      if (!v.empty())
+      {
+        v = std::vector<double>(v.begin() + width * first, v.begin() + width * std::min(first + kept, n));
+      }
+    };
+    window(geometry.Points, 3);
+    window(geometry.Radius, 1);
+    window(geometry.Curvature, 1);
   }
   const NavigationPath path = geometry.Path();
   const double heartRate = EffectiveHeartRate(preset, 0.0);

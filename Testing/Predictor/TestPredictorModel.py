@@ -4,7 +4,7 @@ Python with XGBoost; the training-set program is the first argument).
 - Fresh runs: seeds 2001-2040 of every family, two draws of conditions each, simulated now. The
   area under the ROC curve of the clean-arrival probability must reach 0.97 on the families it was
   trained on and the issue's 0.95 on the family left out of training, and the median relative
-  error of the time to target the issue's 10 % (measured when the model was trained: 0.996, 0.998
+  error of the time to target the issue's 10 % (measured when the model was trained: 0.994, 0.967
   and 2.5 %); the calibration bins of 50 runs or more within 0.05 of the observed share.
 - Retraining twice with one seed gives the same model files, byte for byte; another seed does not.
 """

@@ -5,8 +5,8 @@ MRNavTrainingSet and validates them on sets it never saw.
                                [--held-out-family branch]
 
 Writes to DIR: CleanArrival.json (binary:logistic, the probability of a clean arrival),
-TimeToTarget.json and RMSError.json (regressions of log time and log RMS error on the runs that
-arrive), TimeToTargetSpread.json and RMSErrorSpread.json (the absolute error of those on folds they
+TimeToTarget.json and RMSError.json (regressions of the log of the time over the speed plan's
+PlannedTimeS and of log RMS error on the runs that arrive), TimeToTargetSpread.json and RMSErrorSpread.json (the absolute error of those on folds they
 were not fitted on: the uncertainty the filter reports), card.json (the feature names, the
 conditions' training ranges, the hyper-parameters, the set's size and seeds, the validation report)
 and calibration.png. The held-out family is left out of training entirely; the validation set's
@@ -23,8 +23,9 @@ import xgboost as xgb
 
 # The features that are conditions, not geometry: a query outside their training range is refused.
 CONDITIONS = ["MeanFlowMlPerS", "Pulsatility", "HeartRateBpm", "TrackingPeriodS", "TrackingNoiseMm",
-              "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "GravityAcrossMPerS2"]
+              "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "FullRampMs", "GravityAcrossMPerS2"]
 OUTCOMES = ["Clean", "Reached", "TimeToTargetS", "RMSErrorMm", "MaxErrorMm"]
+PLANNED = "PlannedTimeS"  # TimeToTarget.json predicts log(time / this feature)
 
 
 def read(path):
@@ -91,7 +92,7 @@ def report(models, names, X, Y):
     d = xgb.DMatrix(X, feature_names=names)
     probability = models["CleanArrival"].predict(d)
     reached = Y["Reached"] == 1
-    time = np.exp(models["TimeToTarget"].predict(d))
+    time = np.exp(models["TimeToTarget"].predict(d)) * X[:, names.index(PLANNED)]
     rms = np.exp(models["RMSError"].predict(d))
     relative_time = np.abs(time[reached] - Y["TimeToTargetS"][reached]) / Y["TimeToTargetS"][reached]
     relative_rms = np.abs(rms[reached] - Y["RMSErrorMm"][reached]) / Y["RMSErrorMm"][reached]
@@ -126,8 +127,11 @@ def main():
     Xt, Yt = X[keep], {k: v[keep] for k, v in Y.items()}
     reached = Yt["Reached"] == 1
     models = {"CleanArrival": fit(Xt, Yt["Clean"], a.seed, "binary:logistic", a.rounds, names)}
+    # The time as a factor on the speed plan's own time: the plan carries the path's length and
+    # speeds to lengths and lumens the trees never saw (alone it is within 5-8 % in the median).
+    baseline = {"TimeToTarget": np.log(np.maximum(Xt[reached, names.index(PLANNED)], 1e-6)), "RMSError": 0.0}
     for name, column in (("TimeToTarget", "TimeToTargetS"), ("RMSError", "RMSErrorMm")):
-        target = np.log(np.maximum(Yt[column][reached], 1e-6))
+        target = np.log(np.maximum(Yt[column][reached], 1e-6)) - baseline[name]
         models[name] = fit(Xt[reached], target, a.seed, "reg:squarederror", a.rounds, names)
         residual = np.abs(out_of_fold(Xt[reached], target, a.seed, a.rounds, names) - target)
         models[name + "Spread"] = fit(Xt[reached], residual, a.seed, "reg:squarederror", a.rounds // 2, names)
@@ -145,8 +149,8 @@ def main():
 
     os.makedirs(a.out, exist_ok=True)
     # The ranges the conditions were drawn from; those that follow from the draws (the flow's
-    # pulsatility and heart rate) as the training set spans them, 1 % wider: the same preset
-    # sampled at another interval peaks up to 0.2 % higher.
+    # pulsatility and heart rate, the safety mode's full-scale ramp) as the training set spans
+    # them, 1 % wider: the same preset sampled at another interval peaks up to 0.2 % higher.
     def spanned(n):
         column = Xt[:, names.index(n)]
         low, high = float(column.min()), float(column.max())
@@ -155,7 +159,8 @@ def main():
     # What the filter reads from each model: its role, and the conditions' training ranges.
     ranges = ";".join(f"{n} {low!r} {high!r}" for n, (low, high) in conditions.items())
     for name, model in models.items():
-        model.set_attr(mrnav_role=name, mrnav_condition_ranges=ranges)
+        model.set_attr(mrnav_role=name, mrnav_condition_ranges=ranges,
+                       mrnav_target=f"log(TimeToTargetS / {PLANNED})" if name == "TimeToTarget" else None)
         model.save_model(os.path.join(a.out, name + ".json"))
     card = {
         "model": "XGBoost " + xgb.__version__ + " gradient-boosted trees",

@@ -1,8 +1,9 @@
 """The Navigation Predictor filter in pvpython: three lines (straight, S-bend, tight helix) through
 CenterlinePCHIP, gravity off.
 
-- Its XGBoost C API predictions equal XGBoost's Python ones on the features the filter reports,
-  and each line's contributions sum to the log-odds of its probability.
+- Its XGBoost C API predictions equal XGBoost's Python ones on the features the filter reports
+  (the time: the time model's factor on PlannedTimeS), and each line's contributions sum to the
+  log-odds of its probability.
 - The straight line's predicted time to target lies within 15 % of the simulator's, and within the
   predicted range; the straight line is more likely to arrive cleanly than the tight helix.
 - Bad input: a missing model folder, a file that is not an XGBoost model, a model of another kind,
@@ -50,6 +51,11 @@ booster.load_model(os.path.join(MODEL, "CleanArrival.json"))
 names = [data.GetCellData().GetArray("NavigationFeatures").GetComponentName(k) for k in range(features.shape[1])]
 python = booster.predict(xgb.DMatrix(features.astype(np.float32), feature_names=names))
 mt.check(np.allclose(probability, python, atol=1e-6), f"the C API's probabilities are XGBoost's ({python})")
+timer = xgb.Booster()
+timer.load_model(os.path.join(MODEL, "TimeToTarget.json"))
+planned = features[:, names.index("PlannedTimeS")]
+python_time = np.exp(timer.predict(xgb.DMatrix(features.astype(np.float32), feature_names=names))) * planned
+mt.check(np.allclose(time, python_time, rtol=1e-5), f"the time is XGBoost's factor on the planned time ({python_time})")
 logit = np.log(probability / (1 - probability))
 mt.check(np.allclose(contributions.sum(axis=1), logit, atol=1e-3),
          f"the contributions sum to the log-odds ({contributions.sum(axis=1)} vs {logit})")

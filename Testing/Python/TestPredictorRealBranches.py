@@ -76,5 +76,5 @@ relative = np.median(np.abs(predicted_time[reached] - time[reached]) / time[reac
 print(f"{len(clean)} runs, {clean.mean():.0%} clean; AUC {auc:.3f}; median relative error of the time {relative:.3f}; "
       f"mean predicted probability {probability.mean():.2f}")
 mt.check(auc >= 0.7, f"AUC {auc:.3f} >= 0.7 on the real windows")
-mt.check(relative <= 0.35, f"median relative error of the time {relative:.3f} <= 0.35")
+mt.check(relative <= 0.10, f"median relative error of the time {relative:.3f} <= 0.10 (the issue's aim)")
 mt.finish()

@@ -79,6 +79,29 @@ TEST(NavigationFeatures, AStraightTubeAndAQuarterCircleInClosedForm)
   EXPECT_EQ(Feature(g, "GravityAcrossMPerS2"), 0.0);
 }
 
+TEST(NavigationFeatures, TheFullScaleRampOfEachSafetyMode)
+{
+  std::vector<double> xyz, radius;
+  for (int i = 0; i <= 100; ++i)
+  {
+    xyz.insert(xyz.end(), { 0.1 * i, 0.0, 0.0 });
+    radius.push_back(2.0);
+  }
+  const NavigationPath tube(xyz.data(), radius.data(), nullptr, radius.size());
+  NavigationOptions o;
+  o.MaxGradient = Vector3::Constant(0.443);
+  EXPECT_NEAR(Feature(NavigationFeatures(tube, PeriodicFlow(0.5), o), "FullRampMs"), 443.0 / 200.0, 1e-12)
+    << "no IEC mode: the slew rate alone";
+  // IEC 60601-2-33 at 0.5 m: 0.443 T/m x 0.5 m / t <= 0.8 x 20 T/s (1 + 0.36 ms / t) in Normal mode.
+  o.RampSafety = SafetyMode::Normal;
+  EXPECT_NEAR(Feature(NavigationFeatures(tube, PeriodicFlow(0.5), o), "FullRampMs"),
+    0.443 * 0.5 / 16.0 * 1e3 - 0.36, 1e-9);
+  o.RampSafety = SafetyMode::FirstLevel;
+  EXPECT_NEAR(Feature(NavigationFeatures(tube, PeriodicFlow(0.5), o), "FullRampMs"),
+    0.443 * 0.5 / 20.0 * 1e3 - 0.36, 1e-9);
+  EXPECT_EQ(UntrainedOptions(o), "") << "the training drew every safety mode";
+}
+
 TEST(NavigationFeatures, TheOptionsTheTrainingKeptAtTheirDefaultsAreNamed)
 {
   NavigationOptions o;
