@@ -205,8 +205,10 @@ def check_verdict(study, returncode):
     """A study.json's verdict against its own lines and scenarios, recounted here per scanner
     profile: one reason per line that does not fit, cannot levitate or is not navigable, per run
     that does not arrive or touches the wall, and per run outside the IEC mode; and the exit status
-    that says it (0 when some profile is navigable and safe)."""
+    that says it (0 when some profile is navigable and safe). With --screen, also one reason per
+    scenario predicted not to arrive cleanly and not simulated."""
     lines, scenarios, verdict = study["lines"], study["scenarios"], study["verdict"]
+    screened = (study.get("screening") or {}).get("scenarios", [])
     good = []
     for profile, answer in verdict["profiles"].items():
         mode = answer["iec_mode"]
@@ -214,6 +216,8 @@ def check_verdict(study, returncode):
         maps = [line["navigability"][profile] for line in lines]
         unnavigable = sum((not m["Fits"]) + (not m["CanLevitate"] or not m["Navigable"]) for m in maps)
         unnavigable += sum(1 for r in runs if not r["Reached"] or r["WallContacts"])
+        unnavigable += sum(1 for r in screened if r["ScannerProfile"] == profile and not r["Simulated"] and
+                           r["Screen"].startswith("predicted not clean"))
         unsafe = sum(1 for r in runs if r[f"Compliant{mode}"] != "yes")
         check(answer["navigable"] == (unnavigable == 0) and answer["safe"] == (unsafe == 0),
               f"{profile}: navigable iff every line fits and is navigable and every run arrives without touching "

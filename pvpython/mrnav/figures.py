@@ -45,17 +45,21 @@ def write_csv(path, header, rows):
             writer.writerow([f"{v:.12g}" if isinstance(v, float) else v for v in row])
 
 
-def run_scenarios(path_source, config=None, path_index=0, scanner_profile="Custom"):
-    """Runs every flow x tracking period of `config` (the study's defaults when None) on line
-    `path_index` on a scanner profile (Custom: the simulator's 40 mT/m, 200 T/m/s); returns
-    {(flow, tp): dict of fetched outputs} and the waveforms. The proxies it makes are deleted again."""
+def run_scenarios(path_source, config=None, path_index=0, scanner_profile="Custom", only=None):
+    """Runs every flow x tracking period of `config` (the study's defaults when None), or those of
+    the set `only`, on line `path_index` on a scanner profile (Custom: the simulator's 40 mT/m,
+    200 T/m/s); returns {(flow, tp): dict of fetched outputs} and the waveforms of the flows run.
+    The proxies it makes are deleted again."""
     from paraview import simple
     config = pipeline.current(config)
     results, waveforms = {}, {}
     for flow in config.flows:
+        periods = [tp for tp in config.tracking_periods if only is None or (flow, tp) in only]
+        if not periods:
+            continue
         waveform = pipeline.waveform(flow, config)
         waveforms[flow] = simple.servermanager.Fetch(waveform)
-        for tp in config.tracking_periods:
+        for tp in periods:
             run = pipeline.navigate(path_source, waveform, config, tp, path_index, ScannerProfile=scanner_profile)
             where = f"the navigation of line {path_index}, {flow} flow, Tp {tp:g} s"
             mrnav.update_or_raise(run, where)  # a refused input says so, not a traceback later
@@ -95,14 +99,15 @@ def write_figures(folder, path_data, results, waveforms, safety_mode="None", pat
         axes[0].set_ylabel("curvature (1/mm)")
         axes[0].set_title(f"(a) path curvature — {flow} flow")
         gradient_rows, dbdt_rows = [], []
-        end = max(_field(results[(flow, tp)]["trajectory"], "TimeToTarget") for tp in periods)
+        run = [tp for tp in periods if (flow, tp) in results]  # all of them unless the study screened
+        end = max(_field(results[(flow, tp)]["trajectory"], "TimeToTarget") for tp in run)
         end = end if end > 0 else time[-1]
         shown = time <= end
         axes[1].plot(time[shown], rate[shown], color="black")
         axes[1].set_ylabel("flow (ml/s)")
         axes[1].set_title("(b) blood flow")
         dbdt_figure, dbdt_axes = pyplot.subplots(3, 1, figsize=(9, 8), sharex=True)
-        for tp in periods:
+        for tp in run:
             series, dbdt = results[(flow, tp)]["series"], results[(flow, tp)]["dbdt"]
             t, g = _column(series, "Time"), _column(series, "Gradient")
             for i in range(len(t)):

@@ -101,16 +101,26 @@ def corridor(path, config=None, name=None):
     return simple.VirtualFixtureTube(registrationName=name, Input=path, SphereRadius=config.sphere_radius)
 
 
+def _conditions(path, flow, config, tracking_period):
+    """The navigation's inputs and conditions, which the simulator and the predictor share."""
+    period = min(config.tracking_periods) if tracking_period is None else tracking_period
+    return dict(Path=path, Flow=flow, TrackingPeriod=period, SphereRadius=config.sphere_radius,
+                Gravity=list(config.gravity), SafetyMode=config.safety_mode)
+
+
 def navigate(path, flow, config=None, tracking_period=None, index=0, name=None, **settings):
     """The MRbot Navigation Simulator on line `index` under the waveform `flow` (the fastest
     tracking period when none is given); `settings` are further simulator properties."""
-    config = current(config)
     from paraview import simple
-    period = min(config.tracking_periods) if tracking_period is None else tracking_period
-    return simple.MRbotNavigationSimulator(registrationName=name, Path=path, Flow=flow, PathIndex=index,
-                                           TrackingPeriod=period, SphereRadius=config.sphere_radius,
-                                           Gravity=list(config.gravity), SafetyMode=config.safety_mode,
-                                           **settings)
+    return simple.MRbotNavigationSimulator(registrationName=name, PathIndex=index,
+                                           **_conditions(path, flow, current(config), tracking_period), **settings)
+
+
+def predict(path, flow, config=None, tracking_period=None, name=None, **settings):
+    """The Navigation Predictor on every line under the conditions `navigate` would simulate."""
+    from paraview import simple
+    return simple.NavigationPredictor(registrationName=name, **_conditions(path, flow, current(config),
+                                                                           tracking_period), **settings)
 
 
 def show_solid(port, view, colour, opacity=1.0, line_width=1.0):

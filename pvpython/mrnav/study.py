@@ -18,6 +18,11 @@ Written into the output folder:
   figures/line-N/           required-gradient.png (what the line takes against each scanner's
                             limit, with the simulator's confirmation); PROFILE/: the seed's
                             figures, CSVs, safety-summary.csv and report.html per scanner profile
+  screening.png             with --screen: the predictions against the simulations
+
+With --screen the Navigation Predictor answers every scenario first and only the top candidates,
+the borderline ones and those it refuses are simulated; study.json's "screening" holds every
+prediction beside its simulation, and the verdict takes the others from the predictions.
 
 The folder is written under a temporary name and moved into place when complete, so a failed run
 never leaves a folder that looks finished. No file that MRNav did not write is ever deleted: a
@@ -50,6 +55,7 @@ CURVATURE_METHODS = ("Smooth", "SeedPCHIP", "Discrete")
 SMOOTHING_METHODS = ("Automatic", "None", "Laplacian", "Spline")
 SAFETY_MODES = ("None", "Normal", "FirstLevel")
 SCANNER_PROFILES = ("Clinical", "HighGradientInsert")  # the presets; their limits live in the plugin
+SCREEN_BAND, SCREEN_TOP = (0.1, 0.9), 2  # --screen: the borderline probabilities, the top candidates
 # The options that are the study's settings (mrnav.pipeline.StudyConfig, where their defaults are).
 CONFIG_OPTIONS = ("flows", "tracking_periods", "sphere_radius", "gravity", "safety_mode", "scanner_profiles",
                   "step_length", "curvature_method", "smoothing_method", "spline_tolerance", "smoothing_iterations")
@@ -127,6 +133,16 @@ def parse_arguments(argv):
                         help=f"scanners to answer for: {', '.join(SCANNER_PROFILES)} (default: "
                              f"{' '.join(d.scanner_profiles)}); the exit status is 0 when the path is navigable "
                              "and safe on at least one of them")
+    parser.add_argument("--screen", action="store_true",
+                        help="predict every line x flow x Tp x profile with the Navigation Predictor first and "
+                             "simulate only the top candidates, the borderline ones and those outside the "
+                             "predictor's training; the others are answered by the prediction")
+    parser.add_argument("--screen-band", type=float, nargs=2, metavar=("LOW", "HIGH"),
+                        help="--screen: clean-arrival probabilities from LOW to HIGH are borderline and simulated "
+                             f"(default: {SCREEN_BAND[0]:g} {SCREEN_BAND[1]:g})")
+    parser.add_argument("--screen-top", type=int, metavar="N",
+                        help="--screen: the N scenarios most likely to arrive cleanly are simulated too (default: "
+                             f"{SCREEN_TOP})")
     parser.add_argument("--safety-mode", choices=SAFETY_MODES,
                         help=f"IEC 60601-2-33 mode the gradient ramps are planned in (default {d.safety_mode})")
     parser.add_argument("--step-length", type=float, help=f"resampling step in mm (default {d.step_length:g})")
@@ -340,6 +356,16 @@ def check_inputs(options):
     if not (_number(options.spline_tolerance, "--spline-tolerance") >= 0):
         raise StudyError(f"--spline-tolerance {options.spline_tolerance} must be a length in mm >= 0 "
                          "(0: from the voxel size).")
+    if not options.screen and (options.screen_band is not None or options.screen_top is not None):
+        raise StudyError("--screen-band and --screen-top set how --screen chooses; add --screen, or drop them.")
+    options.screen_band = options.screen_band or list(SCREEN_BAND)
+    options.screen_top = SCREEN_TOP if options.screen_top is None else options.screen_top
+    low, high = (_number(v, "--screen-band") for v in options.screen_band)
+    if not 0.0 <= low <= high <= 1.0:
+        raise StudyError(f"--screen-band {low:g} {high:g} must be two probabilities, 0 <= LOW <= HIGH <= 1.")
+    if _count(options.screen_top, "--screen-top") > 1000:
+        raise StudyError(f"--screen-top {options.screen_top} is more than 1000 scenarios; drop --screen to "
+                         "simulate every one.")
     for what, given, choices in (("flow preset", _list(options.flows, "--flows", _text), pipeline.FLOWS),
                                  ("safety mode", [options.safety_mode], SAFETY_MODES),
                                  ("scanner profile", _list(options.scanner_profiles, "--scanner-profiles", _text),
@@ -555,11 +581,117 @@ def confirm_requirement(path, index, options, estimate, ceiling):
     return {"flow": flow, "tracking_period_s": tp, "required_max_gradient_mT_per_m": found, "runs": runs}
 
 
-def verdict(lines, scenarios, safety_mode, profile):
+PREDICTED = ("CleanArrivalProbability", "PredictedTimeToTarget", "PredictedRMSError")
+
+
+def screen(path, line_count, options):
+    """--screen: the Navigation Predictor on every line x flow x Tp x profile, one record each,
+    with the prediction (or the predictor's refusal, as outside its training) and whether it is
+    simulated: the --screen-top most likely to arrive cleanly, those in --screen-band and the
+    refused ones are; the others are answered by the prediction."""
+    from paraview import simple
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    config = study_config(options)
+    records = []
+    for flow in options.flows:
+        waveform = pipeline.waveform(flow, config)
+        for tp in options.tracking_periods:
+            for profile in options.scanner_profiles:
+                proxy = pipeline.predict(path, waveform, config, tp, ScannerProfile=profile)
+                data, errors = mrnav.update(proxy)
+                cells = data.GetCellData()
+                shares = cells.GetArray("CleanArrivalContributions")
+                names = [shares.GetComponentName(k) for k in range(shares.GetNumberOfComponents() - 1)] if shares else []
+                for line in range(line_count):
+                    record = {"Line": line, "ScannerProfile": profile, "Flow": flow, "TrackingPeriod": tp}
+                    if errors:
+                        record["Refused"] = errors[0]
+                    else:
+                        record.update({n: float(vtk_to_numpy(cells.GetArray(n))[line]) for n in PREDICTED})
+                        record["PredictedTimeToTargetRange"] = vtk_to_numpy(
+                            cells.GetArray("PredictedTimeToTargetRange"))[line].tolist()
+                        # the feature that lowers the log-odds most: what limits this line
+                        record["LimitedMostBy"] = names[int(vtk_to_numpy(shares)[line][:-1].argmin())]
+                    records.append(record)
+                simple.Delete(proxy)
+        simple.Delete(waveform)
+    low, high = options.screen_band
+    ranked = sorted((r for r in records if "Refused" not in r), key=lambda r: -r["CleanArrivalProbability"])
+    top = {id(r) for r in ranked[:options.screen_top]}
+    for r in records:
+        p = r.get("CleanArrivalProbability")
+        r["Screen"] = ("simulated: outside the predictor's training" if p is None else
+                       "simulated: a top candidate" if id(r) in top else
+                       "simulated: borderline" if low <= p <= high else
+                       "predicted clean, not simulated" if p > high else "predicted not clean, not simulated")
+        r["Simulated"] = r["Screen"].startswith("simulated")
+    return records
+
+
+def _scenario(record):
+    return record["Line"], record["ScannerProfile"], record["Flow"], record["TrackingPeriod"]
+
+
+def compare_screen(screened, scenarios):
+    """Writes each simulated scenario's outcome beside its prediction."""
+    simulated = {_scenario(s): s for s in scenarios}
+    for record in screened:
+        run = simulated.get(_scenario(record))
+        if run is not None:
+            record["SimulatedClean"] = bool(run["Reached"] and not run["WallContacts"] and not run["CorridorViolations"])
+            record["TimeToTarget"] = run["TimeToTarget"] if run["Reached"] else None
+            record["RMSError"] = run["RMSError"]
+
+
+def screen_agreement(screened):
+    """How the predictions of the simulated scenarios compare with their simulations."""
+    compared = [r for r in screened if "SimulatedClean" in r and "CleanArrivalProbability" in r]
+    timed = [r for r in compared if r["TimeToTarget"]]
+    errors = sorted(abs(r["PredictedTimeToTarget"] - r["TimeToTarget"]) / r["TimeToTarget"] for r in timed)
+    return {"simulated": len(compared), "not_simulated": sum(not r["Simulated"] for r in screened),
+            "agree_at_one_half": sum((r["CleanArrivalProbability"] >= 0.5) == r["SimulatedClean"] for r in compared),
+            "median_relative_error_time": errors[len(errors) // 2] if errors else None}
+
+
+def plot_screening(folder, screened):
+    """screening.png: each simulated scenario's predicted clean-arrival probability against its
+    simulated outcome, and the predicted time to target (with its range) against the simulated."""
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib import pyplot
+    compared = [r for r in screened if "SimulatedClean" in r and "CleanArrivalProbability" in r]
+    figure, (left, right) = pyplot.subplots(1, 2, figsize=(10, 4.5))
+    for k, r in enumerate(compared):
+        colour = "tab:green" if r["SimulatedClean"] else "tab:red"
+        left.plot(r["CleanArrivalProbability"], int(r["SimulatedClean"]) + 0.04 * (k % 5 - 2), "o", color=colour)
+        if r["TimeToTarget"]:
+            low, high = r["PredictedTimeToTargetRange"]
+            right.errorbar(r["TimeToTarget"], r["PredictedTimeToTarget"], fmt="o", color=colour,
+                           yerr=[[r["PredictedTimeToTarget"] - low], [high - r["PredictedTimeToTarget"]]])
+    left.set_xlim(-0.05, 1.05)
+    left.set_ylim(-0.5, 1.5)
+    left.set_yticks([0, 1], ["not clean", "clean"])
+    left.set_xlabel("predicted probability of a clean arrival")
+    left.set_ylabel("simulated")
+    left.set_title(f"{len(compared)} simulated of {len(screened)} screened")
+    times = [t for r in compared if r["TimeToTarget"] for t in (r["TimeToTarget"], r["PredictedTimeToTarget"])]
+    if times:
+        span = [0.8 * min(times), 1.25 * max(times)]
+        right.plot(span, span, "k:", lw=1)
+    right.set_xlabel("simulated time to target (s)")
+    right.set_ylabel("predicted time to target (s)")
+    right.set_title("green: clean arrival, red: not")
+    figure.tight_layout()
+    figure.savefig(os.path.join(folder, "screening.png"), dpi=80)
+    pyplot.close(figure)
+
+
+def verdict(lines, scenarios, safety_mode, profile, screened=()):
     """On one scanner profile. Navigable: every line's sphere fits and can be pushed everywhere, and
-    every scenario reaches its target without touching the wall. Safe: every scenario's gradients
+    every scenario reaches its target without touching the wall (the screened scenarios that were
+    not simulated: as the Navigation Predictor says). Safe: every simulated scenario's gradients
     keep within the IEC mode asked for (normal mode when the ramps are not planned)."""
-    unnavigable, unsafe = [], []
+    unnavigable, unsafe, notes = [], [], []
     for index, line in enumerate(lines):
         nav = line["navigability"][profile]
         if not nav["Fits"]:
@@ -584,7 +716,17 @@ def verdict(lines, scenarios, safety_mode, profile):
         if s[f"Compliant{mode}"] != "yes":
             unsafe.append(f"{where}: dB/dt exceeds the IEC {mode} limit "
                           f"(margin {s[f'WorstMargin{mode}']:.1f} T/s)")
-    return {"navigable": not unnavigable, "safe": not unsafe, "iec_mode": mode, "reasons": unnavigable + unsafe}
+    predicted = [r for r in screened if r["ScannerProfile"] == profile and not r["Simulated"]]
+    for r in predicted:
+        if r["Screen"].startswith("predicted not clean"):
+            unnavigable.append(f"line {r['Line']}, {r['Flow']} flow, Tp {r['TrackingPeriod']:g} s: predicted not "
+                               f"to arrive cleanly (probability {r['CleanArrivalProbability']:.2f}, limited most by "
+                               f"{r['LimitedMostBy']}; not simulated)")
+    if predicted:
+        notes.append(f"{len(predicted)} scenario(s) answered by the Navigation Predictor alone: not simulated, "
+                     "their dB/dt not checked")
+    return {"navigable": not unnavigable, "safe": not unsafe, "iec_mode": mode, "reasons": unnavigable + unsafe,
+            "notes": notes}
 
 
 def plot_requirements(folder, index, line, profiles):
@@ -645,7 +787,7 @@ def run(options, folder):
     from paraview import servermanager
     from mrnav import figures
 
-    steps = 10
+    steps = 11 if options.screen else 10
     profiles = options.scanner_profiles
     path, data, surface, radius_name = plan_path(options, steps)
     progress(5, steps, "writing path.vtp, centerline-geometry.csv and curvature.png")
@@ -671,24 +813,37 @@ def run(options, folder):
                                                                     nav["RequiredMaxGradient"], ceiling)}
         plot_requirements(os.path.join(folder, "figures", f"line-{index}"), index, line, profiles)
 
-    scenarios = []
+    step = 8
     total = len(lines) * len(options.flows) * len(options.tracking_periods) * len(profiles)
-    progress(8, steps, f"navigating: {total} runs ({len(lines)} line(s) x {', '.join(options.flows)} x Tp "
-                       f"{', '.join(f'{tp:g}' for tp in options.tracking_periods)} s x {', '.join(profiles)}), "
-                       "with dB/dt")
+    screened = []
+    if options.screen:
+        progress(step, steps, f"screening: the Navigation Predictor on all {total} scenarios")
+        screened = screen(path, len(lines), options)
+        step += 1
+    chosen = {(r["Line"], r["ScannerProfile"], r["Flow"], r["TrackingPeriod"]) for r in screened if r["Simulated"]}
+    scenarios = []
+    progress(step, steps, f"navigating: {len(chosen) if options.screen else total} of {total} runs ({len(lines)} "
+                          f"line(s) x {', '.join(options.flows)} x Tp {', '.join(f'{tp:g}' for tp in options.tracking_periods)}"
+                          f" s x {', '.join(profiles)}), with dB/dt")
     for index in range(len(lines)):
         for profile in profiles:
-            results, waveforms = figures.run_scenarios(path, study_config(options), index, profile)
+            only = {(f, tp) for (i, p, f, tp) in chosen if (i, p) == (index, profile)} if options.screen else None
+            if only == set():
+                continue  # every scenario of this line and profile was answered by the predictor
+            results, waveforms = figures.run_scenarios(path, study_config(options), index, profile, only)
             rows = figures.write_figures(os.path.join(folder, "figures", f"line-{index}", profile), data, results,
                                          waveforms, options.safety_mode, path_index=index)
             scenarios += [dict(zip(["Line", "ScannerProfile"] + figures.SUMMARY_COLUMNS, [index, profile] + row))
                           for row in rows]
+    if options.screen:
+        compare_screen(screened, scenarios)
+        plot_screening(folder, screened)
 
-    progress(9, steps, "rendering view.png and saving study.pvsm")
+    progress(step + 1, steps, "rendering view.png and saving study.pvsm")
     show_state(folder, path, surface, options, len(lines))
 
-    progress(10, steps, "writing study.json")
-    answers = {p: verdict(lines, scenarios, options.safety_mode, p) for p in profiles}
+    progress(step + 2, steps, "writing study.json")
+    answers = {p: verdict(lines, scenarios, options.safety_mode, p, screened) for p in profiles}
     good = [p for p in profiles if answers[p]["navigable"] and answers[p]["safe"]]
     outcome = {"navigable_and_safe_on": good, "profiles": answers,
                "exit_status": "0 when navigable and safe on at least one profile, else 1",
@@ -700,7 +855,7 @@ def run(options, folder):
                    "start_mm": options.start, "targets_mm": options.target, "flows": options.flows,
                    "tracking_periods_s": options.tracking_periods, "sphere_radius_mm": options.sphere_radius,
                    "gravity_m_per_s2": options.gravity, "safety_mode": options.safety_mode,
-                   "scanner_profiles": profiles,
+                   "scanner_profiles": profiles, "screen": options.screen,
                    "step_length_mm": options.step_length, "curvature_method": options.curvature_method,
                    "smoothing_method": options.smoothing_method, "spline_tolerance_mm": options.spline_tolerance,
                    "smoothing_iterations": options.smoothing_iterations, "radius_array": radius_name},
@@ -715,6 +870,8 @@ def run(options, folder):
                    "requirements": line["requirements"]} for line in lines],
         "branches": branches,
         "scenarios": scenarios,
+        "screening": {"band": options.screen_band, "top": options.screen_top, "scenarios": screened,
+                      "agreement": screen_agreement(screened)} if options.screen else None,
         "verdict": outcome,
     }
     with open(os.path.join(folder, "study.json"), "w") as stream:
@@ -750,7 +907,7 @@ def main(argv=None):
     for profile, answer in outcome["profiles"].items():
         print(f"{profile}: navigable {'yes' if answer['navigable'] else 'no'}; safe ({answer['iec_mode']} mode): "
               f"{'yes' if answer['safe'] else 'no'}")
-        for reason in answer["reasons"]:
+        for reason in answer["reasons"] + answer["notes"]:
             print(f"  - {reason}")
     return NAVIGABLE_AND_SAFE if outcome["navigable_and_safe_on"] else NOT_NAVIGABLE_OR_UNSAFE
 
