@@ -7,7 +7,8 @@
   and says how many the predictor answered alone; screening.png is drawn; the predicted time of
   the simulated runs within 15 % of the simulator's in the median (measured 8.6 %).
 - The seed vessel with a band that takes nothing and no top candidate: nothing simulated, the
-  verdict from the predictions, the figures not drawn; with a sphere outside the training
+  verdict from the predictions (navigable with the band at 0, every scenario predicted clean; not
+  with the band at 1, every one predicted not clean), the figures not drawn; with a sphere outside the training
   (0.5 mm): every scenario refused by the predictor and simulated, the reason kept.
 - Bad input: --screen-band or --screen-top without --screen, a band that is not two ordered
   probabilities, a negative --screen-top: one sentence, exit 2.
@@ -52,7 +53,7 @@ for r in records:
     mt.check(r["Simulated"] == (key(r) in top or low <= p <= high),
              f"{key(r)}: simulated iff a top candidate or borderline (p {p:.2f}, {r['Screen']})")
 simulated = {key(r) for r in records if r["Simulated"]}
-mt.check({key(s) for s in study["scenarios"]} == simulated and 0 < len(simulated) < 24,
+mt.check({key(s) for s in study["scenarios"]} == simulated and len(simulated) >= 2,
          f"study.json's scenarios are the simulated ones ({len(simulated)} of 24)")
 for r in records:
     mt.check(("SimulatedClean" in r) == r["Simulated"], f"{key(r)}: a simulated outcome beside the prediction")
@@ -72,13 +73,15 @@ mt.check(dims == (800, 360) and spread > 50, f"screening.png is drawn ({dims})")
 
 seed = ["--centerline", mrnav.sample_path("seed-path.vtp"), "--gravity=0,0,0", "--flows", "Steady",
         "--tracking-periods", "0.1"]
-run, output, study = run_study("none", *seed, "--screen-band", "0", "0", "--screen-top", "0")
-records = study["screening"]["scenarios"]
-mt.check(len(records) == 2 and not any(r["Simulated"] for r in records) and not study["scenarios"],
-         f"a band that takes nothing and no top candidate: nothing simulated ({[r['Screen'] for r in records]})")
-mt.check(os.listdir(os.path.join(output, "figures", "line-0")) == ["required-gradient.png"],
-         "no seed figures for scenarios not simulated")
-mt.check_verdict(study, run.returncode)
+for band, answer in ((("0", "0"), "predicted clean, not simulated"), (("1", "1"), "predicted not clean, not simulated")):
+    run, output, study = run_study(f"band-{band[0]}", *seed, "--screen-band", *band, "--screen-top", "0")
+    records = study["screening"]["scenarios"]
+    mt.check(len(records) == 2 and all(r["Screen"] == answer for r in records) and not study["scenarios"],
+             f"band {band}, no top candidate: nothing simulated, {answer} ({[r['Screen'] for r in records]})")
+    mt.check(os.listdir(os.path.join(output, "figures", "line-0")) == ["required-gradient.png"],
+             "no seed figures for scenarios not simulated")
+    mt.check_verdict(study, run.returncode)
+    mt.check(run.returncode == (0 if band == ("0", "0") else 1), f"band {band}: the exit status ({run.returncode})")
 
 run, output, study = run_study("outside", *seed, "--sphere-radius", "0.5")
 records = study["screening"]["scenarios"]

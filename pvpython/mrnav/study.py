@@ -42,6 +42,7 @@ import math
 import os
 import shutil
 import signal
+import statistics
 import subprocess
 import sys
 
@@ -647,10 +648,10 @@ def screen_agreement(screened):
     """How the predictions of the simulated scenarios compare with their simulations."""
     compared = [r for r in screened if "SimulatedClean" in r and "CleanArrivalProbability" in r]
     timed = [r for r in compared if r["TimeToTarget"]]
-    errors = sorted(abs(r["PredictedTimeToTarget"] - r["TimeToTarget"]) / r["TimeToTarget"] for r in timed)
+    errors = [abs(r["PredictedTimeToTarget"] - r["TimeToTarget"]) / r["TimeToTarget"] for r in timed]
     return {"simulated": len(compared), "not_simulated": sum(not r["Simulated"] for r in screened),
             "agree_at_one_half": sum((r["CleanArrivalProbability"] >= 0.5) == r["SimulatedClean"] for r in compared),
-            "median_relative_error_time": errors[len(errors) // 2] if errors else None}
+            "median_relative_error_time": statistics.median(errors) if errors else None}
 
 
 def plot_screening(folder, screened):
