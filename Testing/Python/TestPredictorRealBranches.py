@@ -75,6 +75,12 @@ reached = ~np.isnan(time)
 relative = np.median(np.abs(predicted_time[reached] - time[reached]) / time[reached])
 print(f"{len(clean)} runs, {clean.mean():.0%} clean; AUC {auc:.3f}; median relative error of the time {relative:.3f}; "
       f"mean predicted probability {probability.mean():.2f}")
+# The calibration: per fifth of the predicted probability, the runs and their observed clean share.
+for low in np.arange(0.0, 1.0, 0.2):
+    inside = (probability >= low) & ((probability < low + 0.2) | (low >= 0.8))
+    if inside.any():
+        print(f"calibration {low:.1f}-{low + 0.2:.1f}: {inside.sum()} runs, predicted {probability[inside].mean():.2f}, "
+              f"observed {clean[inside].mean():.2f} clean")
 mt.check(auc >= 0.7, f"AUC {auc:.3f} >= 0.7 on the real windows")
 mt.check(relative <= 0.10, f"median relative error of the time {relative:.3f} <= 0.10 (the issue's aim)")
 mt.finish()

@@ -25,9 +25,9 @@ import mrnav_testing as mt
 work = tempfile.mkdtemp(prefix="mrnav-screen-test-")
 
 
-def run_study(name, *arguments):
+def run_study(name, *arguments, screen=("--screen",)):
     output = os.path.join(work, name)
-    run = mt.study("--screen", "--output", output, *arguments)
+    run = mt.study(*screen, "--output", output, *arguments)
     mt.check(run.returncode in (0, 1), f"{name}: the study completes ({run.returncode}): {run.stderr[-1500:]}")
     with open(os.path.join(output, "study.json")) as stream:
         return run, output, json.load(stream)
@@ -89,11 +89,30 @@ mt.check(len(records) == 2 and all(r["Simulated"] and "SphereRadiusMm" in r["Ref
          len(study["scenarios"]) == 2,
          f"a sphere outside the training: refused by the predictor, simulated ({[r.get('Refused') for r in records]})")
 
+def study_file(name, content):
+    """A study file of the seed vessel with `content` added."""
+    path = os.path.join(work, name)
+    with open(path, "w") as stream:
+        json.dump(dict(content, centerline=mrnav.sample_path("seed-path.vtp")), stream)
+    return ["--study", path]
+
+
+# A study file may ask for the screen as the command line does.
+run, output, study = run_study("file", *study_file("screen.json", {"screen": True, "screen_top": 0,
+                                                                  "screen_band": [1, 1], "gravity": [0, 0, 0],
+                                                                  "flows": ["Steady"], "tracking_periods": [0.1]}),
+                                screen=())
+mt.check(study["inputs"]["screen"] and study["screening"]["top"] == 0 and study["screening"]["band"] == [1, 1],
+         f"--screen from a study file ({study['screening'] and study['screening']['band']})")
+
 for arguments, fragment in ((["--screen-top", "3"], "add --screen"),
                             (["--screen-band", "0.2", "0.8"], "add --screen"),
                             (["--screen", "--screen-band", "0.9", "0.1"], "0 <= LOW <= HIGH <= 1"),
                             (["--screen", "--screen-band", "0.1", "1.5"], "0 <= LOW <= HIGH <= 1"),
-                            (["--screen", "--screen-top", "-1"], "whole number >= 0")):
+                            (["--screen", "--screen-top", "-1"], "whole number >= 0"),
+                            (study_file("three.json", {"screen": True, "screen_band": [0.1, 0.5, 0.9]}),
+                             "must be two probabilities"),
+                            (study_file("flag.json", {"screen": "yes"}), "must be true or false")):
     bad_output = os.path.join(work, "bad")
     run = mt.study(*seed, *arguments, "--output", bad_output)
     message = run.stderr.strip().splitlines()

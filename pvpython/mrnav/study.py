@@ -134,7 +134,7 @@ def parse_arguments(argv):
                         help=f"scanners to answer for: {', '.join(SCANNER_PROFILES)} (default: "
                              f"{' '.join(d.scanner_profiles)}); the exit status is 0 when the path is navigable "
                              "and safe on at least one of them")
-    parser.add_argument("--screen", action="store_true",
+    parser.add_argument("--screen", action="store_true", default=None,
                         help="predict every line x flow x Tp x profile with the Navigation Predictor first and "
                              "simulate only the top candidates, the borderline ones and those outside the "
                              "predictor's training; the others are answered by the prediction")
@@ -202,6 +202,12 @@ def _text(value, what):
     return value
 
 
+def _flag(value, what):
+    if not isinstance(value, bool):
+        raise StudyError(f"{what} must be true or false, not {value!r}.")
+    return value
+
+
 def _count(value, what):
     if isinstance(value, bool) or not isinstance(value, int) or value < 0:
         raise StudyError(f"{what} must be a whole number >= 0, not {value!r}.")
@@ -218,6 +224,8 @@ STUDY_KEYS = {
     "smoothing_iterations": ("smoothing_iterations", _count), "description": (None, _text),
     "smoothing_method": ("smoothing_method", _text), "spline_tolerance": ("spline_tolerance", _number),
     "scanner_profiles": ("scanner_profiles", lambda v, w: _list(v, w, _text)),
+    "screen": ("screen", _flag), "screen_band": ("screen_band", lambda v, w: _list(v, w, _number)),
+    "screen_top": ("screen_top", _count),
 }
 
 
@@ -359,11 +367,13 @@ def check_inputs(options):
                          "(0: from the voxel size).")
     if not options.screen and (options.screen_band is not None or options.screen_top is not None):
         raise StudyError("--screen-band and --screen-top set how --screen chooses; add --screen, or drop them.")
+    options.screen = bool(options.screen)
     options.screen_band = options.screen_band or list(SCREEN_BAND)
     options.screen_top = SCREEN_TOP if options.screen_top is None else options.screen_top
-    low, high = (_number(v, "--screen-band") for v in options.screen_band)
-    if not 0.0 <= low <= high <= 1.0:
-        raise StudyError(f"--screen-band {low:g} {high:g} must be two probabilities, 0 <= LOW <= HIGH <= 1.")
+    band = _list(options.screen_band, "--screen-band", _number)
+    if len(band) != 2 or not 0.0 <= band[0] <= band[1] <= 1.0:
+        raise StudyError(f"--screen-band {' '.join(f'{v:g}' for v in band)} must be two probabilities, "
+                         "0 <= LOW <= HIGH <= 1.")
     if _count(options.screen_top, "--screen-top") > 1000:
         raise StudyError(f"--screen-top {options.screen_top} is more than 1000 scenarios; drop --screen to "
                          "simulate every one.")
