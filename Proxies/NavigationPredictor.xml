@@ -12,7 +12,8 @@
         card.json gives its data, ranges and validation). Cell data per line:
         CleanArrivalProbability, PredictedTimeToTarget (s) and PredictedRMSError (mm) with their
         Ranges (the spread models' factor either side), CleanArrivalContributions (each feature's
-        share of the log-odds: what limits the path) and NavigationFeatures. Conditions outside the
+        share of the log-odds: what limits the path), LimitedMostBy (the feature of the lowest
+        share) and NavigationFeatures. Conditions outside the
         training ranges, or options the training kept at their defaults, are refused with an error
         that names them; the output then holds only the field data OutsideTrainingRanges and
         OutsideTrainingRangesBy. Path Index is not used: every line is predicted.

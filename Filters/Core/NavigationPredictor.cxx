@@ -202,6 +202,9 @@ std::vector<NavigationPrediction> NavigationPredictor::Predict(
     {
       p.Contributions.assign(
         contributions.begin() + i * (columns + 1), contributions.begin() + (i + 1) * (columns + 1));
+      const auto lowest =
+        std::min_element(p.Contributions.begin(), p.Contributions.end() - 1); // not the bias
+      p.LimitedMostBy = NavigationFeatureNames()[lowest - p.Contributions.begin()];
     }
   }
   return out;

@@ -25,6 +25,8 @@ struct NavigationPrediction
   /// Per feature, then the bias: what each adds to the log-odds of a clean arrival (XGBoost's
   /// contributions, which sum to the margin).
   std::vector<double> Contributions;
+  /// With the contributions: the feature whose contribution is the lowest, what limits the path most.
+  std::string LimitedMostBy;
 };
 
 class NavigationPredictor

@@ -15,6 +15,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 
 #include <dlfcn.h>
@@ -147,6 +148,10 @@ int vtkMRNavNavigationPredictor::RequestData(
     inputs->SetComponentName(k, names[k].c_str());
   }
   contributions->SetComponentName(names.size(), "Bias");
+  vtkNew<vtkStringArray> limit;
+  limit->SetName("LimitedMostBy");
+  limit->SetNumberOfValues(lines);
+  output->GetCellData()->AddArray(limit);
   for (vtkIdType line = 0; line < lines; ++line)
   {
     const mrnav::NavigationPrediction& p = predictions[line];
@@ -156,6 +161,7 @@ int vtkMRNavNavigationPredictor::RequestData(
     rms->SetValue(line, p.RMSError);
     rmsRange->SetTuple2(line, p.RMSError / p.RMSErrorSpread, p.RMSError * p.RMSErrorSpread);
     contributions->SetTypedTuple(line, p.Contributions.data());
+    limit->SetValue(line, p.LimitedMostBy);
     inputs->SetTypedTuple(line, features[line].data());
   }
   mrnav::AddFieldText(output->GetFieldData(), "ModelDirectory", this->LoadedDirectory);

@@ -59,6 +59,9 @@ mt.check(np.allclose(time, python_time, rtol=1e-5), f"the time is XGBoost's fact
 logit = np.log(probability / (1 - probability))
 mt.check(np.allclose(contributions.sum(axis=1), logit, atol=1e-3),
          f"the contributions sum to the log-odds ({contributions.sum(axis=1)} vs {logit})")
+limits = data.GetCellData().GetAbstractArray("LimitedMostBy")
+mt.check([limits.GetValue(k) for k in range(3)] == [names[int(c[:-1].argmin())] for c in contributions],
+         "LimitedMostBy names the feature of the lowest contribution")
 mt.check(probability[0] > probability[2], "the straight line is likelier to arrive cleanly than the tight helix")
 
 simulated = simple.servermanager.Fetch(simple.MRbotNavigationSimulator(Path=path, PathIndex=0, OutputEvery=1000,

@@ -611,8 +611,6 @@ def screen(path, line_count, options):
                 proxy = pipeline.predict(path, waveform, config, tp, ScannerProfile=profile)
                 data, errors = mrnav.update(proxy)
                 cells = data.GetCellData()
-                shares = cells.GetArray("CleanArrivalContributions")
-                names = [shares.GetComponentName(k) for k in range(shares.GetNumberOfComponents() - 1)] if shares else []
                 for line in range(line_count):
                     record = {"Line": line, "ScannerProfile": profile, "Flow": flow, "TrackingPeriod": tp}
                     if errors:
@@ -621,8 +619,7 @@ def screen(path, line_count, options):
                         record.update({n: float(vtk_to_numpy(cells.GetArray(n))[line]) for n in PREDICTED})
                         record["PredictedTimeToTargetRange"] = vtk_to_numpy(
                             cells.GetArray("PredictedTimeToTargetRange"))[line].tolist()
-                        # the feature that lowers the log-odds most: what limits this line
-                        record["LimitedMostBy"] = names[int(vtk_to_numpy(shares)[line][:-1].argmin())]
+                        record["LimitedMostBy"] = cells.GetAbstractArray("LimitedMostBy").GetValue(line)
                     records.append(record)
                 simple.Delete(proxy)
         simple.Delete(waveform)
