@@ -4,11 +4,11 @@
 // Geometry (length, tortuosity, curvature, turning, radius, stenosis, the tightest corridor),
 // the flow as the sphere meets it (its mean, pulsatility and heart rate, the peak axial speed,
 // the quantities behind the speed plan's floors: kappa u D of the braking bound and the rise of
-// the flow along the path), the scanner and tracker (gradient and slew limits, the full-scale ramp
-// that the safety mode plans, tracking period and noise, the sphere, gravity across the path) and one
-// Navigability Map at these conditions (the largest per-axis gradient it needs, its smallest margin, the
-// shares of the path swept or not navigable, the planned time). Each is a few passes over the path's points:
-// microseconds, where the simulation takes milliseconds.
+// the flow along the path), the scanner and tracker (gradient and slew limits, the full-scale
+// ramp that the safety mode plans, tracking period and noise, the sphere, gravity across the
+// path) and one Navigability Map at these conditions (the largest per-axis gradient it needs, its
+// smallest margin, the shares of the path swept or not navigable, the planned time). Each is a few
+// passes over the path's points: microseconds, where the simulation takes milliseconds.
 #pragma once
 
 #include "NavigationSimulator.h"

@@ -4,10 +4,10 @@
 //   MRNavTrainingSet OUT.csv FIRST_SEED LAST_SEED DRAWS [FAMILY ...]
 //
 // For every family (default: the controller suite's six and the random tubes), seed and draw:
-// the path of MakePath(family, seed) with its lumen scaled, half the time a window of it, and conditions
-// drawn from the seed and the draw within the ranges below (the CSV's first line; the training script writes
-// them in the data card). Two worker threads; the rows come out in the same order, and with the same values,
-// whatever the threads do.
+// the path of MakePath(family, seed) with its lumen scaled, half the time a window of it, and
+// conditions drawn from the seed and the draw within the ranges below (the CSV's first line; the
+// training script writes them in the data card). Two worker threads; the rows come out in the
+// same order, and with the same values, whatever the threads do.
 #include "ControllerSuite.h"
 #include "NavigationFeatures.h"
 

@@ -6,10 +6,10 @@ MRNavTrainingSet and validates them on sets it never saw.
 
 Writes to DIR: CleanArrival.json (binary:logistic, the probability of a clean arrival),
 TimeToTarget.json and RMSError.json (regressions of the log of the time over the speed plan's
-PlannedTimeS and of log RMS error on the runs that arrive), TimeToTargetSpread.json and RMSErrorSpread.json (the absolute error of those on folds they
-were not fitted on: the uncertainty the filter reports), card.json (the feature names, the
-conditions' training ranges, the hyper-parameters, the set's size and seeds, the validation report)
-and calibration.png. The held-out family is left out of training entirely; the validation set's
+PlannedTimeS and of the log RMS error on the runs that arrive), TimeToTargetSpread.json and
+RMSErrorSpread.json (the absolute error of those on folds they were not fitted on: the
+uncertainty the filter reports), card.json (the feature names, the conditions' training ranges,
+the hyper-parameters, the set's size and seeds, the validation report) and calibration.png. The held-out family is left out of training entirely; the validation set's
 seeds are not the training set's. Deterministic for a given seed: one thread, exact trees.
 """
 import argparse
@@ -23,7 +23,8 @@ import xgboost as xgb
 
 # The features that are conditions, not geometry: a query outside their training range is refused.
 CONDITIONS = ["MeanFlowMlPerS", "Pulsatility", "HeartRateBpm", "TrackingPeriodS", "TrackingNoiseMm",
-              "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "FullRampMs", "GravityAcrossMPerS2"]
+              "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "FullRampMs",
+              "GravityAcrossMPerS2"]
 OUTCOMES = ["Clean", "Reached", "TimeToTargetS", "RMSErrorMm", "MaxErrorMm"]
 PLANNED = "PlannedTimeS"  # TimeToTarget.json predicts log(time / this feature)
 

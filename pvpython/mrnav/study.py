@@ -651,9 +651,14 @@ def compare_screen(screened, scenarios):
             record["RMSError"] = run["RMSError"]
 
 
+def _compared(screened):
+    """The screened scenarios with both a prediction and a simulation."""
+    return [r for r in screened if "SimulatedClean" in r and "CleanArrivalProbability" in r]
+
+
 def screen_agreement(screened):
     """How the predictions of the simulated scenarios compare with their simulations."""
-    compared = [r for r in screened if "SimulatedClean" in r and "CleanArrivalProbability" in r]
+    compared = _compared(screened)
     timed = [r for r in compared if r["TimeToTarget"]]
     errors = [abs(r["PredictedTimeToTarget"] - r["TimeToTarget"]) / r["TimeToTarget"] for r in timed]
     return {"simulated": len(compared), "not_simulated": sum(not r["Simulated"] for r in screened),
@@ -667,7 +672,7 @@ def plot_screening(folder, screened):
     import matplotlib
     matplotlib.use("Agg")
     from matplotlib import pyplot
-    compared = [r for r in screened if "SimulatedClean" in r and "CleanArrivalProbability" in r]
+    compared = _compared(screened)
     figure, (left, right) = pyplot.subplots(1, 2, figsize=(10, 4.5))
     for k, r in enumerate(compared):
         colour = "tab:green" if r["SimulatedClean"] else "tab:red"
@@ -828,11 +833,11 @@ def run(options, folder):
         progress(step, steps, f"screening: the Navigation Predictor on all {total} scenarios")
         screened = screen(path, len(lines), options)
         step += 1
-    chosen = {(r["Line"], r["ScannerProfile"], r["Flow"], r["TrackingPeriod"]) for r in screened if r["Simulated"]}
+    chosen = {_scenario(r) for r in screened if r["Simulated"]}
     scenarios = []
+    periods = ", ".join(f"{tp:g}" for tp in options.tracking_periods)
     progress(step, steps, f"navigating: {len(chosen) if options.screen else total} of {total} runs ({len(lines)} "
-                          f"line(s) x {', '.join(options.flows)} x Tp {', '.join(f'{tp:g}' for tp in options.tracking_periods)}"
-                          f" s x {', '.join(profiles)}), with dB/dt")
+                          f"line(s) x {', '.join(options.flows)} x Tp {periods} s x {', '.join(profiles)}), with dB/dt")
     for index in range(len(lines)):
         for profile in profiles:
             only = {(f, tp) for (i, p, f, tp) in chosen if (i, p) == (index, profile)} if options.screen else None
