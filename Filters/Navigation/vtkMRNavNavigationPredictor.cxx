@@ -72,15 +72,13 @@ int vtkMRNavNavigationPredictor::RequestData(
   const vtkIdType lines = input ? input->GetNumberOfLines() : 0;
   std::vector<std::vector<double>> features;
   std::vector<mrnav::NavigationPrediction> predictions;
+  const std::string directory = this->ModelDirectory.empty() ? BundledModelDirectory() : this->ModelDirectory;
   try
   {
-    const std::string directory =
-      this->ModelDirectory.empty() ? BundledModelDirectory() : this->ModelDirectory;
-    if (!this->Model || directory != this->LoadedDirectory)
-    {
-      this->Model = std::make_unique<mrnav::NavigationPredictor>(directory);
-      this->LoadedDirectory = directory;
-    }
+    // Loaded for each update (a few milliseconds) and freed with it: boosters kept in the filter
+    // would be freed at exit after XGBoost's own statics, which aborts the process (pvpython
+    // ending on SystemExit with a predictor in the pipeline did).
+    const mrnav::NavigationPredictor model(directory);
     const mrnav::PeriodicFlow flow = mrnav::ReadFlow(flowTable, this->MeanFlowRate);
     mrnav::NavigationOptions o;
     this->FillNavigationOptions(o);
@@ -95,7 +93,7 @@ int vtkMRNavNavigationPredictor::RequestData(
       const mrnav::NavigationPath path = mrnav::ReadNavigationPath(this, input, static_cast<int>(line));
       features.push_back(mrnav::NavigationFeatures(path, flow, o));
       double excess = 0.0;
-      const std::string outside = this->Model->OutsideTrainingRanges(features.back(), &excess);
+      const std::string outside = model.OutsideTrainingRanges(features.back(), &excess);
       if (!outside.empty())
       {
         mrnav::AddFieldText(output->GetFieldData(), "OutsideTrainingRanges", outside);
@@ -106,7 +104,7 @@ int vtkMRNavNavigationPredictor::RequestData(
       }
       this->UpdateProgress(0.9 * (line + 1) / std::max<vtkIdType>(lines, 1));
     }
-    predictions = this->Model->Predict(features);
+    predictions = model.Predict(features);
   }
   catch (const std::exception& e)
   {
@@ -164,7 +162,7 @@ int vtkMRNavNavigationPredictor::RequestData(
     limit->SetValue(line, p.LimitedMostBy);
     inputs->SetTypedTuple(line, features[line].data());
   }
-  mrnav::AddFieldText(output->GetFieldData(), "ModelDirectory", this->LoadedDirectory);
+  mrnav::AddFieldText(output->GetFieldData(), "ModelDirectory", directory);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -24,13 +24,7 @@
 #include "MRNavNavigationModule.h"
 #include "vtkMRNavNavigationSimulator.h"
 
-#include <memory>
 #include <string>
-
-namespace mrnav
-{
-class NavigationPredictor;
-}
 
 class MRNAVNAVIGATION_EXPORT vtkMRNavNavigationPredictor : public vtkMRNavNavigationSimulator
 {
@@ -59,9 +53,6 @@ protected:
 private:
   vtkMRNavNavigationPredictor(const vtkMRNavNavigationPredictor&) = delete;
   void operator=(const vtkMRNavNavigationPredictor&) = delete;
-
-  std::unique_ptr<mrnav::NavigationPredictor> Model; // loaded from LoadedDirectory
-  std::string LoadedDirectory;
 };
 
 #endif

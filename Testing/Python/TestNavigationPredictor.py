@@ -99,4 +99,16 @@ mt.check(not errors and supine.GetNumberOfCells() == 3, f"supine (the filter's d
 expect_error("the seed's controller, which the training kept at the default", "ControllerMode", ControllerMode="SeedPID")
 bare = simple.XMLPolyDataReader(FileName=[mt.write_vtp(mt.polylines([straight]))])
 expect_error("a line without a radius", "radius", Path=bare)
+
+# A script that ends on SystemExit with a predictor in its pipeline exits with its own status:
+# boosters held by the filter were freed after XGBoost's statics at exit, and the process aborted.
+script = os.path.join(work, "exits.py")
+with open(script, "w") as stream:
+    stream.write("import mrnav\nmrnav.load_plugin()\nfrom paraview import simple\n"
+                 f"reader = simple.XMLPolyDataReader(FileName=[{reader.FileName[0]!r}])\n"
+                 "path = simple.CenterlinePCHIPResample(Input=reader, StepLength=0.1)\n"
+                 "simple.NavigationPredictor(Path=path, Gravity=[0, 0, 0]).UpdatePipeline()\n"
+                 "raise SystemExit(3)\n")
+ended = mt.pvpython("--force-offscreen-rendering", script, timeout=120)
+mt.check(ended.returncode == 3, f"a script ending on SystemExit(3) exits 3 ({ended.returncode}: {ended.stderr[-300:]})")
 mt.finish()

@@ -8,8 +8,9 @@
   the simulated runs within 15 % of the simulator's in the median (measured 8.6 %).
 - The seed vessel with a band that takes nothing and no top candidate: nothing simulated, the
   verdict from the predictions (navigable with the band at 0, every scenario predicted clean; not
-  with the band at 1, every one predicted not clean), the figures not drawn; with a sphere outside the training
-  (0.5 mm): every scenario refused by the predictor and simulated, the reason kept.
+  with the band at 1, every one predicted not clean), the figures not drawn; with a sphere
+  outside the training (0.5 mm): every scenario refused by the predictor and simulated, the
+  reason kept; the screen asked for in a study file.
 - Bad input: --screen-band or --screen-top without --screen, a band that is not two ordered
   probabilities, a negative --screen-top: one sentence, exit 2.
 """

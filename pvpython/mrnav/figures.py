@@ -99,15 +99,15 @@ def write_figures(folder, path_data, results, waveforms, safety_mode="None", pat
         axes[0].set_ylabel("curvature (1/mm)")
         axes[0].set_title(f"(a) path curvature — {flow} flow")
         gradient_rows, dbdt_rows = [], []
-        run = [tp for tp in periods if (flow, tp) in results]  # all of them unless the study screened
-        end = max(_field(results[(flow, tp)]["trajectory"], "TimeToTarget") for tp in run)
+        simulated = [tp for tp in periods if (flow, tp) in results]  # all of them unless the study screened
+        end = max(_field(results[(flow, tp)]["trajectory"], "TimeToTarget") for tp in simulated)
         end = end if end > 0 else time[-1]
         shown = time <= end
         axes[1].plot(time[shown], rate[shown], color="black")
         axes[1].set_ylabel("flow (ml/s)")
         axes[1].set_title("(b) blood flow")
         dbdt_figure, dbdt_axes = pyplot.subplots(3, 1, figsize=(9, 8), sharex=True)
-        for tp in run:
+        for tp in simulated:
             series, dbdt = results[(flow, tp)]["series"], results[(flow, tp)]["dbdt"]
             t, g = _column(series, "Time"), _column(series, "Gradient")
             for i in range(len(t)):

@@ -593,6 +593,7 @@ def confirm_requirement(path, index, options, estimate, ceiling):
 
 
 PREDICTED = ("CleanArrivalProbability", "PredictedTimeToTarget", "PredictedRMSError")
+RANGE = "PredictedTimeToTargetRange"
 
 
 def screen(path, line_count, options):
@@ -611,14 +612,14 @@ def screen(path, line_count, options):
                 proxy = pipeline.predict(path, waveform, config, tp, ScannerProfile=profile)
                 data, errors = mrnav.update(proxy)
                 cells = data.GetCellData()
+                columns = {} if errors else {n: vtk_to_numpy(cells.GetArray(n)) for n in PREDICTED + (RANGE,)}
                 for line in range(line_count):
                     record = {"Line": line, "ScannerProfile": profile, "Flow": flow, "TrackingPeriod": tp}
                     if errors:
                         record["Refused"] = errors[0]
                     else:
-                        record.update({n: float(vtk_to_numpy(cells.GetArray(n))[line]) for n in PREDICTED})
-                        record["PredictedTimeToTargetRange"] = vtk_to_numpy(
-                            cells.GetArray("PredictedTimeToTargetRange"))[line].tolist()
+                        record.update({n: float(columns[n][line]) for n in PREDICTED})
+                        record[RANGE] = columns[RANGE][line].tolist()
                         record["LimitedMostBy"] = cells.GetAbstractArray("LimitedMostBy").GetValue(line)
                     records.append(record)
                 simple.Delete(proxy)
@@ -678,7 +679,7 @@ def plot_screening(folder, screened):
         colour = "tab:green" if r["SimulatedClean"] else "tab:red"
         left.plot(r["CleanArrivalProbability"], int(r["SimulatedClean"]) + 0.04 * (k % 5 - 2), "o", color=colour)
         if r["TimeToTarget"]:
-            low, high = r["PredictedTimeToTargetRange"]
+            low, high = r[RANGE]
             right.errorbar(r["TimeToTarget"], r["PredictedTimeToTarget"], fmt="o", color=colour,
                            yerr=[[r["PredictedTimeToTarget"] - low], [high - r["PredictedTimeToTarget"]]])
     left.set_xlim(-0.05, 1.05)
