@@ -75,9 +75,9 @@ int vtkMRNavNavigationPredictor::RequestData(
   const std::string directory = this->ModelDirectory.empty() ? BundledModelDirectory() : this->ModelDirectory;
   try
   {
-    // Loaded for each update (a few milliseconds) and freed with it: boosters kept in the filter
-    // would be freed at exit after XGBoost's own statics, which aborts the process (pvpython
-    // ending on SystemExit with a predictor in the pipeline did).
+    // Loaded for each update (about 40 ms, shared by all its lines) and freed with it: boosters
+    // kept in the filter would be freed at exit after XGBoost's own statics, which aborts the
+    // process (pvpython ending on SystemExit with a predictor in the pipeline did).
     const mrnav::NavigationPredictor model(directory);
     const mrnav::PeriodicFlow flow = mrnav::ReadFlow(flowTable, this->MeanFlowRate);
     mrnav::NavigationOptions o;
