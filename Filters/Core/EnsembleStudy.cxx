@@ -109,29 +109,29 @@ NavigationOptions ScenarioOptions(const NavigationOptions& base, const Scenario&
   return options;
 }
 
+PeriodicFlow ScenarioFlow(
+  const Scenario& scenario, const PeriodicFlow& flowTable, double meanFlowRate, double flowDuration)
+{
+  if (scenario.Flow == FlowPreset::Table)
+  {
+    return flowTable;
+  }
+  if (scenario.Flow == FlowPreset::Steady)
+  {
+    return PeriodicFlow(meanFlowRate);
+  }
+  const double heartRate = EffectiveHeartRate(scenario.Flow, scenario.HeartRate);
+  return PeriodicFlow(MakeFlowWaveform(scenario.Flow, heartRate, meanFlowRate, flowDuration, 0.005),
+    PresetPeriod(scenario.Flow, heartRate, flowDuration));
+}
+
 ScenarioOutcome RunScenario(const NavigationPath& path, const Scenario& scenario,
   const NavigationOptions& base, const PeriodicFlow& flowTable, double meanFlowRate, double flowDuration)
 {
   NavigationOptions options = ScenarioOptions(base, scenario);
   options.OutputEvery = 1 << 30; // the summary needs no samples
-  NavigationResult result;
-  if (scenario.Flow == FlowPreset::Table)
-  {
-    result = SimulateNavigation(path, flowTable, options);
-  }
-  else if (scenario.Flow == FlowPreset::Steady)
-  {
-    result = SimulateNavigation(path, PeriodicFlow(meanFlowRate), options);
-  }
-  else
-  {
-    // Sampled as the Blood Flow Waveform source samples it, so that a run equals the simulator's.
-    const double heartRate = EffectiveHeartRate(scenario.Flow, scenario.HeartRate);
-    const FlowWaveform waveform =
-      MakeFlowWaveform(scenario.Flow, heartRate, meanFlowRate, flowDuration, 0.005);
-    result = SimulateNavigation(
-      path, PeriodicFlow(waveform, PresetPeriod(scenario.Flow, heartRate, flowDuration)), options);
-  }
+  const NavigationResult result =
+    SimulateNavigation(path, ScenarioFlow(scenario, flowTable, meanFlowRate, flowDuration), options);
   ScenarioOutcome outcome;
   outcome.Reached = result.Reached;
   outcome.Reason = result.Reason;

@@ -71,6 +71,12 @@ struct ScenarioOutcome
 /// maximum gradient when they are given).
 NavigationOptions ScenarioOptions(const NavigationOptions& base, const Scenario& scenario);
 
+/// The flow a scenario is navigated in: `flowTable` for Table scenarios, else the preset at the
+/// scenario's heart rate and `meanFlowRate` (ml/s), sampled over `flowDuration` (s) as the Blood
+/// Flow Waveform source samples it, so that a run equals the simulator's.
+PeriodicFlow ScenarioFlow(
+  const Scenario& scenario, const PeriodicFlow& flowTable, double meanFlowRate, double flowDuration);
+
 /// Navigates one scenario: `base` gives everything the scenario does not vary; `flowTable` is the
 /// flow of Table scenarios, `meanFlowRate` (ml/s) and `flowDuration` (s) shape the presets.
 /// Throws std::invalid_argument for bad options (as SimulateNavigation).

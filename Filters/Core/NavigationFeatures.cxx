@@ -2,9 +2,12 @@
 
 #include "GradientSafety.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace mrnav
 {
@@ -12,11 +15,11 @@ namespace mrnav
 const std::vector<std::string>& NavigationFeatureNames()
 {
   static const std::vector<std::string> names = { "LengthMm", "Tortuosity", "MaxCurvaturePerMm",
-    "MeanCurvaturePerMm", "TotalTurningRad", "MinRadiusMm", "MedianRadiusMm", "StenosisDepth",
-    "TightestCorridorMm", "MeanFlowMlPerS", "Pulsatility", "HeartRateBpm", "PeakAxialVelocityMmPerS",
-    "MaxBrakingTurn", "MeanBrakingTurn", "HardBendLengthMm", "MaxFlowRisePerS", "TrackingPeriodS",
-    "TrackingNoiseMm", "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "FullRampMs",
-    "GravityAcrossMPerS2", "PeakRequiredGradientMTPerM", "SmallestMarginMTPerM", "SweptShare",
+    "MeanCurvaturePerMm", "TotalTurningRad", "MaxTorsionPerMm", "MeanTorsionPerMm", "MinRadiusMm",
+    "MedianRadiusMm", "StenosisDepth", "TightestCorridorMm", "MeanFlowMlPerS", "Pulsatility", "HeartRateBpm",
+    "PeakAxialVelocityMmPerS", "MaxBrakingTurn", "MeanBrakingTurn", "HardBendLengthMm", "MaxFlowRisePerS",
+    "TrackingPeriodS", "TrackingNoiseMm", "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS",
+    "FullRampMs", "GravityAcrossMPerS2", "PeakRequiredGradientMTPerM", "SmallestMarginMTPerM", "SweptShare",
     "NotNavigableShare", "PlannedTimeS" };
   return names;
 }
@@ -28,6 +31,42 @@ double Median(std::vector<double> values)
   const std::size_t middle = values.size() / 2;
   std::nth_element(values.begin(), values.begin() + middle, values.end());
   return values[middle];
+}
+
+// |torsion| on a 1 mm scale: the angle between the osculating planes of point triples 1 mm apart,
+// per length. The span averages out the noise of a centerline's points, which the third
+// derivative at the sample spacing would amplify; the angle is folded to [0, pi/2] so that the
+// inflection of a planar bend (where the plane's normal flips) is no torsion, and points where the
+// path is straight within 1 mrad are skipped. Returns the largest and the length-weighted mean.
+std::pair<double, double> Torsion(const NavigationPath& path)
+{
+  const std::size_t n = path.NumberOfPoints();
+  const double length = std::max(path.Length(), 1e-12);
+  const std::size_t k = std::max<std::size_t>(1, std::lround(1e-3 * double(n - 1) / length));
+  std::vector<Vector3> normal(n, Vector3::Zero());
+  for (std::size_t i = k; i + k < n; ++i)
+  {
+    const Vector3 before = path.PointAt(i) - path.PointAt(i - k),
+                  after = path.PointAt(i + k) - path.PointAt(i);
+    const Vector3 b = before.cross(after);
+    if (b.norm() > 1e-3 * before.norm() * after.norm())
+    {
+      normal[i] = b.normalized();
+    }
+  }
+  double largest = 0.0, total = 0.0;
+  for (std::size_t i = k; i + 2 * k < n; ++i)
+  {
+    if (normal[i].isZero() || normal[i + k].isZero())
+    {
+      continue;
+    }
+    const double angle = std::acos(std::min(1.0, std::abs(normal[i].dot(normal[i + k]))));
+    const double tau = angle / std::max(path.AbscissaAt(i + k) - path.AbscissaAt(i), 1e-12);
+    largest = std::max(largest, tau);
+    total += tau * (path.AbscissaAt(i + 1) - path.AbscissaAt(i));
+  }
+  return { largest, total / length };
 }
 } // namespace
 
@@ -77,13 +116,14 @@ std::vector<double> NavigationFeatures(
   const double chord = (path.PointAt(n - 1) - path.PointAt(0)).norm();
   const double median = Median(radius);
   const double heartRate = flow.Steady() ? 0.0 : 60.0 / flow.Period();
+  const auto [maxTorsion, meanTorsion] = Torsion(path);
   // The ramp from zero to full scale as the safety mode plans it: how the IEC limits slow the
   // gradient's answer (the slew rate's alone when no mode is asked for).
   const double fullRamp =
     ShortestSafeRamp(o.MaxGradient.minCoeff(), o.MaxSlewRate, o.RampSafety, o.SafetyDistance);
   return { length * 1e3, chord > 0.0 ? length / chord : 1e3, maxCurvature * 1e-3,
-    turning / std::max(length, 1e-12) * 1e-3, turning, minRadius * 1e3, median * 1e3,
-    1.0 - minRadius / median, model.Corridor(minRadius) * 1e3, flow.Mean(),
+    turning / std::max(length, 1e-12) * 1e-3, turning, maxTorsion * 1e-3, meanTorsion * 1e-3, minRadius * 1e3,
+    median * 1e3, 1.0 - minRadius / median, model.Corridor(minRadius) * 1e3, flow.Mean(),
     flow.Mean() > 0.0 ? flow.Peak() / flow.Mean() : 1.0, heartRate, peakAxial * 1e3, brakingTurn,
     brakingTurnIntegral / std::max(length, 1e-12), hardBend * 1e3, flowRise, o.TrackingPeriod,
     o.TrackingNoise * 1e3, o.Sphere.Radius * 1e3, o.MaxGradient.minCoeff() * 1e3, o.MaxSlewRate,

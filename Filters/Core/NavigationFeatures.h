@@ -1,7 +1,8 @@
 // MRNav numerical core: the features of a vessel path under given navigation conditions, the
 // inputs of the Navigation Predictor (VTK-free).
 //
-// Geometry (length, tortuosity, curvature, turning, radius, stenosis, the tightest corridor),
+// Geometry (length, tortuosity, curvature, turning, torsion on a 1 mm scale, radius, stenosis,
+// the tightest corridor),
 // the flow as the sphere meets it (its mean, pulsatility and heart rate, the peak axial speed,
 // the quantities behind the speed plan's floors: kappa u D of the braking bound and the rise of
 // the flow along the path), the scanner and tracker (gradient and slew limits, the full-scale

@@ -9,8 +9,9 @@ TimeToTarget.json and RMSError.json (regressions of the log of the time over the
 PlannedTimeS and of the log RMS error on the runs that arrive), TimeToTargetSpread.json and
 RMSErrorSpread.json (the absolute error of those on folds they were not fitted on: the
 uncertainty the filter reports), card.json (the feature names, the conditions' training ranges,
-the hyper-parameters, the set's size and seeds, the validation report) and calibration.png. The held-out family is left out of training entirely; the validation set's
-seeds are not the training set's. Deterministic for a given seed: one thread, exact trees.
+the hyper-parameters, the set's size and seeds, the validation report) and calibration.png. The
+held-out family is left out of training entirely; the validation set's seeds are not the
+training set's, and its real family holds the real vessels' blocks that training never saw. Deterministic for a given seed: one thread, exact trees.
 """
 import argparse
 import csv
@@ -25,7 +26,8 @@ import xgboost as xgb
 CONDITIONS = ["MeanFlowMlPerS", "Pulsatility", "HeartRateBpm", "TrackingPeriodS", "TrackingNoiseMm",
               "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "FullRampMs",
               "GravityAcrossMPerS2"]
-OUTCOMES = ["Clean", "Reached", "TimeToTargetS", "RMSErrorMm", "MaxErrorMm"]
+OUTCOMES = ["Clean", "Reached", "TimeToTargetS", "RMSErrorMm", "MaxErrorMm", "PeakDbDtTPerS", "CompliantNormal"]
+REAL = "real"  # the family of real vessels' blocks (mrnav_real_vessels.py): held-out blocks in validation
 PLANNED = "PlannedTimeS"  # TimeToTarget.json predicts log(time / this feature)
 
 
@@ -140,13 +142,19 @@ def main():
     vnames, VX, VY, vfamilies, _, _ = read(a.validation)
     if vnames != names:
         sys.exit("the validation set's features are not the training set's")
-    unseen_seeds = np.array([f != a.held_out_family for f in vfamilies])
+    vfamilies = np.array(vfamilies)
+    unseen_seeds = (vfamilies != a.held_out_family) & (vfamilies != REAL)
     validation = {}
     validation["seeds not used, trained families"], probability = report(
         models, names, VX[unseen_seeds], {k: v[unseen_seeds] for k, v in VY.items()})
-    family_X = np.vstack([X[held_family], VX[~unseen_seeds]])
-    family_Y = {k: np.concatenate([Y[k][held_family], VY[k][~unseen_seeds]]) for k in OUTCOMES}
+    family = vfamilies == a.held_out_family
+    family_X = np.vstack([X[held_family], VX[family]])
+    family_Y = {k: np.concatenate([Y[k][held_family], VY[k][family]]) for k in OUTCOMES}
     validation[f"family not used ({a.held_out_family})"], family_probability = report(models, names, family_X, family_Y)
+    real = vfamilies == REAL
+    if real.any():
+        validation["real vessels, blocks not used"], _ = report(
+            models, names, VX[real], {k: v[real] for k, v in VY.items()})
 
     os.makedirs(a.out, exist_ok=True)
     # The ranges the conditions were drawn from; those that follow from the draws (the flow's
@@ -170,9 +178,14 @@ def main():
         "hyper_parameters": dict(params(a.seed, "see each model"), rounds=a.rounds, spread_rounds=a.rounds // 2),
         "training": {"file": os.path.basename(a.training), "runs": int(keep.sum()),
                      "families": sorted(set(f for f, k in zip(families, keep) if k)),
-                     "seeds": [int(min(seeds)), int(max(seeds))], "clean_share": float(Yt["Clean"].mean())},
+                     "seeds": [int(min(seeds)), int(max(seeds))], "clean_share": float(Yt["Clean"].mean()),
+                     "dbdt_compliant_share": float(Yt["CompliantNormal"].mean())},
         "validation": validation,
     }
+    if REAL in card["training"]["families"]:
+        card["training"]["real"] = ("blocks of 30 mm along the centerlines of the Lausanne TOF-MRA label (sub-000) "
+                                    "and of VMTK's aorta.mha through MRNav's pipeline: the even blocks trained on, "
+                                    "the odd ones validated on (Testing/Python/mrnav_real_vessels.py)")
     with open(os.path.join(a.out, "card.json"), "w") as f:
         json.dump(card, f, indent=1, sort_keys=True)
         f.write("\n")

@@ -1,41 +1,42 @@
-"""The bundled Navigation Predictor on real vessels it never saw: the centerline of a real TOF-MRA
-vessel label (Lausanne cohort, sub-000, through the Centerline Extraction and CenterlinePCHIP)
-cut into 15 mm windows (where the lumen keeps 0.25 mm beside a 0.2 mm sphere), and VMTK's aorta centerlines cut into 30 mm windows, each navigated by
-the simulator under 12 conditions inside the training ranges (steady and normal flow at three
-mean flows, Tp 0.1 and 0.2 s; gravity off, 0.1 mm of noise), and predicted by the filter. Reports the area under the ROC curve of the clean-arrival
-probability and the median relative error of the time to target against the simulations; the
-checks are floors below what is measured (README: Navigation Predictor), so that a model that has
-lost what it learned fails here."""
+"""The bundled Navigation Predictor on real vessels it never saw: the blocks that training left
+out (mrnav_real_vessels: the odd 30 mm blocks along the centerlines of a real TOF-MRA vessel label,
+Lausanne cohort sub-000, and of VMTK's aorta.mha, both through MRNav's pipeline), the TOF-MRA's cut
+into 10 mm windows (where the lumen keeps 0.25 mm beside a 0.2 mm sphere) and the aorta's whole,
+each navigated by the simulator under 12 conditions inside the training ranges (steady and normal
+flow at three mean flows, Tp 0.1 and 0.2 s; gravity off, 0.1 mm of noise) and predicted by the
+filter. Reports the area under the ROC curve of the clean-arrival probability and the median
+relative error of the time to target against the simulations; the checks are floors below what is
+measured (README: Navigation Predictor), so that a model that has lost what it learned fails
+here."""
 import numpy as np
 
 import mrnav
+import mrnav_real_vessels
 import mrnav_testing as mt
 
-label_file = mt.require_data("lausanne-tof-mra", "sub-000_segmentation.nii.gz")
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
 
-def windows_of(path, length, narrowest):
-    """Consecutive windows of `length` mm of every line whose lumen stays above `narrowest` mm."""
-    points, radius = mt.points(path), mt.point_array(path, "MaximumInscribedSphereRadius")
-    steps = int(round(length / 0.1))
+
+held_out = mrnav_real_vessels.blocks(held_out=True)
+
+
+def windows_of(vessel, length, narrowest):
+    """Consecutive windows of `length` mm of the vessel's held-out blocks where the lumen stays
+    above `narrowest` mm."""
+    steps = int(round(length / mrnav_real_vessels.STEP_MM))
     found = []
-    for ids in mt.line_ids(path):
-        for start in range(0, len(ids) - steps + 1, steps):
-            window = ids[start:start + steps]
-            if radius[window].min() > narrowest:
-                found.append((points[window], radius[window]))
+    for name, points, radius, _ in held_out:
+        for start in range(0, len(radius) - steps + 1, steps) if name == vessel else ():
+            if radius[start:start + steps].min() > narrowest:
+                found.append((points[start:start + steps], radius[start:start + steps]))
     return found
 
 
-tof = simple.servermanager.Fetch(simple.CenterlinePCHIPResample(
-    Input=simple.CenterlineExtraction(Input=simple.MedicalImageReader(FileName=label_file)), StepLength=0.1))
-aorta = simple.servermanager.Fetch(simple.CenterlinePCHIPResample(
-    Input=simple.XMLPolyDataReader(FileName=[mt.require_data("vmtk-aorta", "aorta-centerline.vtp")]), StepLength=0.1))
-# The cerebral arteries with a 0.2 mm sphere in 0.1-0.4 ml/s; the aorta's branches with the seed's
-# 0.3 mm sphere in 0.3-1 ml/s.
-vessels = [("TOF-MRA", windows_of(tof, 15.0, 0.45), 0.2, (0.1, 0.2, 0.4)),
-           ("aorta", windows_of(aorta, 30.0, 0.6), 0.3, (0.3, 0.6, 1.0))]
+# The cerebral arteries with a 0.2 mm sphere in 0.1-0.4 ml/s; the aorta with the seed's 0.3 mm
+# sphere in 0.3-1 ml/s.
+vessels = [("TOF-MRA", windows_of("TOF-MRA", 10.0, 0.45), 0.2, (0.1, 0.2, 0.4)),
+           ("aorta", windows_of("aorta", 30.0, 0.6), 0.3, (0.3, 0.6, 1.0))]
 clean, probability, time, predicted_time = [], [], [], []
 for name, windows, sphere, flows in vessels:
     radii = np.concatenate([r for _, r in windows])

@@ -39,6 +39,7 @@ TEST(NavigationFeatures, AStraightTubeAndAQuarterCircleInClosedForm)
   EXPECT_NEAR(Feature(f, "Tortuosity"), 1.0, 1e-12);
   EXPECT_EQ(Feature(f, "MaxCurvaturePerMm"), 0.0);
   EXPECT_EQ(Feature(f, "TotalTurningRad"), 0.0);
+  EXPECT_EQ(Feature(f, "MaxTorsionPerMm"), 0.0) << "a straight path has no osculating plane";
   EXPECT_NEAR(Feature(f, "MinRadiusMm"), 1.4, 1e-12);
   EXPECT_NEAR(Feature(f, "MedianRadiusMm"), 2.0, 1e-12);
   EXPECT_NEAR(Feature(f, "StenosisDepth"), 0.3, 1e-12);
@@ -77,6 +78,30 @@ TEST(NavigationFeatures, AStraightTubeAndAQuarterCircleInClosedForm)
   EXPECT_NEAR(Feature(g, "MaxBrakingTurn"), 100.0 * axial * 0.2, 1e-12)
     << "kappa u D, D = Tp + update period";
   EXPECT_EQ(Feature(g, "GravityAcrossMPerS2"), 0.0);
+}
+
+TEST(NavigationFeatures, TheTorsionOfAHelixAndOfPlanarBends)
+{
+  // A helix of radius a = 10 mm and pitch 2 pi c, c = 4 mm: torsion c / (a^2 + c^2) everywhere.
+  // An S-bend in a plane: none, its inflection included.
+  std::vector<double> helix, sbend, radius;
+  for (int i = 0; i <= 1500; ++i)
+  {
+    const double t = i * 0.1 / std::sqrt(116.0); // arc length 0.1 mm per sample
+    helix.insert(helix.end(), { 10.0 * std::cos(t), 10.0 * std::sin(t), 4.0 * t });
+    sbend.insert(sbend.end(), { 0.1 * i, 8.0 * std::sin(2.0 * Pi * 0.1 * i / 150.0), 0.0 });
+    radius.push_back(2.5);
+  }
+  const NavigationOptions o;
+  const std::vector<double> h = NavigationFeatures(
+    NavigationPath(helix.data(), radius.data(), nullptr, radius.size()), PeriodicFlow(0.5), o);
+  EXPECT_NEAR(Feature(h, "MaxTorsionPerMm"), 4.0 / 116.0, 0.01 * 4.0 / 116.0);
+  // The mean over the length: the ends (1 mm each side, where no span fits) have none.
+  EXPECT_NEAR(Feature(h, "MeanTorsionPerMm"), 4.0 / 116.0 * (150.0 - 3.0) / 150.0, 0.01 * 4.0 / 116.0);
+  const std::vector<double> s = NavigationFeatures(
+    NavigationPath(sbend.data(), radius.data(), nullptr, radius.size()), PeriodicFlow(0.5), o);
+  EXPECT_LT(Feature(s, "MaxTorsionPerMm"), 1e-6);
+  EXPECT_LT(Feature(s, "MeanTorsionPerMm"), 1e-6);
 }
 
 TEST(NavigationFeatures, TheFullScaleRampOfEachSafetyMode)
