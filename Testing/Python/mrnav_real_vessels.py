@@ -11,7 +11,6 @@ writes the training blocks (or the held-out ones) as MRNavTrainingSet's --lines 
 """
 import sys
 
-
 import mrnav
 import mrnav_testing as mt
 
