@@ -277,11 +277,14 @@ public:
     std::vector<NavigationPath::Location> reference(samples);
     double s = here.Abscissa;
     std::size_t hint = here.Segment;
-    // Off the axis, the reference returns to it over three update periods rather than at once:
-    // a correction within one period would pass the tracker's noise straight to the gradients.
+    // Off the axis, the reference returns to it with a time constant of 1.5 update periods rather
+    // than at once: a correction within one period would pass the tracker's noise straight to the
+    // gradients. Three periods (as before) were slower than the errors grow at Tp 0.2-0.3 s: on
+    // the controller suite's seeds 1-18, 88.7 % of the runs clean against 90.1 % now, at steady
+    // flow, curved and Tp 0.2 s 227 against 232 of 270 (README: The Predictive controller).
     Vector3 offset = this->Now.X - here.Point;
     offset -= offset.dot(here.Tangent) * here.Tangent;
-    const double returnTime = 3.0 * this->Interval;
+    const double returnTime = 1.5 * this->Interval;
     for (int j = 0; j < samples; ++j)
     {
       s += this->SpeedAt(s, hint) * spacing;
