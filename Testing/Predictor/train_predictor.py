@@ -11,7 +11,8 @@ RMSErrorSpread.json (the absolute error of those on folds they were not fitted o
 uncertainty the filter reports), card.json (the feature names, the conditions' training ranges,
 the hyper-parameters, the set's size and seeds, the validation report) and calibration.png. The
 held-out family is left out of training entirely; the validation set's seeds are not the
-training set's, and its real family holds the real vessels' blocks that training never saw. Deterministic for a given seed: one thread, exact trees.
+training set's, and its real family holds the real vessels' blocks that training never saw.
+Deterministic for a given seed: one thread, exact trees.
 """
 import argparse
 import csv
@@ -26,7 +27,8 @@ import xgboost as xgb
 CONDITIONS = ["MeanFlowMlPerS", "Pulsatility", "HeartRateBpm", "TrackingPeriodS", "TrackingNoiseMm",
               "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "FullRampMs",
               "GravityAcrossMPerS2"]
-OUTCOMES = ["Clean", "Reached", "TimeToTargetS", "RMSErrorMm", "MaxErrorMm", "PeakDbDtTPerS", "CompliantNormal"]
+OUTCOMES = ["Clean", "Reached", "TimeToTargetS", "RMSErrorMm", "MaxErrorMm", "PeakDbDtTPerS",
+            "CompliantNormal"]
 REAL = "real"  # the family of real vessels' blocks (mrnav_real_vessels.py): held-out blocks in validation
 PLANNED = "PlannedTimeS"  # TimeToTarget.json predicts log(time / this feature)
 
