@@ -157,9 +157,10 @@ std::vector<SuitePath> ReadLines(const char* file)
     char comma;
     if (!(fields >> line >> comma >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3] >> comma >>
           v[4]) ||
-      line < previous || !(v[3] > 0.0))
+      line < previous || !std::all_of(v, v + 5, [](double x) { return std::isfinite(x); }) || !(v[3] > 0.0))
     {
-      throw std::runtime_error(std::string(file) + ": bad row '" + text + "'");
+      throw std::runtime_error(std::string(file) + ": bad row '" + text +
+        "' (give ascending line numbers, finite coordinates and curvature, and a positive radius)");
     }
     if (line != previous)
     {

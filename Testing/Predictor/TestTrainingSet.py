@@ -5,8 +5,8 @@ training-set program is the first argument, mpiexec the second).
   Study splits its scenarios), with lines of a --lines file as the family "real".
 - Every run has its outcomes: a peak dB/dt at 0.5 m that is positive where the sphere arrived,
   and a clean run is one that arrived.
-- A lines file that is not one, a family that is unknown and "real" without --lines each get one
-  line that names the problem, exit code 2 and no file.
+- A lines file that is not one or has a coordinate that is not a number, a family that is unknown
+  and "real" without --lines each get one line that names the problem, exit code 2 and no file.
 """
 import csv
 import math
@@ -58,8 +58,12 @@ check(all(r["Reached"] == "1" for r in rows if r["Clean"] == "1"), "a clean run 
 real_lengths = sorted({round(float(r["LengthMm"])) for r in rows if r["family"] == "real"})
 check(all(l <= 40 for l in real_lengths), f"the real runs are on the given lines or windows of them ({real_lengths})")
 
+nan_lines = os.path.join(work, "nan-lines.csv")
+with open(nan_lines, "w") as f:
+    f.write("line,x,y,z,radius,curvature\n0,0.0,nan,0.0,1.5,0.0\n")
 for name, extra, expected in (
         ("a file that is not a lines file", ["--lines", generator], "not a lines file"),
+        ("a lines file with a coordinate that is not a number", ["--lines", nan_lines], "bad row"),
         ("an unknown family", ["spiral"], "unknown family 'spiral': give 'S-bend',"),
         ("real without --lines", ["real"], "or 'real' with --lines")):
     out = os.path.join(work, "bad.csv")
