@@ -26,6 +26,17 @@ constexpr double PlanBudget = 0.8;
 // runs, gaining most with 0.3 mm of tracking noise and at Tp 0.3 s.
 constexpr double BrakingTurnBound = 4.0;
 
+// How far off the axis, in standard deviations of the tracking noise, the blood must still carry
+// a braked sphere on (below). Braked to v against a Poiseuille flow u0 on the axis, the sphere
+// moves backwards wherever u0 (1 - (r/R)^2) < u0 - v, beyond r = R sqrt(v / u0). The controller
+// steers by noisy positions, so the sphere strays as far from the axis as the noise reaches, and
+// beyond that radius the brake drives it upstream and against the wall. So the plan brakes no
+// further than to v = u0 (NoiseReach sigma / R)^2, the reach capped at the corridor. Measured on
+// the controller suite's seeds 1-18 (steady flow, curved paths, Tp 0.2 s, 0.3 mm of noise): 56
+// of 90 runs clean without it, 74 with a reach of 4 sigma, 85 with 6; but over all 3888 runs of
+// those seeds 6 sigma gave 92.3 % clean against 93.3 % with 4 (README: The Predictive controller).
+constexpr double NoiseReach = 4.0;
+
 // The range [low, high] of push f along the unit tangent t (N) for which f t - W (the push plus
 // the force that holds the weight W) fits the per-axis force limits `limit`; empty when low > high.
 std::pair<double, double> PushRange(const Vector3& t, const Vector3& weight, const Vector3& limit)
@@ -115,6 +126,12 @@ SpeedPlan PlanSpeed(const NavigationPath& path, const PeriodicFlow& flow, const 
     {
       v = std::min(v, std::sqrt(std::max(0.0, model.Corridor(path.RadiusAt(i))) / kappa) / delay);
       forced[i] = axial - BrakingTurnBound / (kappa * delay);
+    }
+    if (o.Profile == FlowProfile::Poiseuille)
+    {
+      const double R = path.RadiusAt(i);
+      const double reach = std::min(NoiseReach * o.TrackingNoise, std::max(0.0, model.Corridor(R))) / R;
+      forced[i] = std::max(forced[i], axial * reach * reach);
     }
     if (model.Moment() > 0.0)
     {
@@ -325,6 +342,12 @@ public:
 
 private:
   static constexpr int SamplesPerPeriod = 4;
+  // The prediction of the sphere itself (Roll with `remember`) takes sub-steps ten times finer
+  // than the optimiser's: at 10 ms the implicit drag lags the sphere's 20 ms relaxation, and on a
+  // helix in 0.86 ml/s that prediction drifted 0.2-0.8 mm from the sphere in each 0.2 s tracking
+  // period (0.01-0.13 mm at 1 ms) and the run stuck at the wall, noise-free. One period per
+  // update, so it costs about a tenth of the simulator's own steps.
+  static constexpr int PredictionRefinement = 10;
   static constexpr int MaxHorizon = 20; // periods (ValidateNavigationOptions)
   // T/m: how far one update may move each command of the plan. The linearised model holds near
   // the previous plan only: on the bundled phantom at 443 mT/m (steady flow, Tp 0.2 s) unbounded
@@ -399,9 +422,10 @@ private:
   State Roll(State s, double t, const Vector3* commands, int periods, Vector3* samples, bool remember,
     Eigen::MatrixXd* sensitivity = nullptr)
   {
-    const double h = this->Interval / this->SubSteps;
+    const int subSteps = remember ? PredictionRefinement * this->SubSteps : this->SubSteps;
+    const double h = this->Interval / subSteps;
     const double inverseMass = 1.0 / this->Model.Inertia();
-    const int stride = this->SubSteps / SamplesPerPeriod;
+    const int stride = subSteps / SamplesPerPeriod;
     NavigationPath::Location here = this->Path.Locate(s.X, s.Hint);
     Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3 * MaxHorizon> dx, dv;
     if (sensitivity)
@@ -413,11 +437,11 @@ private:
     for (int p = 0; p < periods; ++p)
     {
       const Vector3 pushing = this->Model.Moment() * commands[p];
-      for (int k = 0; k < this->SubSteps; ++k)
+      for (int k = 0; k < subSteps; ++k)
       {
         // The share of this sub-step within the push window: the mean force over it.
         const double share = std::clamp((this->Push - k * h) / h, 0.0, 1.0);
-        const double time = t + (p * this->SubSteps + k) * h;
+        const double time = t + (p * subSteps + k) * h;
         Vector3 inLumen = s.X; // where the optimiser's sphere meets the blood (below)
         if (!remember)
         {
