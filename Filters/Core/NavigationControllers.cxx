@@ -342,12 +342,13 @@ public:
 
 private:
   static constexpr int SamplesPerPeriod = 4;
-  // The prediction of the sphere itself (Roll with `remember`) takes sub-steps ten times finer
-  // than the optimiser's: at 10 ms the implicit drag lags the sphere's 20 ms relaxation, and on a
-  // helix in 0.86 ml/s that prediction drifted 0.2-0.8 mm from the sphere in each 0.2 s tracking
-  // period (0.01-0.13 mm at 1 ms) and the run stuck at the wall, noise-free. One period per
-  // update, so it costs about a tenth of the simulator's own steps.
-  static constexpr int PredictionRefinement = 10;
+  // The prediction of the sphere itself (Roll with `remember`) takes sub-steps half the
+  // optimiser's: at 10 ms the implicit drag lags the sphere's 20 ms relaxation. On a helix in
+  // 0.86 ml/s (Tp 0.2 s, no noise) that prediction drifted 0.13-0.81 mm from the sphere in each
+  // tracking period and the run stuck at the wall; at 5 ms it drifts 0.08-0.45 mm and arrives
+  // (at 1 ms 0.01-0.13 mm, but the controller then cost 0.84 of SeedPID's steps per second
+  // against 0.92, for the same clean share on the controller suite).
+  static constexpr int PredictionRefinement = 2;
   static constexpr int MaxHorizon = 20; // periods (ValidateNavigationOptions)
   // T/m: how far one update may move each command of the plan. The linearised model holds near
   // the previous plan only: on the bundled phantom at 443 mT/m (steady flow, Tp 0.2 s) unbounded
