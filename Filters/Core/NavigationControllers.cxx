@@ -32,9 +32,9 @@ constexpr double BrakingTurnBound = 4.0;
 // steers by noisy positions, so the sphere strays as far from the axis as the noise reaches, and
 // beyond that radius the brake drives it upstream and against the wall. So the plan brakes no
 // further than to v = u0 (NoiseReach sigma / R)^2, the reach capped at the corridor. Measured on
-// the controller suite's seeds 1-18 (steady flow, curved paths, Tp 0.2 s, 0.3 mm of noise): 56
-// of 90 runs clean without it, 74 with a reach of 4 sigma, 85 with 6; but over all 3888 runs of
-// those seeds 6 sigma gave 92.3 % clean against 93.3 % with 4 (README: The Predictive controller).
+// the controller suite's seeds 1-18 (steady flow, curved paths, Tp 0.2 s, 0.3 mm of noise): 58
+// of 90 runs clean without it, 76 with a reach of 4 sigma, 83 with 6; but over all 3888 runs of
+// those seeds 6 sigma gave 91.8 % clean against 93.1 % with 4 (README: The Predictive controller).
 constexpr double NoiseReach = 4.0;
 
 // The range [low, high] of push f along the unit tangent t (N) for which f t - W (the push plus

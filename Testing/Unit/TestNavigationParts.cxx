@@ -215,6 +215,40 @@ TEST(SpeedPlan, InABendTheSphereIsNotBrakedHarderThanTheBoundAgainstTheFlow)
   EXPECT_GT(flood.Speed[3], o.V0);
 }
 
+TEST(SpeedPlan, WithTrackingNoiseTheSphereIsNotBrakedBelowWhatTheBloodFourDeviationsOffTheAxisCarries)
+{
+  NavigationOptions o;
+  o.Gravity = Vector3::Zero();
+  o.TrackingNoise = 0.3e-3;
+  const NavigationModel model(o);
+  // 0.63 ml/s in a 2 mm lumen, about 0.1 m/s on the axis: braked to V0, a sphere 0.63 mm off
+  // the axis would move backwards, within 4 sigma = 1.2 mm; the plan keeps u0 (1.2 / 2)^2.
+  const double q = 0.63, axial = model.AxialVelocity(q, 2.0e-3);
+  const double floor = axial * std::pow(4.0 * o.TrackingNoise / 2.0e-3, 2);
+  ASSERT_GT(floor, o.V0);
+  for (double v : PlanSpeed(Straight(30.0, 2.0), PeriodicFlow(q), model).Speed)
+  {
+    EXPECT_NEAR(v, floor, 1e-12);
+  }
+  // In a 1.2 mm lumen (the same 0.1 m/s on the axis) the reach is capped at the corridor, 0.8 mm.
+  const double slower = q * 0.36;
+  const double capped = model.AxialVelocity(slower, 1.2e-3) * std::pow(0.8 / 1.2, 2);
+  for (double v : PlanSpeed(Straight(30.0, 1.2), PeriodicFlow(slower), model).Speed)
+  {
+    EXPECT_NEAR(v, capped, 1e-12);
+  }
+  // Nothing changes without noise, with a plug profile, or with the flow against the travel.
+  NavigationOptions quiet = o, plug = o, against = o;
+  quiet.TrackingNoise = 0.0;
+  plug.Profile = FlowProfile::Plug;
+  against.FlowDirection = -1.0;
+  for (const NavigationOptions& other : { quiet, plug })
+  {
+    EXPECT_DOUBLE_EQ(PlanSpeed(Straight(30.0, 2.0), PeriodicFlow(q), NavigationModel(other)).Speed[3], o.V0);
+  }
+  EXPECT_LE(PlanSpeed(Straight(30.0, 2.0), PeriodicFlow(q), NavigationModel(against)).Speed[3], o.V0);
+}
+
 TEST(SpeedPlan, InSteadyFlowTheSphereIsNotBrakedBelowTheSpeedAtWhichTheFlowAheadSweepsItOn)
 {
   NavigationOptions o;
