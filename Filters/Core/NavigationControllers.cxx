@@ -127,12 +127,9 @@ SpeedPlan PlanSpeed(const NavigationPath& path, const PeriodicFlow& flow, const 
       v = std::min(v, std::sqrt(std::max(0.0, model.Corridor(path.RadiusAt(i))) / kappa) / delay);
       forced[i] = axial - BrakingTurnBound / (kappa * delay);
     }
-    if (o.Profile == FlowProfile::Poiseuille)
-    {
-      const double R = path.RadiusAt(i);
-      const double reach = std::min(NoiseReach * o.TrackingNoise, std::max(0.0, model.Corridor(R))) / R;
-      forced[i] = std::max(forced[i], axial * reach * reach);
-    }
+    const double R = path.RadiusAt(i);
+    const double reach = std::min(NoiseReach * o.TrackingNoise, std::max(0.0, model.Corridor(R)));
+    forced[i] = std::max(forced[i], model.AxialSlowdown(flow.Peak(), R, reach));
     if (model.Moment() > 0.0)
     {
       auto range = PushRange(path.TangentAt(i), model.Weight(), PlanBudget * model.Moment() * o.MaxGradient);

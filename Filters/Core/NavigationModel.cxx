@@ -262,6 +262,16 @@ double NavigationModel::AxialVelocity(double flowRate, double R) const
   return this->O.FlowDirection * mean * (this->O.Profile == FlowProfile::Poiseuille ? 2.0 : 1.0);
 }
 
+double NavigationModel::AxialSlowdown(double flowRate, double R, double offset) const
+{
+  if (this->O.Profile != FlowProfile::Poiseuille)
+  {
+    return 0.0;
+  }
+  const double f = offset / R;
+  return this->AxialVelocity(flowRate, R) * f * f;
+}
+
 Vector3 NavigationModel::BloodVelocity(
   double flowRate, const NavigationPath::Location& l, const Vector3& x) const
 {

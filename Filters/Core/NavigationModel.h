@@ -172,6 +172,9 @@ public:
     const NavigationPath::Location& l, const Vector3& normal, const Vector3& u) const;
   /// Blood velocity on the axis of a lumen of radius R (m) for a flow rate in ml/s, along +tangent.
   double AxialVelocity(double flowRate, double lumenRadius) const;
+  /// How much slower the blood is `offset` (m) off the axis than on it (m/s, signed as
+  /// AxialVelocity): AxialVelocity (offset / R)^2 in the Poiseuille profile, 0 in the plug.
+  double AxialSlowdown(double flowRate, double lumenRadius, double offset) const;
   /// Drag (N) for the slip w = u - v in a lumen of radius R (m).
   Vector3 Drag(const Vector3& slip, double lumenRadius) const;
   /// The drag coefficient c (kg/s) of F = c w at a slip speed in a lumen of radius R (m).

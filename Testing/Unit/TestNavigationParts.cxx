@@ -70,6 +70,24 @@ TEST(NavigationModel, TheLumenConstraintProjectsAndDropsOnlyTheOutwardVelocity)
   EXPECT_EQ(inward, Vector3(0.0, -2e-3, 0.0)) << "a velocity away from the wall is kept";
 }
 
+TEST(NavigationModel, TheSlowdownOffTheAxisIsTheBloodVelocitysProfile)
+{
+  // 0.6 mm off the axis of a 2 mm lumen: the axial speed less BloodVelocity there, for both
+  // profiles and both flow directions.
+  for (FlowProfile profile : { FlowProfile::Poiseuille, FlowProfile::Plug })
+    for (double direction : { 1.0, -1.0 })
+    {
+      NavigationOptions o;
+      o.Profile = profile;
+      o.FlowDirection = direction;
+      const NavigationModel model(o);
+      const NavigationPath path = Straight(20.0, 2.0);
+      const NavigationPath::Location l = path.Locate(Vector3(0.01, 0.0, 0.0), 0);
+      const double u = model.BloodVelocity(0.8, l, l.Point + Vector3(0.0, 0.6e-3, 0.0)).dot(l.Tangent);
+      EXPECT_NEAR(model.AxialSlowdown(0.8, 2.0e-3, 0.6e-3), model.AxialVelocity(0.8, 2.0e-3) - u, 1e-12);
+    }
+}
+
 TEST(NavigationModel, TheBloodTurnsWithTheCurvatureOfThePath)
 {
   // A circle of radius 10 mm in the x-y plane, 0.05 mm apart: curvature 0.1 /mm.
