@@ -5,13 +5,14 @@ MRNAV_SOURCE=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 MRNAV_BUILD=${MRNAV_BUILD:-$MRNAV_SOURCE/build}
 
 # Debian 12 packages: ParaView 5.11 with its VTK, ITK 5.2, Eigen, MPI, the Qt parts ParaView's CMake
-# package asks for (and the -dev files its VTK config looks for, the GUI toolbar's too), Xvfb for rendering and GUI tests, XGBoost for the Navigation Predictor, and the tools the tests use.
+# package asks for (and the -dev files its VTK config looks for, the GUI toolbar's too), Xvfb for rendering and GUI tests, XGBoost for the Navigation Predictor, and the tools the tests use
+# (git lists the tracked sources for the checks that read the source tree).
 MRNAV_PACKAGES=(
   paraview paraview-dev python3-paraview libinsighttoolkit5-dev libeigen3-dev libopenmpi-dev openmpi-bin
   qtbase5-dev libqt5svg5-dev qttools5-dev qttools5-dev-tools libqt5x11extras5-dev qtxmlpatterns5-dev-tools
   libqt5opengl5-dev libglew-dev libxml2-dev libhdf5-dev libnetcdf-dev libboost-dev libfreetype-dev
   libutfcpp-dev libdouble-conversion-dev libexpat1-dev liblzma-dev zlib1g-dev libpython3-dev
-  xvfb xauth ninja-build cmake g++ make libgtest-dev clang-format
+  xvfb xauth ninja-build cmake g++ make libgtest-dev clang-format git
   python3-scipy python3-numpy python3-matplotlib ccache clang libclang-rt-14-dev debootstrap
   libxgboost-dev python3-xgboost
 )
