@@ -2,7 +2,8 @@
 study (values swapped for other types, NaN, infinities, huge or negative numbers, wrong lengths,
 keys removed or added, and bytes flipped in the text) go through load_study_file and
 check_inputs. Each must either be accepted with finite, well-typed options or be refused with one
-StudyError; any other exception fails, with the input that caused it."""
+StudyError; any other exception fails, with the input that caused it. A stated share must be
+accepted (MIN_ACCEPTED), so that a loader that refuses everything fails too."""
 import copy
 import json
 import math
@@ -11,9 +12,13 @@ import random
 import sys
 import tempfile
 
+from fuzz_seed import fuzz_seed
 from mrnav import study
 
 RUNS = int(sys.argv[1]) if len(sys.argv) > 1 else 100000
+# 5.2 to 5.6 % of the mutations were accepted (seeds 1 to 5, 2·10^4 runs each); the floor is about
+# half of that, far below the spread between seeds and far above a loader that refuses everything.
+MIN_ACCEPTED = 0.025
 SEED_FILE = os.path.join(os.path.dirname(__file__), "..", "..", "Data", "phantom-study.json")
 ODD = [None, True, 0, -1, 1e308, -1e308, float("nan"), float("inf"), "", "x" * 300, "Steady", "Clinical", [], {},
        [1.0], [1.0, 2.0, 3.0], [[1.0, 2.0, 3.0]], [["a", 2, 3]], 2 ** 70, 0.5, "../../etc/passwd", "phantom-mra.mha"]
@@ -54,7 +59,7 @@ def finite(value):
 def main():
     with open(SEED_FILE) as stream:
         seed = json.load(stream)
-    rng = random.Random(1)
+    rng = random.Random(fuzz_seed("study file"))
     work = tempfile.mkdtemp(prefix="mrnav-fuzz-study-")
     path = os.path.join(work, "study.json")
     os.symlink(os.path.abspath(os.path.join(os.path.dirname(SEED_FILE), "phantom-mra.mha")),
@@ -98,7 +103,11 @@ def main():
             print(f"FAIL run {run}: accepted options that are not finite: {vars(options)}\ninput: {text[:2000]}")
             return 1
         accepted += 1
-    print(f"ok   {RUNS} mutated study files: {accepted} accepted with finite options, {refused} refused "
+    if accepted < MIN_ACCEPTED * RUNS:
+        print(f"FAIL only {accepted} of {RUNS} mutated study files accepted ({accepted / RUNS:.1%}, the floor is "
+              f"{MIN_ACCEPTED:.1%}): the loader refuses files it should accept")
+        return 1
+    print(f"ok   {RUNS} mutated study files: {accepted} ({accepted / RUNS:.1%}) accepted with finite options, {refused} refused "
           "with one StudyError, no other exception")
     return 0
 

@@ -1,7 +1,9 @@
 """Runs one libFuzzer target for a bounded number of executions: first every kept regression input
-(Regressions/<target>/, the inputs that once crashed it), then a seeded run from a corpus of real
-files (the first 4 KiB of each, gzip inflated) and small synthetic ones. Fails on any crash, leak,
-hang (10 s an input) or allocation beyond 256 MB, and names the input to keep as a regression."""
+(Regressions/<target>/, the inputs that once crashed it), then a run from a corpus of real files
+(the first 4 KiB of each, gzip inflated; MRNAV_DATA_DIR's when it is there, optional here) and
+small synthetic ones, with a fresh random seed each time (printed; MRNAV_FUZZ_SEED replays it).
+Fails on any crash, leak, hang (10 s an input) or allocation beyond 256 MB, and names the input to
+keep as a regression."""
 import argparse
 import gzip
 import os
@@ -9,6 +11,8 @@ import shutil
 import subprocess
 import sys
 import tempfile
+
+from fuzz_seed import fuzz_seed
 
 SYNTHETIC = {
     ".nrrd": [b"NRRD0004\ntype: float\ndimension: 3\nsizes: 6 5 4\nspace: left-posterior-superior\n"
@@ -85,10 +89,11 @@ def main():
         corpus = os.path.join(work, "corpus")
         os.mkdir(corpus)
         found = seeds(folders, options.extensions)
-        for k, seed in enumerate(found):
+        for k, head in enumerate(found):
             with open(os.path.join(corpus, f"seed-{k}"), "wb") as stream:
-                stream.write(seed)
-        run = subprocess.run([options.fuzzer, *limits, f"-runs={options.runs}", "-max_len=4096", "-seed=1",
+                stream.write(head)
+        seed = fuzz_seed(name)
+        run = subprocess.run([options.fuzzer, *limits, f"-runs={options.runs}", "-max_len=4096", f"-seed={seed}",
                               f"-artifact_prefix={work}/", corpus], capture_output=True, text=True)
         done = [line for line in run.stderr.splitlines() if line.startswith("Done ")]
         if run.returncode != 0:
@@ -96,11 +101,11 @@ def main():
             artifacts = [f for f in os.listdir(work) if f != "corpus"]
             for artifact in artifacts:
                 shutil.copy(os.path.join(work, artifact), os.path.join(tempfile.gettempdir(), f"{name}-{artifact}"))
-            print(f"FAIL {name}: the input {', '.join(artifacts) or '(none written)'} (copied to "
+            print(f"FAIL {name} (seed {seed}): the input {', '.join(artifacts) or '(none written)'} (copied to "
                   f"{tempfile.gettempdir()}) breaks it; fix the code and keep the input in "
                   f"Testing/Fuzz/Regressions/{name}/")
             return 1
-        print(f"ok   {name}: {len(found)} seeds, {done[-1] if done else 'finished'}")
+        print(f"ok   {name}: {len(found)} corpus inputs, seed {seed}, {done[-1] if done else 'finished'}")
         return 0
     finally:
         shutil.rmtree(work, ignore_errors=True)
