@@ -2,9 +2,9 @@
 (Connect), MRNav loaded on both sides (mrnav.load_plugin), and the study's stages (mrnav.pipeline:
 reader, segmentation from the start, extraction to both outlets, PCHIP path, the simulator) run
 on the server — the segmentation spread over its two processes — on the bundled phantom and on
-VMTK's aorta.mha (when the validation data is there); the paths and the navigations equal the
-built-in session's,
-and a bad input on the server gets the filter's sentence on the client (mrnav.update).
+VMTK's aorta.mha (validation data: without it the whole test is skipped, or fails under CI);
+the paths and the navigations equal the built-in session's, and a bad input on the server gets
+the filter's sentence on the client (mrnav.update).
 Then the study command itself against the same server (`--server 127.0.0.1:PORT`): its lines,
 scenarios and verdict equal a study run in the built-in session; a --server that is not HOST:PORT
 or where no server answers gets exit 2 and one sentence."""
@@ -25,12 +25,9 @@ from paraview import simple
 from mrnav import pipeline
 
 # Image, start and targets (mm): Data/phantom-study.json's, and the aorta's of Validation.StudyAorta.
-CASES = [(mrnav.sample_path("phantom-mra.mha"), (0.0, 1.0, 0.0), ((12.2, 122.0, 16.6), (-37.0, 105.0, 7.9)))]
-AORTA = os.path.join(mrnav.data_dir(), "vmtk-aorta", "aorta.mha")
-if os.path.exists(AORTA):
-    CASES.append((AORTA, (-222.1, -175.9, 21.7), ((-234.4, -101.3, 29.0), (-210.2, -103.0, 31.7))))
-else:
-    print(f"{AORTA} is absent: the phantom alone (set MRNAV_DATA_DIR to the validation data folder)")
+CASES = [(mrnav.sample_path("phantom-mra.mha"), (0.0, 1.0, 0.0), ((12.2, 122.0, 16.6), (-37.0, 105.0, 7.9))),
+         (mt.require_data("vmtk-aorta", "aorta.mha"), (-222.1, -175.9, 21.7),
+          ((-234.4, -101.3, 29.0), (-210.2, -103.0, 31.7)))]
 RESULTS = ("Reached", "EndReason", "TimeToTarget", "RMSError", "WallContacts")
 HOST = "127.0.0.1"  # not "localhost": a minimal Debian root has no /etc/hosts to resolve it
 

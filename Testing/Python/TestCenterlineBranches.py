@@ -3,12 +3,14 @@ lines from the inlet sharing the trunk) splits into a trunk, one bifurcation and
 with VMTK's arrays; the lines that the chain extracts from the phantom's angiogram split the same
 way, their bifurcation within 2 mm of the true one and each group as long as the true one (within
 5 %); a ParaView user can extract a branch by its GroupIds; VMTK's own aorta centerlines split into
-the same four groups. Bad input: one error, empty outputs."""
+the same four groups (validation data: without it the whole test is skipped, or fails under CI).
+Bad input: one error, empty outputs."""
 import numpy as np
 
 import mrnav
 import mrnav_testing as mt
 
+VMTK_LINES = mt.require_data("vmtk-aorta", "reference", "test_vmtkcenterlines_test_idlist_centerlines.vtp")
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
 
@@ -66,14 +68,9 @@ one = simple.servermanager.Fetch(branch)
 mt.check(one.GetNumberOfCells() == 1, f"Threshold on GroupIds 2 extracts one branch ({one.GetNumberOfCells()} cells)")
 
 # VMTK's own centerlines of the aorta (RAS as written) split into the same four groups.
-import os  # noqa: E402
-reference = os.path.join(mrnav.data_dir(), "vmtk-aorta", "reference", "test_vmtkcenterlines_test_idlist_centerlines.vtp")
-if os.path.isfile(reference):
-    _, tracts, forks, groups, _ = split(simple.XMLPolyDataReader(FileName=[reference]))
-    mt.check(len(set(groups["GroupIds"])) == 4 and forks.GetNumberOfPoints() == 1,
-             f"VMTK's aorta centerlines: four groups, one fork ({sorted(set(groups['GroupIds']))})")
-else:
-    print(f"skipped VMTK's aorta centerlines: {reference} is absent")
+_, tracts, forks, groups, _ = split(simple.XMLPolyDataReader(FileName=[VMTK_LINES]))
+mt.check(len(set(groups["GroupIds"])) == 4 and forks.GetNumberOfPoints() == 1,
+         f"VMTK's aorta centerlines: four groups, one fork ({sorted(set(groups['GroupIds']))})")
 
 # Bad input: one error, empty outputs.
 bad = simple.CenterlineBranches(Input=truth, SharedTolerance=-1.0)

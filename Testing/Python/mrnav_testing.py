@@ -15,7 +15,11 @@ SKIP = 125  # CTest's SKIP_RETURN_CODE for the validation tests
 
 
 def skip(message):
-    print(f"SKIPPED: {message}")
+    """Ends the test as skipped, saying why (scripts/test.sh counts these lines); a check that
+    failed before still fails it."""
+    if _failures:
+        finish()
+    print(f"SKIPPED: {message}", flush=True)
     sys.exit(SKIP)
 
 
@@ -104,9 +108,17 @@ def picture(path):
 
 
 def require_data(*relative):
-    path = os.path.join(mrnav.data_dir(), *relative)
+    """The path of a file in the validation data folder (mrnav.data_dir()). Call it before any
+    check: without the file the whole test is skipped, or fails under CI=true, where a skipped
+    test would leave the run green with nothing validated."""
+    folder = mrnav.data_dir()
+    path = os.path.join(folder, *relative)
     if not os.path.exists(path):
-        skip(f"{path} is absent (set MRNAV_DATA_DIR to the validation data folder)")
+        why = (f"validation data not found in {folder} (MRNAV_DATA_DIR, default ../shared/data beside the "
+               f"checkout): {path} is absent")
+        if os.environ.get("CI", "").lower() in ("true", "1", "yes"):
+            raise SystemExit(f"FAILED: {why}; under CI=true missing data fails the test, not skips it")
+        skip(why)
     return path
 
 
