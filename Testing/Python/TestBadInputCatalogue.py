@@ -1,6 +1,6 @@
 """Bad input the GUI's domains forbid but scripts can still set, and inputs too large to answer
 honestly: each filter enforces the domain itself, with one error that names the property and an
-empty output, at once (no minutes of work first): negative or non-finite radii and coordinates in
+empty output, before any step of work (no progress reported first): negative or non-finite radii and coordinates in
 the Virtual Fixture Tube, a tube beyond 1 GB, a negative or NaN MeanFlowRate in the simulator and
 the Navigability Map, a negative CostPower in the Centerline Extraction, 10 000 sigma steps in the
 Vessel Segmentation, an unknown ScannerProfile, a negative FlowFraction and a PredictionHorizon
@@ -10,14 +10,13 @@ raw angiogram, a label with no background or a label of one voxel; and ParaView'
 navigation, a segmentation and an Ensemble Study."""
 import os
 import tempfile
-import time
 
 import mrnav
 import mrnav_testing as mt
 
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints  # noqa: E402
+from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
 
@@ -43,13 +42,26 @@ def line_file(name, points, radii):
     return simple.XMLPolyDataReader(FileName=[path])
 
 
+def work_steps(proxy):
+    """The progress the filter reports strictly between 0 and 1, as a list that fills while it
+    updates (its pipeline reports 0 and 1 around every update): a count of its steps of work,
+    where a time would measure the machine."""
+    steps = []
+
+    def record(caller, event):
+        if 0.0 < caller.GetProgress() < 1.0:
+            steps.append(caller.GetProgress())
+    proxy.GetClientSideObject().AddObserver(vtkCommand.ProgressEvent, record)
+    return steps
+
+
 def expect_error(what, proxy, fragment):
-    start = time.perf_counter()
+    steps = work_steps(proxy)
     data, errors = mrnav.update(proxy)
-    seconds = time.perf_counter() - start
     points = data.GetNumberOfPoints() if hasattr(data, "GetNumberOfPoints") else data.GetNumberOfRows()
-    mt.check(len(errors) == 1 and fragment in errors[0] and points == 0 and seconds < 10,
-             f"{what}: one error naming '{fragment}', an empty output, at once ({errors}, {seconds:.1f} s)")
+    mt.check(len(errors) == 1 and fragment in errors[0] and points == 0 and not steps,
+             f"{what}: one error naming '{fragment}', an empty output, before any step of work "
+             f"({errors}, {len(steps)} progress steps)")
 
 
 straight = [(float(i), 0.0, 0.0) for i in range(20)]
@@ -157,22 +169,19 @@ for what, proxy, fragment in (
 
 # ParaView's abort (vtkAlgorithm::AbortExecute, set here from a progress observer as a client
 # would) ends long work at its next progress step, with an empty output and one message.
-from vtkmodules.vtkCommonCore import vtkCommand  # noqa: E402
-
-
 def aborted(what, proxy, fragment):
     def stop(caller, event):
         if caller.GetProgress() > 0.0:
             caller.SetAbortExecute(1)
+    steps = work_steps(proxy)
     proxy.GetClientSideObject().AddObserver(vtkCommand.ProgressEvent, stop)
-    warnings, start = [], time.perf_counter()
+    warnings = []
     data, errors = mrnav.update(proxy, warnings)
-    seconds = time.perf_counter() - start
     points = data.GetNumberOfPoints() if hasattr(data, "GetNumberOfPoints") else data.GetNumberOfRows()
     messages = errors + warnings
-    mt.check(points == 0 and len(messages) == 1 and fragment in messages[0] and seconds < 5,
+    mt.check(points == 0 and len(messages) == 1 and fragment in messages[0] and len(steps) == 1,
              f"{what}: aborted at its first progress step, an empty output, one message naming '{fragment}' "
-             f"({messages}, {points} points, {seconds:.1f} s)")
+             f"({messages}, {points} points, {len(steps)} progress steps)")
 
 
 aborted("a 1000 s navigation", simple.MRbotNavigationSimulator(

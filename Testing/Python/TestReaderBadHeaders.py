@@ -1,14 +1,14 @@
 """The Medical Image Reader on corrupt NIfTI headers and compressed MetaImage data. ITK hands a NIfTI header's orientation to
 vnl, which aborts the whole process on a non-finite sform (File > Open would kill ParaView) and
 loops for ever in its SVD on an absurd one: each such header is refused first, in one error that
-names the field, with an empty output, in a second. A sound header (plain and gzipped) reads; one with NaN or infinite voxels reads with a warning
+names the field, with an empty output, and no hang. A sound header (plain and gzipped) reads; one with NaN or infinite voxels reads with a warning
 that counts them (ITK sets them to 0)."""
 import gzip
 import os
+import resource
 import struct
 import sys
 import tempfile
-import time
 
 import numpy as np
 
@@ -56,21 +56,21 @@ SCRIPT = ("import sys; sys.path[:0] = {path!r}; import mrnav; mrnav.load_plugin(
 
 
 def read(path):
-    """Reads in a process of its own (an abort would end only it): exit code, errors, stdout, seconds."""
-    start = time.perf_counter()
+    """Reads in a process of its own (an abort would end only it): the run and its errors. The
+    timeout guards against a hang (vnl's endless SVD): a read takes 2 to 3 s."""
     run = mt.pvpython("-c", SCRIPT.format(path=sys.path[:3], name=path), timeout=60)
     errors = [line for line in run.stderr.splitlines() if "MedicalImageReader:" in line]
-    return run, errors, time.perf_counter() - start
+    return run, errors
 
 
 for gz in (False, True):
-    run, errors, _ = read(nifti("sound", gz=gz))
+    run, errors = read(nifti("sound", gz=gz))
     mt.check(run.returncode == 0 and not errors and f"POINTS {np.prod(SHAPE)}" in run.stdout,
              f"a sound NIfTI{' (gzipped)' if gz else ''} reads ({run.returncode}, {run.stdout[-200:]}, {run.stderr[-300:]})")
 
 # NaN and infinite voxels: ITK's NIfTI reader sets them to 0, so the reader says how many there were.
 for gz in (False, True):
-    run, errors, _ = read(nifti("nan-voxels", gz=gz, voxels={7: float("nan"), 9: float("inf")}))
+    run, errors = read(nifti("nan-voxels", gz=gz, voxels={7: float("nan"), 9: float("inf")}))
     mt.check(run.returncode == 0 and f"POINTS {np.prod(SHAPE)}" in run.stdout and len(errors) == 1 and
              "holds 2 NaN or infinite voxels" in errors[0],
              f"NaN and infinite voxels{' (gzipped)' if gz else ''} are read and said ({errors}, {run.stderr[-300:]})")
@@ -90,10 +90,9 @@ cases = [("NaN in the sform", dict(srow_x=[nan, 0, 0, 0]), "srow_x[0]"),
          ("a file shorter than a header", dict(truncate=100), "too short")]
 for what, fields, fragment in cases:
     gz = fields.pop("gz", False)
-    run, errors, seconds = read(nifti(what.replace(" ", "-").replace(",", ""), gz=gz, **fields))
-    mt.check(run.returncode == 0 and len(errors) == 1 and fragment in errors[0] and "POINTS 0" in run.stdout
-             and seconds < 10, f"{what}: one error naming '{fragment}', an empty output, no crash, within 10 s "
-             f"(exit {run.returncode}, {errors}, {seconds:.1f} s)")
+    run, errors = read(nifti(what.replace(" ", "-").replace(",", ""), gz=gz, **fields))
+    mt.check(run.returncode == 0 and len(errors) == 1 and fragment in errors[0] and "POINTS 0" in run.stdout,
+             f"{what}: one error naming '{fragment}', an empty output, no crash (exit {run.returncode}, {errors})")
 
 # Compressed MetaImages whose data does not inflate to the declared size: MetaIO said so only on
 # its console and returned an image of zeros or garbage.
@@ -110,13 +109,13 @@ def metaimage(name, block, size=None):
 
 
 voxels = np.arange(np.prod(SHAPE), dtype="<f4").tobytes()
-run, errors, _ = read(metaimage("sound", zlib.compress(voxels)))
+run, errors = read(metaimage("sound", zlib.compress(voxels)))
 mt.check(run.returncode == 0 and not errors and f"POINTS {np.prod(SHAPE)}" in run.stdout,
          f"a sound compressed MetaImage reads ({run.returncode}, {run.stderr[-300:]})")
 for what, path, fragment in (("junk instead of zlib data", metaimage("junk", bytes(range(256)) * 3), "not zlib data"),
                              ("a cut zlib stream", metaimage("cut", zlib.compress(voxels)[:-40]), "inflates to"),
                              ("fewer voxels than declared", metaimage("few", zlib.compress(voxels[:-16])), "inflates to")):
-    run, errors, seconds = read(path)
+    run, errors = read(path)
     mt.check(run.returncode == 0 and len(errors) == 1 and fragment in errors[0] and "POINTS 0" in run.stdout,
              f"{what}: one error naming '{fragment}', an empty output (exit {run.returncode}, {errors})")
 
@@ -203,9 +202,7 @@ warned = [  # (what, path, the fragment its one warning must hold)
 ]
 sound = [nifti("sound-batch"), nrrd("sound", [space, frame, "space origin: (-10,20,5)"]),
          plain_metaimage("sound")]
-start = time.perf_counter()
 results = read_many([p for _, p, _ in refused + warned] + sound)
-seconds = time.perf_counter() - start
 for what, path, fragment in refused:
     points, _, messages = results.get(path, (None, None, []))
     mt.check(points == 0 and len(messages) == 1 and fragment in messages[0],
@@ -220,7 +217,6 @@ for path in sound:
 mt.check(results[warned[0][1]][1] == results[sound[0]][1],
          f"where qform and sform disagree, the image lies where its sform says, as ITK reads it "
          f"({results[warned[0][1]][1]} vs {results[sound[0]][1]})")
-mt.check(seconds < 10 + 2 * len(results), f"{len(results)} files checked in {seconds:.1f} s")
 
 # A memory budget for what an image takes once read: an 800^3 float MetaImage (a few hundred
 # bytes of zlib data would inflate to 2 GB, and reading it took 4.3 GB) is refused before any
@@ -231,12 +227,15 @@ with open(huge, "wb") as stream:
     stream.write(("ObjectType = Image\nNDims = 3\nDimSize = 800 800 800\nElementType = MET_FLOAT\n"
                   f"CompressedData = True\nCompressedDataSize = {len(block)}\nElementDataFile = LOCAL\n").encode()
                  + block)
-start = time.perf_counter()
 results = read_many([huge, sound[2]], env=dict(os.environ, MRNAV_MEMORY_BUDGET_GB="1"))
 points, _, messages = results.get(huge, (None, None, []))
 mt.check(points == 0 and len(messages) == 1 and "memory budget of 1 GB" in messages[0] and
-         "MRNAV_MEMORY_BUDGET_GB" in messages[0] and time.perf_counter() - start < 20,
+         "MRNAV_MEMORY_BUDGET_GB" in messages[0],
          f"an 800^3 image beyond a 1 GB budget is refused, naming the budget and its variable ({points}, {messages})")
+# Refused before inflating: no process of this test (the largest child's peak, which getrusage
+# keeps) grew past the budget, as inflating the 2 GB of voxels would (a pvpython takes 0.4 GB).
+peak_gb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 2 ** 20
+mt.check(peak_gb < 1.0, f"the reading process kept within the 1 GB budget (peak {peak_gb:.2f} GB)")
 mt.check(results.get(sound[2], [None])[0] == 120, "a small image reads within the same budget")
 
 import shutil  # noqa: E402
