@@ -65,9 +65,17 @@ FlowWaveform MakeFlowWaveform(
   {
     throw std::invalid_argument("MeanFlowRate must be a finite flow >= 0 ml/s.");
   }
-  if (!(duration > 0.0) || !(interval > 0.0) || !std::isfinite(duration) || duration / interval > 1e7)
+  if (!FlowRateOutOfBounds(meanFlowRate).empty())
   {
-    throw std::invalid_argument("Duration and SampleInterval must be > 0 s, with at most 1e7 samples.");
+    throw std::invalid_argument("MeanFlowRate is " + FlowRateOutOfBounds(meanFlowRate) + ".");
+  }
+  // An interval longer than the duration would leave one sample (an infinite one, a NaN time).
+  if (!(duration > 0.0) || !(interval > 0.0) || !std::isfinite(duration) || !(interval <= duration) ||
+    duration / interval > 1e7)
+  {
+    throw std::invalid_argument("Duration and SampleInterval must be finite and > 0 s, the interval at most "
+                                "the duration, with at most 1e7 "
+                                "samples.");
   }
   const bool pulsatile = preset == FlowPreset::Normal || preset == FlowPreset::Tachycardia;
   if (pulsatile && !(heartRate >= 20.0 && heartRate <= 250.0))
@@ -91,6 +99,11 @@ FlowWaveform MakeFlowWaveform(
       const double phase = t - std::floor(t / period) * period;
       shape.Evaluate(shape.FindInterval(phase), phase, 0, &q);
       q *= meanFlowRate / mean;
+    }
+    if (!FlowRateOutOfBounds(q).empty())
+    {
+      throw std::invalid_argument(
+        "MeanFlowRate " + std::to_string(meanFlowRate) + " ml/s peaks at " + FlowRateOutOfBounds(q) + ".");
     }
     waveform.Time.push_back(t);
     waveform.FlowRate.push_back(q);
@@ -122,6 +135,10 @@ PeriodicFlow::PeriodicFlow(double constantFlowRate)
     throw std::invalid_argument(
       "MeanFlowRate must be a finite flow >= 0 ml/s (FlowDirection -1 reverses it).");
   }
+  if (!FlowRateOutOfBounds(constantFlowRate).empty())
+  {
+    throw std::invalid_argument("MeanFlowRate is " + FlowRateOutOfBounds(constantFlowRate) + ".");
+  }
 }
 
 PeriodicFlow::PeriodicFlow(const FlowWaveform& waveform, double period)
@@ -139,6 +156,11 @@ PeriodicFlow::PeriodicFlow(const FlowWaveform& waveform, double period)
     {
       throw std::invalid_argument("the flow waveform's sample " + std::to_string(i) +
         " has a NaN, or a time that does not increase; sort and clean the table.");
+    }
+    if (!FlowRateOutOfBounds(this->Flow[i]).empty())
+    {
+      throw std::invalid_argument("the flow waveform's sample " + std::to_string(i) + " is " +
+        FlowRateOutOfBounds(this->Flow[i]) + ".");
     }
   }
   const double span = this->Time.back() - this->Time.front();

@@ -22,6 +22,18 @@ double MillilitresPerSecondPer(FlowUnit unit)
   }
 }
 
+std::string FlowRateOutOfBounds(double flowRate)
+{
+  if (std::isfinite(flowRate) && std::abs(flowRate) <= MaximumFlowRate)
+  {
+    return "";
+  }
+  std::ostringstream s;
+  s << flowRate << " ml/s, beyond the bound of " << MaximumFlowRate
+    << " ml/s (1 m3/s; the aorta peaks near 500 ml/s): check the value and its unit";
+  return s.str();
+}
+
 FlowWaveform ReadFlowWaveform(std::istream& stream, FlowUnit unit)
 {
   const double scale = MillilitresPerSecondPer(unit);
@@ -66,6 +78,11 @@ FlowWaveform ReadFlowWaveform(std::istream& stream, FlowUnit unit)
     if (!std::isfinite(values[0]) || !std::isfinite(values[1]))
     {
       fail("NaN or infinite value; every time and flow must be finite.");
+    }
+    const std::string beyond = FlowRateOutOfBounds(values[1] * scale);
+    if (!beyond.empty())
+    {
+      fail("the flow is " + beyond + " (FlowUnit).");
     }
     if (!waveform.Time.empty() && !(values[0] > waveform.Time.back()))
     {

@@ -30,11 +30,20 @@ struct FlowWaveform
 };
 
 /// Parses a table; throws std::invalid_argument naming the line and the fix when a line is not
-/// two finite numbers, times do not increase, fewer than two samples are found, or the table
-/// holds more than MaximumWaveformSamples rows.
+/// two finite numbers, a flow exceeds MaximumFlowRate, times do not increase, fewer than two
+/// samples are found, or the table holds more than MaximumWaveformSamples rows.
 FlowWaveform ReadFlowWaveform(std::istream& stream, FlowUnit unit);
 
 constexpr std::size_t MaximumWaveformSamples = 10000000;
+
+/// The largest |flow| (ml/s) a waveform or a mean may hold: 1 m3/s, two thousand times the
+/// aorta's systolic peak (about 500 ml/s). Anything larger is a wrong unit or a damaged value,
+/// and near the double's limit the model's speeds and drag would overflow to inf and NaN.
+constexpr double MaximumFlowRate = 1e6;
+
+/// "" when `flowRate` (ml/s) is finite and within MaximumFlowRate; else a phrase naming the value
+/// and the bound, for the caller to prefix with where the value came from.
+std::string FlowRateOutOfBounds(double flowRate);
 
 /// Reads a table file: throws std::invalid_argument when it is missing, larger than
 /// MaximumWaveformFileSize (a waveform table is small), or not a valid table (the message then

@@ -1,8 +1,10 @@
 // Unit tests of the VTK-free waveform table parser.
+#include "BloodFlow.h"
 #include "FlowWaveform.h"
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -56,5 +58,49 @@ TEST(FlowWaveform, BadTablesNameTheLine)
   ExpectError("0 1\n1 2e\n", "'2e' is not a number");
   ExpectError("0 1\n1 inf\n", "line 2: NaN or infinite");
   ExpectError("0 1\n0 2\n", "line 2: time 0.000000 s does not increase");
+}
+
+TEST(FlowWaveform, FlowsBeyondTheBoundNameTheLineTheValueAndTheBound)
+{
+  ExpectError(
+    "0 1e308\n0.5 -1e308\n1 1.7e308\n", "line 1: the flow is 1e+308 ml/s, beyond the bound of 1e+06");
+  ExpectError("0 1\n0.5 -1.5e6\n", "line 2: the flow is -1.5e+06 ml/s");
+  EXPECT_NO_THROW(Parse("0 1e6\n1 -1e6\n")); // the bound itself is a flow
+  try
+  {
+    Parse("0 1\n1 2\n", mrnav::FlowUnit::CubicMetresPerSecond); // 2 m3/s: 2e6 ml/s
+    FAIL() << "2 m3/s was read";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("line 2: the flow is 2e+06 ml/s"), std::string::npos) << e.what();
+  }
+}
+
+void ExpectFlowError(const std::function<void()>& make, const std::string& fragment)
+{
+  try
+  {
+    make();
+    FAIL() << "expected an error with '" << fragment << "'";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(FlowWaveform, TheFlowModelRefusesFlowsBeyondTheBound)
+{
+  ExpectFlowError([] { mrnav::PeriodicFlow(2e6); }, "MeanFlowRate is 2e+06 ml/s, beyond the bound of 1e+06");
+  const mrnav::FlowWaveform table{ { 0.0, 0.5, 1.0 }, { 0.0, -1e308, 1.7e308 } };
+  ExpectFlowError([&] { mrnav::PeriodicFlow flow(table); }, "sample 1 is -1e+308 ml/s, beyond the bound");
+  ExpectFlowError([] { mrnav::MakeFlowWaveform(mrnav::FlowPreset::Steady, 0.0, 2e6, 1.0, 0.01); },
+    "MeanFlowRate is 2e+06 ml/s");
+  // A mean inside the bound whose systolic peak (about twice the mean) is not.
+  ExpectFlowError(
+    [] { mrnav::MakeFlowWaveform(mrnav::FlowPreset::Normal, 70.0, 9e5, 1.0, 0.01); }, "peaks at");
+  const mrnav::PeriodicFlow bound(mrnav::FlowWaveform{ { 0.0, 1.0 }, { -1e6, 1e6 } });
+  EXPECT_DOUBLE_EQ(bound.At(0.5), 0.0);
 }
 } // namespace
