@@ -13,9 +13,9 @@
         CleanArrivalProbability, PredictedTimeToTarget (s) and PredictedRMSError (mm) with their
         Ranges (the spread models' factor either side), CleanArrivalContributions (each feature's
         share of the log-odds: what limits the path), LimitedMostBy (the feature of the lowest
-        share) and NavigationFeatures. Conditions outside the
-        training ranges, or options the training kept at their defaults, are refused with an error
-        that names them; the output then holds only the field data OutsideTrainingRanges and
+        share) and NavigationFeatures. Conditions or path features (length, curvature, torsion,
+        lumen) outside the training ranges, or options the training kept at their defaults, are
+        refused with an error that names them (simulate such a path instead); the output then holds only the field data OutsideTrainingRanges and
         OutsideTrainingRangesBy. Path Index is not used: every line is predicted.
       </Documentation>
       <DoubleVectorProperty name="TrackingPeriod" label="Tracking Period" command="SetTrackingPeriod" number_of_elements="1" default_values="0.1">

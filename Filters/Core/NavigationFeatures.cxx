@@ -70,6 +70,34 @@ std::pair<double, double> Torsion(const NavigationPath& path)
 }
 } // namespace
 
+std::vector<double> NavigationPathFeatures(const NavigationPath& path)
+{
+  const std::size_t n = path.NumberOfPoints();
+  double maxCurvature = 0.0, turning = 0.0;
+  std::vector<double> radius(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    radius[i] = path.RadiusAt(i);
+    maxCurvature = std::max(maxCurvature, path.CurvatureAt(i));
+    if (i + 1 < n)
+    {
+      turning +=
+        0.5 * (path.CurvatureAt(i) + path.CurvatureAt(i + 1)) * (path.AbscissaAt(i + 1) - path.AbscissaAt(i));
+    }
+  }
+  const double length = path.Length();
+  const double chord = (path.PointAt(n - 1) - path.PointAt(0)).norm();
+  const double minRadius = *std::min_element(radius.begin(), radius.end());
+  const double median = Median(radius);
+  const auto [maxTorsion, meanTorsion] = Torsion(path);
+  std::vector<double> row(NavigationFeatureNames().size(), std::numeric_limits<double>::quiet_NaN());
+  const std::vector<double> geometry = { length * 1e3, chord > 0.0 ? length / chord : 1e3,
+    maxCurvature * 1e-3, turning / std::max(length, 1e-12) * 1e-3, turning, maxTorsion * 1e-3,
+    meanTorsion * 1e-3, minRadius * 1e3, median * 1e3, 1.0 - minRadius / median };
+  std::copy(geometry.begin(), geometry.end(), row.begin());
+  return row;
+}
+
 std::vector<double> NavigationFeatures(
   const NavigationPath& path, const PeriodicFlow& fullFlow, const NavigationOptions& o)
 {
@@ -79,19 +107,14 @@ std::vector<double> NavigationFeatures(
   const std::size_t n = path.NumberOfPoints();
   const double delay = o.TrackingPeriod + o.TrackingLatency + o.GradientUpdatePeriod;
 
-  double maxCurvature = 0.0, turning = 0.0, minRadius = std::numeric_limits<double>::infinity();
   double brakingTurn = 0.0, brakingTurnIntegral = 0.0, hardBend = 0.0, flowRise = 0.0, peakAxial = 0.0,
          gravityAcross = 0.0;
   double required = 0.0, margin = std::numeric_limits<double>::infinity(), plannedTime = 0.0;
   std::size_t swept = 0, notNavigable = 0;
-  std::vector<double> radius(n);
   for (std::size_t i = 0; i < n; ++i)
   {
     const double kappa = path.CurvatureAt(i), R = path.RadiusAt(i);
     const double axial = std::abs(model.AxialVelocity(flow.Peak(), R));
-    radius[i] = R;
-    maxCurvature = std::max(maxCurvature, kappa);
-    minRadius = std::min(minRadius, R);
     peakAxial = std::max(peakAxial, axial);
     brakingTurn = std::max(brakingTurn, kappa * axial * delay);
     const Vector3 t = path.TangentAt(i);
@@ -104,7 +127,6 @@ std::vector<double> NavigationFeatures(
     if (i + 1 < n)
     {
       const double ds = path.AbscissaAt(i + 1) - path.AbscissaAt(i);
-      turning += 0.5 * (kappa + path.CurvatureAt(i + 1)) * ds;
       brakingTurnIntegral += kappa * axial * delay * ds;
       hardBend += kappa * axial * delay > 2.0 ? ds : 0.0; // half the plan's braking bound
       plannedTime += ds / std::max(0.5 * (map[i].SetpointSpeed + map[i + 1].SetpointSpeed), 1e-9);
@@ -113,22 +135,22 @@ std::vector<double> NavigationFeatures(
     }
   }
   const double length = path.Length();
-  const double chord = (path.PointAt(n - 1) - path.PointAt(0)).norm();
-  const double median = Median(radius);
   const double heartRate = flow.Steady() ? 0.0 : 60.0 / flow.Period();
-  const auto [maxTorsion, meanTorsion] = Torsion(path);
   // The ramp from zero to full scale as the safety mode plans it: how the IEC limits slow the
   // gradient's answer (the slew rate's alone when no mode is asked for).
   const double fullRamp =
     ShortestSafeRamp(o.MaxGradient.minCoeff(), o.MaxSlewRate, o.RampSafety, o.SafetyDistance);
-  return { length * 1e3, chord > 0.0 ? length / chord : 1e3, maxCurvature * 1e-3,
-    turning / std::max(length, 1e-12) * 1e-3, turning, maxTorsion * 1e-3, meanTorsion * 1e-3, minRadius * 1e3,
-    median * 1e3, 1.0 - minRadius / median, model.Corridor(minRadius) * 1e3, flow.Mean(),
+  std::vector<double> row = NavigationPathFeatures(path);
+  const std::vector<std::string>& names = NavigationFeatureNames();
+  const double minRadius = row[std::find(names.begin(), names.end(), "MinRadiusMm") - names.begin()] * 1e-3;
+  const std::vector<double> conditions = { model.Corridor(minRadius) * 1e3, flow.Mean(),
     flow.Mean() > 0.0 ? flow.Peak() / flow.Mean() : 1.0, heartRate, peakAxial * 1e3, brakingTurn,
     brakingTurnIntegral / std::max(length, 1e-12), hardBend * 1e3, flowRise, o.TrackingPeriod,
     o.TrackingNoise * 1e3, o.Sphere.Radius * 1e3, o.MaxGradient.minCoeff() * 1e3, o.MaxSlewRate,
     fullRamp * 1e3, gravityAcross / n, required * 1e3, margin * 1e3, double(swept) / n,
     double(notNavigable) / n, plannedTime };
+  std::copy(conditions.begin(), conditions.end(), row.begin() + PathFeatureCount);
+  return row;
 }
 
 std::string UntrainedOptions(const NavigationOptions& o)
@@ -138,7 +160,8 @@ std::string UntrainedOptions(const NavigationOptions& o)
   auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
   const std::vector<std::pair<const char*, bool>> kept = {
     { "ControllerMode", o.Controller == d.Controller },
-    { "ReleaseTiming", o.Release == d.Release && same(o.ReleasePhase, d.ReleasePhase) },
+    { "ReleaseTiming", o.Release == d.Release },
+    { "ReleasePhase", same(o.ReleasePhase, d.ReleasePhase) },
     { "TrackingLatency", same(o.TrackingLatency, d.TrackingLatency) },
     { "GradientUpdatePeriod", same(o.GradientUpdatePeriod, d.GradientUpdatePeriod) },
     { "PropulsionDutyCycle", same(o.PropulsionDutyCycle, d.PropulsionDutyCycle) },

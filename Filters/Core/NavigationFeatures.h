@@ -23,6 +23,14 @@ namespace mrnav
 /// The names of the features, in the order NavigationFeatures returns them (units in the name).
 const std::vector<std::string>& NavigationFeatureNames();
 
+/// How many of the features lead the list that are the path's alone (LengthMm to StenosisDepth).
+constexpr std::size_t PathFeatureCount = 10;
+
+/// The path's own features (its geometry and lumen), under no conditions: a row of every
+/// feature with those first and NaN for the rest. No options to check, so a path can be judged
+/// before conditions that it may fail too (a sphere wider than its lumen).
+std::vector<double> NavigationPathFeatures(const NavigationPath& path);
+
 /// The features of `path` in `flow` (times options.FlowFraction) under `options` (the heart
 /// rate is the flow's: 60 / its period, 0 when steady). Throws std::invalid_argument as
 /// SimulateNavigation does.

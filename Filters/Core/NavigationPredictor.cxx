@@ -101,20 +101,31 @@ NavigationPredictor::NavigationPredictor(const std::string& directory)
         "scripts/train-predictor.sh.");
     }
   }
-  std::istringstream ranges(Attribute(this->Models->Handles[0], "mrnav_condition_ranges"));
-  for (std::string entry; std::getline(ranges, entry, ';');)
+  // The conditions' ranges, then the path's (its length, curvature, torsion, lumen): the trees
+  // answer a query beyond either as their nearest leaf, so both are refused alike.
+  for (const char* key : { "mrnav_condition_ranges", "mrnav_path_ranges" })
   {
-    Range r;
-    std::istringstream fields(entry);
-    fields >> r.Name >> r.Low >> r.High;
-    const auto it = std::find(names.begin(), names.end(), r.Name);
-    if (!fields || it == names.end() || !(r.Low <= r.High))
+    const std::string attribute = Attribute(this->Models->Handles[0], key);
+    if (attribute.empty())
     {
-      throw std::invalid_argument(directory + "/CleanArrival.json has a damaged condition range '" + entry +
-        "': retrain with scripts/train-predictor.sh.");
+      throw std::invalid_argument(directory + "/CleanArrival.json records no " + key +
+        " (a model of an earlier MRNav): retrain with scripts/train-predictor.sh.");
     }
-    r.Index = static_cast<std::size_t>(it - names.begin());
-    this->Ranges.push_back(r);
+    std::istringstream ranges(attribute);
+    for (std::string entry; std::getline(ranges, entry, ';');)
+    {
+      Range r;
+      std::istringstream fields(entry);
+      fields >> r.Name >> r.Low >> r.High;
+      const auto it = std::find(names.begin(), names.end(), r.Name);
+      if (!fields || it == names.end() || !(r.Low <= r.High))
+      {
+        throw std::invalid_argument(directory + "/CleanArrival.json has a damaged training range '" + entry +
+          "' in " + key + ": retrain with scripts/train-predictor.sh.");
+      }
+      r.Index = static_cast<std::size_t>(it - names.begin());
+      this->Ranges.push_back(r);
+    }
   }
 }
 
@@ -123,11 +134,26 @@ NavigationPredictor::~NavigationPredictor() = default;
 std::string NavigationPredictor::OutsideTrainingRanges(
   const std::vector<double>& features, double* excess) const
 {
+  return this->Outside(features, excess, false);
+}
+
+std::string NavigationPredictor::OutsideTrainingRanges(const NavigationPath& path, double* excess) const
+{
+  return this->Outside(NavigationPathFeatures(path), excess, true); // NaN: a feature of the conditions
+}
+
+std::string NavigationPredictor::Outside(
+  const std::vector<double>& features, double* excess, bool skipUnknown) const
+{
   std::ostringstream s;
   double largest = 0.0;
   for (const Range& r : this->Ranges)
   {
     const double v = features.at(r.Index);
+    if (skipUnknown && std::isnan(v))
+    {
+      continue;
+    }
     const double slack = 1e-9 * std::max(1.0, std::abs(r.High - r.Low));
     if (v < r.Low - slack || v > r.High + slack || !std::isfinite(v))
     {

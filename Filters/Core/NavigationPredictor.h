@@ -6,7 +6,7 @@
 // contact and no corridor violation), TimeToTarget and RMSError (the log of the time over the
 // features' PlannedTimeS, the speed plan's own time, and log mm, fitted on the runs that arrive)
 // and their Spread models (the absolute error of those in log units, fitted on folds they did not
-// see). Each booster carries its role and the conditions' training ranges
+// see). Each booster carries its role, the conditions' and the path features' training ranges
 // as attributes, and the feature names of NavigationFeatureNames().
 #pragma once
 
@@ -16,6 +16,7 @@
 
 namespace mrnav
 {
+class NavigationPath;
 
 struct NavigationPrediction
 {
@@ -40,10 +41,13 @@ public:
   NavigationPredictor(const NavigationPredictor&) = delete;
   NavigationPredictor& operator=(const NavigationPredictor&) = delete;
 
-  /// Where the conditions of `features` lie outside the training ranges: "" inside; else one
-  /// sentence naming each condition outside, its value and its range. `excess` (if given) is the
-  /// largest distance outside, as a share of that condition's range.
+  /// Where the conditions or the path features of `features` lie outside the training ranges: ""
+  /// inside; else one sentence naming each feature outside, its value and its range. `excess` (if
+  /// given) is the largest distance outside, as a share of that feature's range.
   std::string OutsideTrainingRanges(const std::vector<double>& features, double* excess = nullptr) const;
+  /// The same for the path's own features alone (NavigationPathFeatures): a path can be judged
+  /// before the options are checked, which it may fail too (a 0.1 mm lumen, narrower than any sphere).
+  std::string OutsideTrainingRanges(const NavigationPath& path, double* excess = nullptr) const;
 
   /// One prediction per row of features (NavigationFeatures), with the contributions if asked
   /// (XGBoost's TreeSHAP: about 30 times the cost of the predictions themselves). Throws
@@ -61,6 +65,7 @@ private:
     double Low, High;
   };
   std::vector<Range> Ranges;
+  std::string Outside(const std::vector<double>& features, double* excess, bool skipUnknown) const;
 };
 
 } // namespace mrnav

@@ -91,16 +91,22 @@ int vtkMRNavNavigationPredictor::RequestData(
     for (vtkIdType line = 0; line < std::max<vtkIdType>(lines, 1); ++line)
     {
       const mrnav::NavigationPath path = mrnav::ReadNavigationPath(this, input, static_cast<int>(line));
-      features.push_back(mrnav::NavigationFeatures(path, flow, o));
+      // The path alone first: one outside the training is refused as such, before the options'
+      // checks that it may fail too (no trained sphere fits a 0.1 mm lumen).
       double excess = 0.0;
-      const std::string outside = model.OutsideTrainingRanges(features.back(), &excess);
+      std::string outside = model.OutsideTrainingRanges(path, &excess);
+      if (outside.empty())
+      {
+        features.push_back(mrnav::NavigationFeatures(path, flow, o));
+        outside = model.OutsideTrainingRanges(features.back(), &excess);
+      }
       if (!outside.empty())
       {
         mrnav::AddFieldText(output->GetFieldData(), "OutsideTrainingRanges", outside);
         mrnav::AddFieldValue(output->GetFieldData(), "OutsideTrainingRangesBy", excess);
         throw std::invalid_argument("line " + std::to_string(line) + ": " + outside +
-          "; the model would extrapolate. Bring the conditions inside, or retrain over wider ranges "
-          "(scripts/train-predictor.sh).");
+          "; the model would extrapolate. Bring the conditions and the path inside, simulate it with the "
+          "MRbot Navigation Simulator, or retrain over wider ranges (scripts/train-predictor.sh).");
       }
       this->UpdateProgress(0.9 * (line + 1) / std::max<vtkIdType>(lines, 1));
     }

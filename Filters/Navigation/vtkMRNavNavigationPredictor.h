@@ -13,8 +13,9 @@
  * and PredictedRMSError (mm), each with a Range (low, high: the prediction divided and multiplied
  * by its spread model's factor), CleanArrivalContributions (XGBoost's contribution of each
  * feature, and the bias, to the log-odds of a clean arrival: what limits the path) and
- * NavigationFeatures (the inputs, named per component). Conditions outside the model's training
- * ranges are refused with an error naming them, and the output then holds only the field data
+ * NavigationFeatures (the inputs, named per component). Conditions or path features (length,
+ * curvature, torsion, lumen) outside the model's training ranges are refused with an error
+ * naming them, and the output then holds only the field data
  * OutsideTrainingRanges (the sentence) and OutsideTrainingRangesBy (the largest excess as a
  * share of its range). The model is mrnav::NavigationPredictor.
  */

@@ -3,15 +3,19 @@ MRNavTrainingSet and validates them on sets it never saw.
 
     python3 train_predictor.py --training T.csv --validation V.csv --out DIR [--seed 1] [--rounds 100]
                                [--held-out-family branch]
+    python3 train_predictor.py --record-ranges --training T.csv --out DIR
 
 Writes to DIR: CleanArrival.json (binary:logistic, the probability of a clean arrival),
 TimeToTarget.json and RMSError.json (regressions of the log of the time over the speed plan's
 PlannedTimeS and of the log RMS error on the runs that arrive), TimeToTargetSpread.json and
 RMSErrorSpread.json (the absolute error of those on folds they were not fitted on: the
-uncertainty the filter reports), card.json (the feature names, the conditions' training ranges,
-the hyper-parameters, the set's size and seeds, the validation report) and calibration.png. The
+uncertainty the filter reports), card.json (the feature names, the conditions' and the path
+features' training ranges, the hyper-parameters, the set's size and seeds, the validation report) and calibration.png. The
 held-out family is left out of training entirely; the validation set's seeds are not the
 training set's, and its real family holds the real vessels' blocks that training never saw.
+--record-ranges writes only the training ranges of T.csv into the model already in DIR (its
+boosters' attributes and card.json), leaving its trees as they are: for a model trained before a
+range was recorded.
 Deterministic for a given seed: one thread, exact trees.
 """
 import argparse
@@ -27,10 +31,16 @@ import xgboost as xgb
 CONDITIONS = ["MeanFlowMlPerS", "Pulsatility", "HeartRateBpm", "TrackingPeriodS", "TrackingNoiseMm",
               "SphereRadiusMm", "MaxGradientMTPerM", "MaxSlewRateTPerMPerS", "FullRampMs",
               "GravityAcrossMPerS2"]
+# The path's own features: a path outside the span the training saw (a 40 mm lumen, a 10 m path)
+# is refused too, as trees would answer it as their nearest leaf.
+PATH = ["LengthMm", "Tortuosity", "MaxCurvaturePerMm", "MeanCurvaturePerMm", "TotalTurningRad",
+        "MaxTorsionPerMm", "MeanTorsionPerMm", "MinRadiusMm", "MedianRadiusMm", "StenosisDepth",
+        "TightestCorridorMm"]
 OUTCOMES = ["Clean", "Reached", "TimeToTargetS", "RMSErrorMm", "MaxErrorMm", "PeakDbDtTPerS",
             "CompliantNormal"]
 REAL = "real"  # the family of real vessels' blocks (mrnav_real_vessels.py): held-out blocks in validation
 PLANNED = "PlannedTimeS"  # TimeToTarget.json predicts log(time / this feature)
+ROLES = ["CleanArrival", "TimeToTarget", "TimeToTargetSpread", "RMSError", "RMSErrorSpread"]
 
 
 def read(path):
@@ -115,16 +125,70 @@ def report(models, names, X, Y):
             "calibration": calibration}, probability
 
 
+def training_ranges(names, Xt, drawn):
+    """The conditions' ranges: those they were drawn from; those that follow from the draws (the
+    flow's pulsatility and heart rate, the safety mode's full-scale ramp) as the training set spans
+    them, 1 % wider: the same preset sampled at another interval peaks up to 0.2 % higher. The
+    path features' ranges: as the training set spans them, 1 % of the span wider (so that a
+    straight path, whose curvature is 0, is inside when the training reached 1e-6 /mm)."""
+    def spanned(n, relative):
+        column = Xt[:, names.index(n)]
+        low, high = float(column.min()), float(column.max())
+        if relative:
+            return [low - 0.01 * (high - low), high + 0.01 * (high - low)]
+        return [low - 0.01 * abs(low), high + 0.01 * abs(high)]
+    return {n: drawn.get(n) or spanned(n, False) for n in CONDITIONS}, {n: spanned(n, True) for n in PATH}
+
+
+def label(model, name, conditions, paths):
+    """What the filter reads from each model: its role, its target, and the training ranges."""
+    def attribute(ranges):
+        return ";".join(f"{n} {low!r} {high!r}" for n, (low, high) in ranges.items())
+    model.set_attr(mrnav_role=name, mrnav_condition_ranges=attribute(conditions), mrnav_path_ranges=attribute(paths),
+                   mrnav_target=f"log(TimeToTargetS / {PLANNED})" if name == "TimeToTarget" else None)
+
+
+def record_ranges(a):
+    """--record-ranges: the training ranges of --training written into the model in --out (its
+    boosters' attributes and card.json), its trees left as they are."""
+    names, X, _, families, _, drawn = read(a.training)
+    keep = np.array([f != a.held_out_family for f in families])
+    conditions, paths = training_ranges(names, X[keep], drawn)
+    for name in ROLES:
+        path = os.path.join(a.out, name + ".json")
+        model = xgb.Booster(model_file=path)
+        if model.feature_names != names or model.attr("mrnav_role") != name:
+            sys.exit(f"{path}: not a {name} model over the training set's features")
+        label(model, name, conditions, paths)
+        model.save_model(path)
+    card_path = os.path.join(a.out, "card.json")
+    with open(card_path) as f:
+        card = json.load(f)
+    if card["condition_ranges"] != conditions:
+        sys.exit(f"{a.training}: its conditions' ranges are not the model's, so it is not the model's training set")
+    card["path_ranges"] = paths
+    with open(card_path, "w") as f:
+        json.dump(card, f, indent=1, sort_keys=True)
+        f.write("\n")
+    print(f"path ranges of {int(keep.sum())} training runs written to {a.out}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--training", required=True)
-    parser.add_argument("--validation", required=True)
+    parser.add_argument("--validation")
+    parser.add_argument("--record-ranges", action="store_true",
+                        help="only write the training ranges of --training into the model in --out, not refitted")
     parser.add_argument("--out", required=True)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--rounds", type=int, default=100)
     parser.add_argument("--held-out-family", default="branch")
     parser.add_argument("--no-figure", action="store_true")
     a = parser.parse_args()
+    if a.record_ranges:
+        return record_ranges(a)
+    if not a.validation:
+        parser.error("--validation is required to train")
 
     names, X, Y, families, seeds, drawn = read(a.training)
     keep = np.array([f != a.held_out_family for f in families])
@@ -159,24 +223,15 @@ def main():
             models, names, VX[real], {k: v[real] for k, v in VY.items()})
 
     os.makedirs(a.out, exist_ok=True)
-    # The ranges the conditions were drawn from; those that follow from the draws (the flow's
-    # pulsatility and heart rate, the safety mode's full-scale ramp) as the training set spans
-    # them, 1 % wider: the same preset sampled at another interval peaks up to 0.2 % higher.
-    def spanned(n):
-        column = Xt[:, names.index(n)]
-        low, high = float(column.min()), float(column.max())
-        return [low - 0.01 * abs(low), high + 0.01 * abs(high)]
-    conditions = {n: drawn.get(n) or spanned(n) for n in CONDITIONS}
-    # What the filter reads from each model: its role, and the conditions' training ranges.
-    ranges = ";".join(f"{n} {low!r} {high!r}" for n, (low, high) in conditions.items())
+    conditions, paths = training_ranges(names, Xt, drawn)
     for name, model in models.items():
-        model.set_attr(mrnav_role=name, mrnav_condition_ranges=ranges,
-                       mrnav_target=f"log(TimeToTargetS / {PLANNED})" if name == "TimeToTarget" else None)
+        label(model, name, conditions, paths)
         model.save_model(os.path.join(a.out, name + ".json"))
     card = {
         "model": "XGBoost " + xgb.__version__ + " gradient-boosted trees",
         "features": names,
         "condition_ranges": conditions,
+        "path_ranges": paths,
         "hyper_parameters": dict(params(a.seed, "see each model"), rounds=a.rounds, spread_rounds=a.rounds // 2),
         "training": {"file": os.path.basename(a.training), "runs": int(keep.sum()),
                      "families": sorted(set(f for f, k in zip(families, keep) if k)),

@@ -11,7 +11,11 @@ CenterlinePCHIP, gravity off.
   OutsideTrainingRangesBy by how much), an option the training kept at its default (SeedPID), and
   lines without a radius: each one error naming it and an empty output. Supine (the default
   gravity) is inside the training.
+- Paths outside the training's path features (a 40 mm lumen, a 0.1 mm lumen, a 10 m path): each
+  one error naming the feature, its value and its range (card.json's path_ranges); and the study's
+  --screen simulates a path the predictor refuses (the seed's tube widened to 40 mm).
 """
+import json
 import math
 import os
 import shutil
@@ -99,6 +103,42 @@ mt.check(not errors and supine.GetNumberOfCells() == 3, f"supine (the filter's d
 expect_error("the seed's controller, which the training kept at the default", "ControllerMode", ControllerMode="SeedPID")
 bare = simple.XMLPolyDataReader(FileName=[mt.write_vtp(mt.polylines([straight]))])
 expect_error("a line without a radius", "radius", Path=bare)
+
+# Paths outside the training's span of path features (card.json's path_ranges): refused, naming
+# the feature, its value and its range, before the options' checks (no sphere fits 0.1 mm).
+with open(os.path.join(MODEL, "card.json")) as stream:
+    path_ranges = json.load(stream)["path_ranges"]
+
+
+def outside(feature, value):
+    low, high = path_ranges[feature]
+    return f"{feature} {value:g} lies outside the training range [{low:g}, {high:g}]"
+
+
+for what, line, lumen, feature, value in (
+        ("a 40 mm lumen", straight, 40.0, "MedianRadiusMm", 40.0),
+        ("a 0.1 mm lumen", straight, 0.1, "MedianRadiusMm", 0.1),
+        ("a 10 m path", np.array([[s, 0.0, 0.0] for s in np.arange(0.0, 10001.0, 1.0)]), 2.3, "LengthMm", 1e4)):
+    tube = simple.XMLPolyDataReader(FileName=[mt.write_vtp(mt.polylines([line], {"Radius": [np.full(len(line), lumen)]}))])
+    refused = expect_error(what, outside(feature, value), Path=tube)
+    mt.check(feature in mt.field(refused, "OutsideTrainingRanges"), f"{what}: the field data name {feature}")
+
+# The study's --screen simulates what the predictor refuses: the seed's tube widened to 40 mm.
+seed_tube = mt.read_vtp(mrnav.sample_path("seed-path.vtp"))
+widened = seed_tube.GetPointData().GetArray("MaximumInscribedSphereRadius")
+for k in range(widened.GetNumberOfTuples()):
+    widened.SetValue(k, 40.0)
+screened = mt.study("--screen", "--centerline", mt.write_vtp(seed_tube, work), "--gravity=0,0,0", "--flows", "Steady",
+                    "--tracking-periods", "0.1", "--output", os.path.join(work, "screen"))
+mt.check(screened.returncode in (0, 1), f"--screen on a 40 mm lumen completes ({screened.returncode}: "
+                                        f"{screened.stderr[-800:]})")
+if screened.returncode in (0, 1):
+    with open(os.path.join(work, "screen", "study.json")) as stream:
+        study = json.load(stream)
+    records = study["screening"]["scenarios"]
+    mt.check(len(records) == 2 and all(r["Simulated"] and "MedianRadiusMm" in r["Refused"] for r in records) and
+             len(study["scenarios"]) == 2,
+             f"--screen: the refused lumen simulated, not predicted ({[r.get('Refused', r['Screen']) for r in records]})")
 
 # A script that ends on SystemExit with a predictor in its pipeline exits with its own status:
 # boosters held by the filter were freed after XGBoost's statics at exit, and the process aborted.

@@ -4,10 +4,14 @@ Lausanne cohort sub-000, and of VMTK's aorta.mha, both through MRNav's pipeline)
 into 10 mm windows (where the lumen keeps 0.25 mm beside a 0.2 mm sphere) and the aorta's whole,
 each navigated by the simulator under 12 conditions inside the training ranges (steady and normal
 flow at three mean flows, Tp 0.1 and 0.2 s; gravity off, 0.1 mm of noise) and predicted by the
-filter. Reports the area under the ROC curve of the clean-arrival probability and the median
+filter, one window at a time; a window the filter refuses must be refused for a path feature
+outside the training (the conditions are inside), and is left out (the study simulates it). Reports the area under the ROC curve of the clean-arrival probability and the median
 relative error of the time to target against the simulations; the checks are floors below what is
 measured (README: Navigation Predictor), so that a model that has lost what it learned fails
 here."""
+import json
+import os
+
 import numpy as np
 
 import mrnav
@@ -38,34 +42,44 @@ def windows_of(vessel, length, narrowest):
 vessels = [("TOF-MRA", windows_of("TOF-MRA", 10.0, 0.45), 0.2, (0.1, 0.2, 0.4)),
            ("aorta", windows_of("aorta", 30.0, 0.6), 0.3, (0.3, 0.6, 1.0))]
 clean, probability, time, predicted_time = [], [], [], []
+refused = {}  # window: the path features the predictor named
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data", "NavigationPredictor",
+                       "card.json")) as stream:
+    card = json.load(stream)
 for name, windows, sphere, flows in vessels:
     radii = np.concatenate([r for _, r in windows])
     print(f"{name}: {len(windows)} windows, lumen {radii.min():.2f}-{radii.max():.2f} mm")
     mt.check(len(windows) >= 3, f"{name}: at least three windows ({len(windows)})")
-    lines = simple.XMLPolyDataReader(FileName=[mt.write_vtp(mt.polylines([p for p, _ in windows],
-                                                                         {"Radius": [r for _, r in windows]}))])
-    resampled = simple.CenterlinePCHIPResample(Input=lines, StepLength=0.1)  # with its Curvature
+    # One window per input, so that the predictor's refusal of one (a path feature outside its
+    # training) leaves the others predicted.
+    resampled = [simple.CenterlinePCHIPResample(  # with its Curvature
+        Input=simple.XMLPolyDataReader(FileName=[mt.write_vtp(mt.polylines([p], {"Radius": [r]}))]), StepLength=0.1)
+        for p, r in windows]
     for flow in ("Steady", "Normal"):
         for mean in flows:
             waveform = simple.BloodFlowWaveform(Preset=flow, MeanFlowRate=mean, Duration=60)
             for tp in (0.1, 0.2):
-                conditions = dict(Path=resampled, Flow=waveform, MeanFlowRate=mean, TrackingPeriod=tp,
-                                  TrackingNoise=0.1, SphereRadius=sphere, Gravity=[0, 0, 0], MaxTime=60)
-                prediction, errors = mrnav.update(simple.NavigationPredictor(**conditions))
-                mt.check(not errors, f"{name} {flow} {mean} ml/s Tp {tp}: predicted ({errors})")
-                if errors:
-                    continue
-                p = mt.cell_array(prediction, "CleanArrivalProbability")
-                t = mt.cell_array(prediction, "PredictedTimeToTarget")
-                for line in range(len(windows)):
+                for line, path in enumerate(resampled):
+                    conditions = dict(Path=path, Flow=waveform, MeanFlowRate=mean, TrackingPeriod=tp,
+                                      TrackingNoise=0.1, SphereRadius=sphere, Gravity=[0, 0, 0], MaxTime=60)
+                    prediction, errors = mrnav.update(simple.NavigationPredictor(**conditions))
+                    if errors:  # what the study's --screen simulates instead
+                        named = [f for f in card["path_ranges"] if f in errors[0]]
+                        mt.check(named and not any(c in errors[0] for c in card["condition_ranges"]),
+                                 f"{name} window {line} {flow} {mean} ml/s Tp {tp}: predicted, or refused for a "
+                                 f"path feature only ({errors})")
+                        refused.setdefault(f"{name} window {line}", set()).update(named)
+                        continue
                     run = simple.servermanager.Fetch(simple.MRbotNavigationSimulator(
-                        PathIndex=line, OutputEvery=100000, **conditions))
+                        OutputEvery=100000, **conditions))
                     reached = mt.field(run, "Reached") == 1
                     clean.append(reached and mt.field(run, "WallContacts") == 0 and
                                  mt.field(run, "CorridorViolations") == 0)
-                    probability.append(p[line])
+                    probability.append(mt.cell_array(prediction, "CleanArrivalProbability")[0])
                     time.append(mt.field(run, "TimeToTarget") if reached else np.nan)
-                    predicted_time.append(t[line])
+                    predicted_time.append(mt.cell_array(prediction, "PredictedTimeToTarget")[0])
+print("refused as outside the training's path features:",
+      {window: sorted(features) for window, features in refused.items()} or "none")
 
 clean, probability = np.array(clean), np.array(probability)
 time, predicted_time = np.array(time), np.array(predicted_time)

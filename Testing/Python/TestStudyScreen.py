@@ -6,9 +6,9 @@
   prediction; the verdict counts a scenario predicted not clean and not simulated as a reason,
   and says how many the predictor answered alone; screening.png is drawn; the predicted time of
   the simulated runs within 15 % of the simulator's in the median (measured 8.6 %).
-- The seed vessel with a band that takes nothing and no top candidate: nothing simulated, the
-  verdict from the predictions (navigable with the band at 0, every scenario predicted clean; not
-  with the band at 1, every one predicted not clean), the figures not drawn; with a sphere
+- The first half of the seed vessel with a band that takes nothing and no top candidate: nothing
+  simulated, the verdict from the predictions (navigable with the band at 0, every scenario
+  predicted clean; not with the band at 1, every one predicted not clean), the figures not drawn; with a sphere
   outside the training (0.5 mm): every scenario refused by the predictor and simulated, the
   reason kept; the screen asked for in a study file.
 - Bad input: --screen-band or --screen-top without --screen, a band that is not two ordered
@@ -72,7 +72,15 @@ for profile, answer in study["verdict"]["profiles"].items():
 dims, spread = mt.picture(os.path.join(output, "screening.png"))
 mt.check(dims == (800, 360) and spread > 50, f"screening.png is drawn ({dims})")
 
-seed = ["--centerline", mrnav.sample_path("seed-path.vtp"), "--gravity=0,0,0", "--flows", "Steady",
+# The first half of the seed's tube: its whole 135 mm is longer than the predictor's training
+# (which refuses it, as the sphere below).
+half = mt.read_vtp(mrnav.sample_path("seed-path.vtp"))
+points = half.GetNumberOfPoints() // 2
+half.GetLines().Initialize()
+half.GetLines().InsertNextCell(points)
+for k in range(points):
+    half.GetLines().InsertCellPoint(k)
+seed = ["--centerline", mt.write_vtp(half, work), "--gravity=0,0,0", "--flows", "Steady",
         "--tracking-periods", "0.1"]
 for band, answer in ((("0", "0"), "predicted clean, not simulated"), (("1", "1"), "predicted not clean, not simulated")):
     run, output, study = run_study(f"band-{band[0]}", *seed, "--screen-band", *band, "--screen-top", "0")

@@ -78,6 +78,23 @@ TEST(NavigationFeatures, AStraightTubeAndAQuarterCircleInClosedForm)
   EXPECT_NEAR(Feature(g, "MaxBrakingTurn"), 100.0 * axial * 0.2, 1e-12)
     << "kappa u D, D = Tp + update period";
   EXPECT_EQ(Feature(g, "GravityAcrossMPerS2"), 0.0);
+
+  // The path's own features, which the predictor checks before the options: the same values,
+  // and NaN for every feature of the conditions.
+  const std::vector<double> own = NavigationPathFeatures(arc);
+  ASSERT_EQ(own.size(), g.size());
+  for (std::size_t k = 0; k < own.size(); ++k)
+  {
+    if (k < PathFeatureCount)
+    {
+      EXPECT_EQ(own[k], g[k]) << NavigationFeatureNames()[k];
+    }
+    else
+    {
+      EXPECT_TRUE(std::isnan(own[k])) << NavigationFeatureNames()[k];
+    }
+  }
+  EXPECT_EQ(NavigationFeatureNames()[PathFeatureCount - 1], "StenosisDepth");
 }
 
 TEST(NavigationFeatures, TheTorsionOfAHelixAndOfPlanarBends)
