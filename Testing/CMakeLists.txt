@@ -60,6 +60,7 @@ set_tests_properties(Python.StudyCommand PROPERTIES TIMEOUT 1200)
 mrnav_add_pvpython_test(MPI.CenterlinePCHIPParallel MPI/TestCenterlinePCHIPParallel.py LABELS mpi MPI 2)
 mrnav_add_pvpython_test(Python.EnsembleStudy Python/TestEnsembleStudy.py LABELS python)
 mrnav_add_pvpython_test(Python.NavigationPredictor Python/TestNavigationPredictor.py LABELS python)
+mrnav_add_pvpython_test(Python.PropertySweep Python/TestPropertySweep.py LABELS python)
 mrnav_add_pvpython_test(Validation.PredictorRealBranches Python/TestPredictorRealBranches.py LABELS validation)
 mrnav_add_pvpython_test(MPI.EnsembleStudyParallel MPI/TestEnsembleStudyParallel.py LABELS mpi MPI 2)
 # The two-process table is compared with the one the serial test wrote.

@@ -188,7 +188,7 @@ void ApplyScannerProfile(ScannerProfile profile, NavigationOptions& o)
 void ValidateNavigationOptions(const NavigationOptions& o, const NavigationPath& path)
 {
   auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
-  Require(positive(o.Sphere.Radius), "SphereRadius must be > 0 mm.");
+  Require(positive(o.Sphere.Radius), "SphereRadius must be finite and > 0 mm.");
   Require(
     positive(o.Sphere.Density) && positive(o.BloodDensity), "SphereDensity and BloodDensity must be > 0.");
   Require(o.Sphere.Magnetization >= 0.0 && std::isfinite(o.Sphere.Magnetization),
@@ -210,8 +210,8 @@ void ValidateNavigationOptions(const NavigationOptions& o, const NavigationPath&
     "TrackingNoise must be finite and >= 0, TrackingLatency >= 0 s and shorter than MaxTime.");
   Require(
     o.PropulsionDutyCycle > 0.0 && o.PropulsionDutyCycle <= 1.0, "PropulsionDutyCycle must lie in (0, 1].");
-  Require(
-    o.MaxGradient.minCoeff() >= 0.0 && Finite(o.MaxGradient), "MaxGradient must be >= 0 mT/m on each axis.");
+  Require(o.MaxGradient.minCoeff() >= 0.0 && Finite(o.MaxGradient),
+    "MaxGradient must be finite and >= 0 mT/m on each axis.");
   Require(positive(o.MaxSlewRate), "MaxSlewRate must be > 0 T/m/s.");
   Require(positive(o.SafetyDistance), "SafetyDistance must be > 0 m.");
   Require(o.OutputEvery >= 1, "OutputEvery must be >= 1.");
@@ -220,7 +220,7 @@ void ValidateNavigationOptions(const NavigationOptions& o, const NavigationPath&
     "MaxTime / (TimeStep x OutputEvery) would record more than 2e6 samples (about 1 GB); raise OutputEvery "
     "or "
     "lower MaxTime.");
-  Require(o.SafetyMargin >= 0.0, "SafetyMargin must be >= 0 mm.");
+  Require(o.SafetyMargin >= 0.0 && std::isfinite(o.SafetyMargin), "SafetyMargin must be finite and >= 0 mm.");
   Require(o.Release == ReleaseTiming::AtOnce || o.Release == ReleaseTiming::AfterSystolicPeak,
     "Release must be AtOnce (0) or AfterSystolicPeak (1).");
   Require(o.ReleasePhase >= 0.0 && o.ReleasePhase < 1.0,

@@ -67,9 +67,10 @@ int vtkMRNavVirtualFixtureTube::RequestData(
     vtkErrorMacro("VirtualFixtureTube: " << error);
     return 1;
   }
-  if (!(this->SphereRadius >= 0.0 && this->SafetyMargin >= 0.0))
+  if (!(this->SphereRadius >= 0.0 && this->SafetyMargin >= 0.0 && std::isfinite(this->SphereRadius) &&
+        std::isfinite(this->SafetyMargin)))
   {
-    vtkErrorMacro("VirtualFixtureTube: SphereRadius and SafetyMargin must be >= 0 mm.");
+    vtkErrorMacro("VirtualFixtureTube: SphereRadius and SafetyMargin must be finite and >= 0 mm.");
     return 1;
   }
 
