@@ -1,6 +1,6 @@
 # MRNav's test layers, one CTest label each: unit, filters (beside each module), python, mpi,
-# gui, validation. Validation tests read ../shared/data (or MRNAV_DATA_DIR) and are skipped
-# with a message, exit code 125, when it is absent.
+# gui, validation. Validation tests read ../shared/data (or MRNAV_DATA_DIR); when a file is absent
+# the whole test is skipped with a message (exit code 125), or fails under CI=true.
 include(GoogleTest)
 add_subdirectory(Unit)
 add_subdirectory(Benchmarks)
@@ -68,10 +68,13 @@ set_tests_properties(Python.EnsembleStudy PROPERTIES FIXTURES_SETUP ensemble_ser
 set_tests_properties(MPI.EnsembleStudyParallel PROPERTIES FIXTURES_REQUIRED ensemble_serial)
 mrnav_add_pvpython_test(MPI.ImagingParallel MPI/TestImagingParallel.py LABELS mpi MPI 2)
 mrnav_add_pvpython_test(MPI.SegmentationSpread MPI/TestSegmentationSpread.py LABELS mpi)
-set_tests_properties(MPI.SegmentationSpread PROPERTIES PROCESSORS 2)
+# Six mpiexec runs, each with a hang guard of 120 s (a run takes 3 to 10 s): 720 s in all.
+set_tests_properties(MPI.SegmentationSpread PROPERTIES PROCESSORS 2 TIMEOUT 900)
 # pvpython connected to `mpiexec -n 2 pvserver` (started by the test on a free port).
 mrnav_add_pvpython_test(MPI.ClientServer MPI/TestClientServer.py LABELS mpi)
-set_tests_properties(MPI.ClientServer PROPERTIES PROCESSORS 2)
+# Its hang guards (two studies, two refused --server runs, the server's start and end) add up to
+# 980 s; the test takes about 100 s.
+set_tests_properties(MPI.ClientServer PROPERTIES PROCESSORS 2 TIMEOUT 1200)
 set_tests_properties(Python.ImageToCorridorPhantom PROPERTIES FIXTURES_SETUP phantom_serial)
 set_tests_properties(MPI.ImagingParallel PROPERTIES FIXTURES_REQUIRED phantom_serial)
 
@@ -115,6 +118,9 @@ mrnav_add_pvpython_test(GUI.TraceReplay Python/TestTraceReplay.py LABELS gui)
 # The GUI connected to `mpiexec -n 2 pvserver` plays the same study (the test starts both).
 mrnav_add_pvpython_test(GUI.ClientServer Python/TestGUIClientServer.py LABELS gui mpi)
 set_tests_properties(GUI.ClientServer PROPERTIES PROCESSORS 2)
+# The GUI's run and the trace's replay have hang guards of 300 s each (mrnav_testing.py), the
+# client-server test 90 s more for its server: 690 s at most.
+set_tests_properties(GUI.TraceReplay GUI.ClientServer PROPERTIES TIMEOUT 900)
 # The toolbar's button builds the study with mrnav.pipeline, in the GUI's Python.
 set_property(TEST pv.StudyToolbar APPEND PROPERTY ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/pvpython")
 

@@ -30,6 +30,9 @@ CASES = [(mrnav.sample_path("phantom-mra.mha"), (0.0, 1.0, 0.0), ((12.2, 122.0, 
           ((-234.4, -101.3, 29.0), (-210.2, -103.0, 31.7)))]
 RESULTS = ("Reached", "EndReason", "TimeToTarget", "RMSError", "WallContacts")
 HOST = "127.0.0.1"  # not "localhost": a minimal Debian root has no /etc/hosts to resolve it
+# Hang guards (s): a study takes about 25 s, a refused --server a few. They add up to 980 s with the
+# server's 60 + 60 + 20, within the CTest TIMEOUT (Testing/CMakeLists.txt).
+STUDY_TIMEOUT, BAD_TIMEOUT = 300, 120
 
 
 def build():
@@ -78,7 +81,8 @@ try:
              f"a bad input on the server gets the filter's own sentence on the client ({errors[:1]})")
     simple.Disconnect()
     work = tempfile.mkdtemp()
-    remote_study = mt.study("--server", f"{HOST}:{port}", "--output", os.path.join(work, "remote"), timeout=900)
+    remote_study = mt.study("--server", f"{HOST}:{port}", "--output", os.path.join(work, "remote"),
+                            timeout=STUDY_TIMEOUT)
 finally:
     server.terminate()
     try:
@@ -96,7 +100,7 @@ for (image, _, _), (remote_path, remote_run), (local_path, local_run) in zip(CAS
     print(f"{name} navigation: remote {remote}, built-in {local}")
     mt.check(remote == local, f"{name}: the remote navigation ends as the built-in one")
 
-local_study = mt.study("--output", os.path.join(work, "local"), timeout=900)
+local_study = mt.study("--output", os.path.join(work, "local"), timeout=STUDY_TIMEOUT)
 mt.check(remote_study.returncode == local_study.returncode and remote_study.returncode in (0, 1),
          f"the study with --server finishes as without (exit {remote_study.returncode}: "
          f"{remote_study.stderr.strip().splitlines()[-1:]})")
@@ -116,7 +120,7 @@ if all(studies):
              "the study on the server has the built-in study's lines, 24 scenarios and verdict")
 # Bad --server values: exit 2 and one sentence, before anything is written.
 for value, says in ((HOST, "is not HOST:PORT"), (f"{HOST}:{free_port()}", "no pvserver answers")):
-    bad = mt.study("--server", value, "--output", os.path.join(work, "bad"), timeout=120)
+    bad = mt.study("--server", value, "--output", os.path.join(work, "bad"), timeout=BAD_TIMEOUT)
     mt.check(bad.returncode == 2 and says in bad.stderr and not os.path.exists(os.path.join(work, "bad")),
              f"--server {value}: exit 2 with '{says}' and no output ({bad.returncode}: "
              f"{bad.stderr.strip().splitlines()[-1:]})")

@@ -15,13 +15,15 @@ import mrnav_testing as mt
 
 SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "segment_spread.py")
 ENVIRONMENT = mt.child_mpi_environment()
+# A hang guard per run (s): a run takes 3 to 10 s; the six add up within the CTest TIMEOUT.
+RUN_TIMEOUT = 120
 
 
 def run(processes, source, folder):
     out = os.path.join(folder, f"{processes}.json")
     command = [shutil.which("mpiexec"), "--oversubscribe", "-n", str(processes), shutil.which("pvbatch"),
                "--force-offscreen-rendering", SCRIPT, out, source, "check"]
-    done = subprocess.run(command, env=ENVIRONMENT, capture_output=True, text=True, timeout=600)
+    done = subprocess.run(command, env=ENVIRONMENT, capture_output=True, text=True, timeout=RUN_TIMEOUT)
     if done.returncode != 0 or not os.path.exists(out):
         sys.stdout.write(done.stdout[-3000:] + done.stderr[-3000:])
         mt.check(False, f"{processes} processes on {source} ran")
