@@ -36,7 +36,6 @@ POSITIONS = {"SourcePoint", "SeedPoint", "TargetPoints"}
 # The Navigability Map's answer when no gradient moves the sphere (no magnetisation, or a flow no
 # gradient overcomes): +inf by its documentation (README: Navigability Map), never NaN or -inf.
 NO_GRADIENT_SUFFICES = {"RequiredMaxGradient", "PointRequiredMaxGradient"}
-SLOW = 20.0  # s: a case slower than this on the small pipeline counts as a hang
 work = tempfile.mkdtemp(prefix="mrnav-sweep-")
 
 proxies = {}
@@ -134,8 +133,7 @@ def check_case(proxy, what, name=None):
     start = time.perf_counter()
     data, errors = mrnav.update(proxy)
     seconds = time.perf_counter() - start
-    slowest = max(slowest, (seconds, what))
-    mt.check(seconds < SLOW, f"{what}: done in {seconds:.1f} s, not a hang")
+    slowest = max(slowest, (seconds, what))  # said, not checked: a hang meets the CTest TIMEOUT
     if errors:
         counts["errors"] += 1
         sizes = [size(d) for d in outputs(proxy)]
