@@ -8,7 +8,8 @@ mrnav_start_display
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 cd "$MRNAV_BUILD"
 # A skipped test leaves ctest green: the last line says how many were skipped and why (from the
-# "SKIPPED: why: detail" line each prints, else ctest's reason); the exit status stays ctest's.
+# "SKIPPED: why: detail" line each prints, in either case, else ctest's reason); the exit status
+# stays ctest's.
 junit="$MRNAV_BUILD/Testing/Temporary/mrnav-junit.xml"
 rm -f "$junit"
 status=0
@@ -23,7 +24,7 @@ for case in ElementTree.parse(sys.argv[1]).iter("testcase"):
     if case.get("status") not in ("notrun", "disabled"):
         continue
     said = [line[len("SKIPPED: "):] for line in (case.findtext("system-out") or "").splitlines()
-            if line.startswith("SKIPPED: ")]
+            if line.upper().startswith("SKIPPED: ")]
     ctest_reason = case.find("skipped").get("message") if case.find("skipped") is not None else None
     reasons[said[-1].rsplit(": ", 1)[0] if said else ctest_reason or case.get("status")] += 1
 print(f"Skipped tests: {sum(reasons.values())}" + "".join(f"; {n} for {why}" for why, n in reasons.most_common()))
