@@ -25,17 +25,30 @@
       </InputProperty>
       <OutputPort name="Label" index="0"/>
       <OutputPort name="Surface" index="1"/>
+      <IntVectorProperty name="AutomaticScales" label="Automatic Scales" command="SetAutomaticScales" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Choose the vesselness scales from the image: from about 1.5 voxels to a third of the largest lumen radius found in the vessel holding the seed point (else in the brightest structures), measured on a copy decimated to 2 million voxels, at most six scales a factor of two apart. The scales used are in the output's field data (SigmaMinimumUsed, SigmaMaximumUsed, NumberOfSigmaStepsUsed). Turn off to set Sigma Minimum, Sigma Maximum and Number Of Sigma Steps by hand. An image of two values (a binary label) is taken as the lumen itself, with no vesselness, either way.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SigmaMinimum" label="Sigma Minimum" command="SetSigmaMinimum" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(mm) The smallest scale of the vesselness, about the smallest vessel radius sought.</Documentation>
+        <Documentation>(mm) With Automatic Scales off: the smallest scale of the vesselness, about the smallest vessel radius sought.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AutomaticScales" value="0"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SigmaMaximum" label="Sigma Maximum" command="SetSigmaMaximum" number_of_elements="1" default_values="3">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(mm) The largest scale.</Documentation>
+        <Documentation>(mm) With Automatic Scales off: the largest scale, about the largest vessel radius sought.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AutomaticScales" value="0"/>
+        </Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfSigmaSteps" panel_visibility="advanced" label="Number Of Sigma Steps" command="SetNumberOfSigmaSteps" number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="1" max="20"/>
-        <Documentation>Scales between the two, spaced logarithmically.</Documentation>
+        <Documentation>With Automatic Scales off: the scales between the two, spaced logarithmically.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AutomaticScales" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="Alpha" panel_visibility="advanced" command="SetAlpha" number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0"/>

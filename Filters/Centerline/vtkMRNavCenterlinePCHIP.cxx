@@ -118,7 +118,7 @@ int vtkMRNavCenterlinePCHIP::RequestData(
   const vtkIdType firstLineCellId = input->GetNumberOfVerts();
   std::vector<std::unique_ptr<mrnav::CenterlineResampler>> fitted;
   fitted.reserve(numberOfLines);
-  std::vector<double> xyz, radii;
+  std::vector<std::vector<double>> xyz(numberOfLines), radii(numberOfLines);
   auto it = vtk::TakeSmartPointer(lines->NewIterator());
   vtkIdType lineIndex = 0;
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++lineIndex)
@@ -126,27 +126,46 @@ int vtkMRNavCenterlinePCHIP::RequestData(
     vtkIdType count;
     const vtkIdType* ids;
     it->GetCurrentCell(count, ids);
-    xyz.resize(3 * count);
-    radii.resize(radius ? count : 0);
+    xyz[lineIndex].resize(3 * count);
+    radii[lineIndex].resize(radius ? count : 0);
     for (vtkIdType j = 0; j < count; ++j)
     {
-      input->GetPoint(ids[j], &xyz[3 * j]);
+      input->GetPoint(ids[j], &xyz[lineIndex][3 * j]);
       if (radius)
       {
-        radii[j] = radius->GetComponent(ids[j], 0);
+        radii[lineIndex][j] = radius->GetComponent(ids[j], 0);
       }
     }
+  }
+  for (lineIndex = 0; lineIndex < numberOfLines; ++lineIndex)
+  {
     try
     {
-      fitted.push_back(std::make_unique<mrnav::CenterlineResampler>(
-        xyz.data(), radius ? radii.data() : nullptr, static_cast<std::size_t>(count), options));
+      fitted.push_back(std::make_unique<mrnav::CenterlineResampler>(xyz[lineIndex].data(),
+        radius ? radii[lineIndex].data() : nullptr, xyz[lineIndex].size() / 3, options));
     }
     catch (const std::exception& e)
     {
       vtkErrorMacro("Line " << lineIndex << ": " << e.what());
       return 1;
     }
-    if (fitted.back()->IsClosed())
+  }
+  // Lines from one source share their trunk: smoothed again with one trunk between them.
+  std::vector<std::vector<double>> smoothed;
+  for (const auto& line : fitted)
+  {
+    smoothed.push_back(line->Smoothed());
+  }
+  const std::vector<std::vector<double>> trunks = mrnav::SharedTrunks(smoothed, mrnav::SharedPoints(xyz));
+  for (lineIndex = 0; lineIndex < numberOfLines; ++lineIndex)
+  {
+    if (!trunks[lineIndex].empty())
+    {
+      options.Trunk = trunks[lineIndex];
+      fitted[lineIndex] = std::make_unique<mrnav::CenterlineResampler>(xyz[lineIndex].data(),
+        radius ? radii[lineIndex].data() : nullptr, xyz[lineIndex].size() / 3, options);
+    }
+    if (fitted[lineIndex]->IsClosed())
     {
       vtkWarningMacro("Line " << lineIndex
                               << " is closed (its ends coincide): its Tortuosity is undefined "

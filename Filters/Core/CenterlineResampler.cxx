@@ -170,6 +170,51 @@ SmoothingMethod EffectiveSmoothing(const ResampleOptions& options)
   return options.ImageSpacing > 0.0 ? SmoothingMethod::Spline : SmoothingMethod::None;
 }
 
+namespace
+{
+// Automatic smoothing at the vessel's scale: a line from an image, with its radius, long enough.
+bool AtVesselScale(const ResampleOptions& options, bool hasRadius, std::size_t points)
+{
+  return options.Smoothing == SmoothingMethod::Automatic && options.ImageSpacing > 0.0 && hasRadius &&
+    points >= 4;
+}
+
+// The smoothing's half-power wavelength at each point (x, y, z, radius quadruples): so many local
+// radii, and at least so many voxels.
+std::vector<double> VesselScale(const std::vector<double>& values, double voxel)
+{
+  std::vector<double> cutoff(values.size() / 4);
+  for (std::size_t i = 0; i < cutoff.size(); ++i)
+  {
+    cutoff[i] = std::max(VesselScaleFactor * values[4 * i + 3], VoxelScaleFactor * voxel);
+  }
+  return cutoff;
+}
+
+// The smoothed line (x, y, z, radius quadruples, at chord lengths s) onto the trunk it shares
+// with other lines: its first `shared` points become the trunk's, and the rest is moved to meet
+// the last of them, the move fading smoothly over `fade` mm.
+void JoinTrunk(std::vector<double>& values, const std::vector<double>& s, const std::vector<double>& trunk,
+  std::size_t shared, double fade)
+{
+  const std::size_t last = shared - 1;
+  double move[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    move[c] = trunk[3 * last + c] - values[4 * last + c];
+  }
+  for (std::size_t i = 0; i < values.size() / 4; ++i)
+  {
+    const double t = std::min((s[i] - s[last]) / fade, 1.0);
+    const double weight = (1.0 - t) * (1.0 - t) * (1.0 + 2.0 * t);
+    for (int c = 0; c < 3; ++c)
+    {
+      values[4 * i + c] = i <= last ? trunk[3 * i + c] : values[4 * i + c] + weight * move[c];
+    }
+  }
+}
+} // namespace
+
 double EffectiveSplineTolerance(const ResampleOptions& options)
 {
   return options.SplineTolerance > 0.0 ? options.SplineTolerance : VoxelNoiseFraction * options.ImageSpacing;
@@ -258,13 +303,39 @@ CenterlineResampler::CenterlineResampler(
   // Up to three points lie on a parabola, which the spline reproduces: nothing to smooth.
   else if (smoothing == SmoothingMethod::Spline && (n >= 4 || tolerance == 0.0))
   {
-    const SmoothingSplineFit fit =
-      FitSmoothingSpline(ChordLength(this->Values, stride), this->Values.data(), stride, tolerance);
+    const std::vector<double> s = ChordLength(this->Values, stride);
+    const bool atVesselScale = AtVesselScale(options, this->HasRadius, n);
+    const std::vector<double> cutoff =
+      atVesselScale ? VesselScale(this->Values, options.ImageSpacing) : std::vector<double>();
+    const SmoothingSplineFit fit = atVesselScale
+      ? FitSmoothingSplineAtScale(s, this->Values.data(), stride, cutoff)
+      : FitSmoothingSpline(s, this->Values.data(), stride, tolerance);
+    const std::vector<double> extracted = this->Values;
     for (std::size_t i = 0; i < n; ++i)
     {
       std::copy_n(&fit.Points[3 * i], 3, &this->Values[i * stride]);
     }
     this->Tolerance = fit.Tolerance;
+    if (atVesselScale)
+    {
+      // The third derivative of a line smoothed over tens of mm is read over a part of that scale.
+      const double finest = *std::min_element(cutoff.begin(), cutoff.end());
+      this->TorsionWindow = std::max(TorsionHalfWindow, TorsionWindowFraction * finest);
+      this->SmoothedPoints = fit.Points;
+      const std::size_t shared = std::min(options.Trunk.size() / 3, n - 1);
+      if (shared >= 2)
+      {
+        JoinTrunk(this->Values, s, options.Trunk, shared, cutoff[shared - 1]);
+      }
+      // A sphere about a point that the smoothing moved beyond the extracted points' own scatter
+      // (a quarter of a voxel) fits the lumen short by the excess: the radius, and so the corridor, stays
+      // inside the wall the extraction measured.
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const double excess = Distance(&this->Values[4 * i], &extracted[4 * i]) - 0.25 * options.ImageSpacing;
+        this->Values[4 * i + 3] = std::max(this->Values[4 * i + 3] - std::max(excess, 0.0), 0.0);
+      }
+    }
   }
 
   if (smoothing != SmoothingMethod::None)
@@ -338,7 +409,7 @@ void CenterlineResampler::Evaluate(const ResampleOutput& out, std::size_t first,
   const bool geometry = out.Curvature || out.Torsion || out.Tangent || out.Normal || out.Binormal;
   const PiecewiseCubic& pchip = this->Pchip;
   const double length = this->Length();
-  const double w = TorsionHalfWindow;
+  const double w = this->TorsionWindow;
   std::size_t k = pchip.FindInterval(this->SampleAbscissa(first));
   std::size_t kBack = pchip.FindInterval(std::max(0.0, this->SampleAbscissa(first) - w));
   std::size_t kAhead = k;
@@ -473,6 +544,65 @@ void CenterlineResampler::EvaluateDiscreteGeometry(
     Store(out.Normal, j, normal.data());
     Store(out.Binormal, j, binormal.data());
   }
+}
+
+std::vector<std::vector<std::size_t>> SharedPoints(const std::vector<std::vector<double>>& lines)
+{
+  const std::size_t count = lines.size();
+  std::vector<std::vector<std::size_t>> shared(count, std::vector<std::size_t>(count, 0));
+  for (std::size_t a = 0; a < count; ++a)
+  {
+    for (std::size_t b = 0; b < a; ++b)
+    {
+      const std::size_t most = std::min(lines[a].size(), lines[b].size()) / 3;
+      std::size_t same = 0, distinct = 0; // distinct as the resampler keeps them
+      while (same < most &&
+        Distance(&lines[a][3 * same], &lines[b][3 * same]) <= CenterlineResampler::DuplicateTolerance)
+      {
+        distinct += same == 0 ||
+          Distance(&lines[a][3 * (same - 1)], &lines[a][3 * same]) > CenterlineResampler::DuplicateTolerance;
+        ++same;
+      }
+      shared[a][b] = shared[b][a] = distinct;
+    }
+  }
+  return shared;
+}
+
+std::vector<std::vector<double>> SharedTrunks(
+  const std::vector<std::vector<double>>& smoothed, const std::vector<std::vector<std::size_t>>& shared)
+{
+  const std::size_t count = smoothed.size();
+  std::vector<std::vector<double>> trunks(count);
+  for (std::size_t b = 0; b < count; ++b)
+  {
+    const std::size_t length = *std::max_element(shared[b].begin(), shared[b].end());
+    if (length < 2 || 3 * length >= smoothed[b].size())
+    {
+      continue; // no trunk, or all of this line is another's
+    }
+    trunks[b].assign(smoothed[b].begin(), smoothed[b].begin() + 3 * length);
+    for (std::size_t i = 0; i < length; ++i)
+    {
+      std::size_t through = 1; // this line and every line that shares point i with it
+      for (std::size_t a = 0; a < count; ++a)
+      {
+        if (a != b && shared[b][a] > i && 3 * i + 2 < smoothed[a].size())
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            trunks[b][3 * i + c] += smoothed[a][3 * i + c];
+          }
+          ++through;
+        }
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        trunks[b][3 * i + c] /= double(through);
+      }
+    }
+  }
+  return trunks;
 }
 
 } // namespace mrnav

@@ -34,7 +34,9 @@ enum class SmoothingMethod
   None = 0,      ///< the points as they are
   Laplacian = 1, ///< VMTK's passes (SmoothingIterations, SmoothingFactor)
   Spline = 2,    ///< the penalised smoothing spline of SmoothingSpline.h (SplineTolerance)
-  Automatic = 3  ///< Spline for a line extracted from an image (ImageSpacing > 0), else None
+  /// For a line extracted from an image (ImageSpacing > 0): the spline at the vessel's own scale
+  /// when the line has a radius (VesselScaleFactor), else at a tenth of the voxel; else None.
+  Automatic = 3
 };
 
 struct ResampleOptions
@@ -49,13 +51,28 @@ struct ResampleOptions
   double SplineTolerance = 0.0;
   /// Mean voxel size (mm) of the image the line was extracted from; 0 when unknown.
   double ImageSpacing = 0.0;
+  /// Automatic smoothing at the vessel's scale of a line that shares its first points with other
+  /// lines: the trunk (x, y, z triples, one per shared distinct point) as SharedTrunks makes it,
+  /// the same for every line through it. It replaces the line's own smoothed points there, and
+  /// the rest of the line moves to meet it, the move fading over one smoothing scale: smoothed
+  /// apart, lines that share a trunk would each lean towards their own branch and part early.
+  std::vector<double> Trunk;
 };
 
-/// Centerline Extraction centres its points on the sub-voxel wall: they scatter about the axis
-/// by a few hundredths of a voxel, and the spline's tolerance for a line from an image is this
-/// fraction of its voxel. Measured on helices and bends (TestGeometryFamilies.py): a third of a
-/// voxel (right for points on voxel centres) cuts corners by 0.1-0.2 mm; cross-validation
-/// (0.03 voxel) leaves the torsion 20-50 % off; a tenth gives both the axis and the torsion.
+/// Automatic smoothing of a line from an image with a radius: the spline at the vessel's own
+/// scale (FitSmoothingSplineAtScale), wiggles shorter than VesselScaleFactor local radii (and than
+/// VoxelScaleFactor voxels) taken out. The extracted centerline scatters about the axis along its
+/// whole length, on the scale of the lumen (the centring of a wide lumen) and of the voxel (a
+/// binary label's staircase), correlated along it; a real vessel bends over several of its radii.
+/// Chosen on the aorta families' tuning seeds 1-12 (Testing/README.md: 4-10 radii and 6-20 voxels
+/// tried; fewer radii leave the wiggle, more flatten the bends).
+constexpr double VesselScaleFactor = 8.0;
+constexpr double VoxelScaleFactor = 12.0;
+
+/// Spline smoothing of a line from an image without a radius, and the tolerance that
+/// SplineTolerance 0 stands for there: this fraction of its voxel. Centerline Extraction centres
+/// its points on the sub-voxel wall, and on helices and bends (TestGeometryFamilies.py) a tenth
+/// of a voxel gives both the axis and the torsion (a third cuts corners by 0.1-0.2 mm).
 constexpr double VoxelNoiseFraction = 0.1;
 
 /// The smoothing Automatic stands for, and the spline tolerance 0 stands for (mm; 0 still
@@ -86,6 +103,10 @@ public:
   static constexpr double DuplicateTolerance = 1e-9;
   /// Half-width (mm) of the window over which the Smooth method averages the third derivative.
   static constexpr double TorsionHalfWindow = 0.5;
+  /// After Automatic smoothing at the vessel's scale the half-width is this fraction of the
+  /// finest smoothing scale of the line, if wider: the smoothed points' residual wiggle, which a
+  /// third derivative amplifies, is finer than that scale.
+  static constexpr double TorsionWindowFraction = 1.0 / 3.0;
   /// Guard against absurd StepLength values: at most this many samples per line.
   static constexpr std::size_t MaximumSamples = 20000000;
   /// Laplacian passes beyond this change nothing a curvature needs and cost minutes.
@@ -105,6 +126,9 @@ public:
   /// Spline smoothing: the RMS residual aimed at (mm; the cross-validated one when estimated),
   /// else 0.
   double SmoothingTolerance() const { return this->Tolerance; }
+  /// The distinct points as smoothed at the vessel's scale before any trunk was joined (x, y, z
+  /// triples; empty for any other smoothing): what SharedTrunks averages.
+  const std::vector<double>& Smoothed() const { return this->SmoothedPoints; }
 
   /// Writes samples [first, last) (all by default) at their index in each array, so that
   /// disjoint ranges can be evaluated concurrently into the same buffers.
@@ -115,13 +139,27 @@ private:
 
   ResampleOptions Options;
   bool HasRadius = false;
-  std::vector<double> Knots;   ///< cumulative chord length of the kept points
-  std::vector<double> Values;  ///< x, y, z (and radius) per kept point
-  std::size_t SampleCount = 0; ///< output samples: s = i * StepLength, then the end
-  double Tolerance = 0.0;      ///< see SmoothingTolerance
-  PiecewiseCubic Pchip;        ///< x, y, z (, radius)
-  PiecewiseCubic Spline;       ///< x, y, z; Smooth method only
+  std::vector<double> Knots;                ///< cumulative chord length of the kept points
+  std::vector<double> Values;               ///< x, y, z (and radius) per kept point
+  std::size_t SampleCount = 0;              ///< output samples: s = i * StepLength, then the end
+  double Tolerance = 0.0;                   ///< see SmoothingTolerance
+  std::vector<double> SmoothedPoints;       ///< see Smoothed
+  double TorsionWindow = TorsionHalfWindow; ///< the half-width the Smooth method's torsion uses (mm)
+  PiecewiseCubic Pchip;                     ///< x, y, z (, radius)
+  PiecewiseCubic Spline;                    ///< x, y, z; Smooth method only
 };
+
+/// For each pair of lines (x, y, z triples), how many first points they share (to
+/// DuplicateTolerance), as lines extracted from one source share their trunk: distinct points,
+/// consecutive duplicates once, as CenterlineResampler keeps them.
+std::vector<std::vector<std::size_t>> SharedPoints(const std::vector<std::vector<double>>& lines);
+
+/// Each line's trunk (ResampleOptions::Trunk) from the lines smoothed alone (Smoothed) and their
+/// SharedPoints: at each shared point, the mean of every line through it, so the lines that share
+/// it agree and none leans towards its own branch; empty for a line that shares no point, or
+/// whose every point is another's.
+std::vector<std::vector<double>> SharedTrunks(
+  const std::vector<std::vector<double>>& smoothed, const std::vector<std::vector<std::size_t>>& shared);
 
 const char* CurvatureMethodName(CurvatureMethod method);
 const char* SmoothingMethodName(SmoothingMethod method);

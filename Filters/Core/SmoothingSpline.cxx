@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,26 +11,29 @@ namespace mrnav
 {
 namespace
 {
+constexpr double Pi = 3.14159265358979323846;
 constexpr int Band = 3;                       // half-bandwidth of D3'WD: a third difference spans four points
 using BandRow = std::array<double, Band + 1>; // [d] holds the entry (i, i - d)
 
-// Entry (i, i - d) of the penalty D'D of third differences of m coefficients (rows 1 -3 3 -1):
-// the same in every interior row, so computed rather than stored.
-double Penalty(std::size_t i, std::size_t d, std::size_t m)
+// The band of the penalty D'WD of third differences of m coefficients (rows 1 -3 3 -1), row j
+// weighted by weight(j) (m - 3 rows): entry (i, i - d) sums over the rows that hold both columns.
+template <class Weight>
+std::vector<BandRow> PenaltyBand(std::size_t m, const Weight& weight)
 {
   static constexpr double row[4] = { -1.0, 3.0, -3.0, 1.0 };
-  static constexpr double interior[4] = { 20.0, -15.0, 6.0, -1.0 }; // four rows hold column i
-  if (i >= 3 && i + 3 < m)
+  std::vector<BandRow> band(m, BandRow{});
+  for (std::size_t j = 0; j + 3 < m; ++j)
   {
-    return interior[d];
+    const double w = weight(j);
+    for (std::size_t a = 0; a < 4; ++a)
+    {
+      for (std::size_t b = 0; b <= a; ++b)
+      {
+        band[j + a][a - b] += w * row[a] * row[b];
+      }
+    }
   }
-  double sum = 0.0;
-  // the difference rows j that hold both columns i and i - d: j <= i - d, i <= j + 3, j + 3 < m
-  for (std::size_t j = i >= 3 ? i - 3 : 0; j <= i - d && j + 3 < m; ++j)
-  {
-    sum += row[i - j] * row[i - d - j];
-  }
-  return sum;
+  return band;
 }
 
 // The uniform cubic B-splines at knot coordinate t in [0, K]: the first coefficient index
@@ -55,7 +59,7 @@ public:
   {
   }
 
-  void Factor(const std::vector<BandRow>& gram, double mu)
+  void Factor(const std::vector<BandRow>& gram, const std::vector<BandRow>& penalty, double mu)
   {
     const std::size_t n = gram.size();
     for (std::size_t i = 0; i < n; ++i)
@@ -63,14 +67,14 @@ public:
       const std::size_t first = i >= Band ? i - Band : 0;
       for (std::size_t j = first; j < i; ++j)
       {
-        double value = gram[i][i - j] + mu * Penalty(i, i - j, n);
+        double value = gram[i][i - j] + mu * penalty[i][i - j];
         for (std::size_t k = first; k < j; ++k)
         {
           value -= this->L[i][i - k] * this->L[j][j - k] * this->D[k];
         }
         this->L[i][i - j] = value / this->D[j];
       }
-      double diagonal = gram[i][0] + mu * Penalty(i, 0, n);
+      double diagonal = gram[i][0] + mu * penalty[i][0];
       for (std::size_t k = first; k < i; ++k)
       {
         diagonal -= this->L[i][i - k] * this->L[i][i - k] * this->D[k];
@@ -156,8 +160,30 @@ private:
 
 namespace
 {
-SmoothingSplineFit FitOnce(
-  const std::vector<double>& s, const double* xyz, std::size_t stride, double tolerance)
+// The penalty whose weight, row by row, gives the fit a half-power wavelength of cutoff(s) mm:
+// a third-difference smoother with weight mu passes a wavelength L with the gain
+// 1 / (1 + mu (2 sin(pi h / L))^6) on knots h apart (about (Lc / L)^6 for L >> h), so the gain is
+// one half at L = cutoff for mu = (2 sin(pi h / cutoff))^-6. Row j spans the coefficients j..j+3,
+// centred at knot j - 1/2 from the first point; the cutoff is interpolated there.
+std::vector<BandRow> LocalPenalty(
+  const std::vector<double>& s, const std::vector<double>& cutoff, double spacing, std::size_t m)
+{
+  return PenaltyBand(m,
+    [&](std::size_t j)
+    {
+      const double at = s.front() + (static_cast<double>(j) - 0.5) * spacing;
+      const std::size_t k = std::min<std::size_t>(
+        std::max<std::ptrdiff_t>(std::upper_bound(s.begin(), s.end(), at) - s.begin(), 1), s.size() - 1);
+      const double u = std::clamp((at - s[k - 1]) / (s[k] - s[k - 1]), 0.0, 1.0);
+      const double length = std::max(cutoff[k - 1] + u * (cutoff[k] - cutoff[k - 1]), 2.0 * spacing);
+      return std::pow(2.0 * std::sin(Pi * spacing / length), -6.0);
+    });
+}
+
+// tolerance > 0: mu for that RMS residual; 0 without `cutoff`: mu by GCV; `cutoff` (per point,
+// mm): a penalty weighted along the line for that half-power wavelength, no search.
+SmoothingSplineFit FitOnce(const std::vector<double>& s, const double* xyz, std::size_t stride,
+  double tolerance, const std::vector<double>* cutoff)
 {
   const std::size_t n = s.size();
   // Cubic B-splines on a uniform grid of the chord length, one interval per mean point spacing:
@@ -192,12 +218,14 @@ SmoothingSplineFit FitOnce(
   // One system, one coefficient and one fit buffer for every trial weight: fresh megabytes per
   // trial cost more in page faults than the solve itself.
   BandedSystem system(m);
+  const std::vector<BandRow> penalty =
+    cutoff ? LocalPenalty(s, *cutoff, spacing, m) : PenaltyBand(m, [](std::size_t) { return 1.0; });
   std::vector<double> coefficients(3 * m), fitted(3 * n);
   double fittedLogMu = std::nan("");
   // The fit at weight e^logMu into `fitted`; returns its residual sum of squares.
   auto fit = [&](double logMu, double* trace)
   {
-    system.Factor(gram, std::exp(logMu));
+    system.Factor(gram, penalty, std::exp(logMu));
     std::copy(projected.begin(), projected.end(), coefficients.begin());
     system.Solve(coefficients);
     double rss = 0.0;
@@ -224,7 +252,11 @@ SmoothingSplineFit FitOnce(
   // loses digits; below e^-14 the fit is the data.
   const double lowest = -14.0, highest = 20.0;
   double chosen = lowest, noise = tolerance;
-  if (tolerance > 0.0)
+  if (cutoff)
+  {
+    chosen = 0.0; // the weights are in the penalty
+  }
+  else if (tolerance > 0.0)
   {
     // The RMS residual grows with mu: regula falsi (Illinois) on log RMS - log tolerance.
     const double goal = std::log(tolerance);
@@ -327,7 +359,7 @@ SmoothingSplineFit FitOnce(
   }
   result.Lambda = std::exp(chosen);
   result.RMSResidual = std::sqrt(squares / n);
-  result.Tolerance = noise;
+  result.Tolerance = cutoff ? result.RMSResidual : noise;
   return result;
 }
 
@@ -363,7 +395,31 @@ SmoothingSplineFit FitSmoothingSpline(
       throw std::invalid_argument("the abscissae of a smoothing spline must increase strictly.");
     }
   }
-  return FitOnce(s, xyz, stride, tolerance);
+  return FitOnce(s, xyz, stride, tolerance, nullptr);
+}
+
+SmoothingSplineFit FitSmoothingSplineAtScale(
+  const std::vector<double>& s, const double* xyz, std::size_t stride, const std::vector<double>& cutoff)
+{
+  const std::size_t n = s.size();
+  if (n < 4)
+  {
+    throw std::invalid_argument("a smoothing spline needs at least 4 points; the line has " +
+      std::to_string(n) + " (use SmoothingMethod None for it).");
+  }
+  if (cutoff.size() != n ||
+    !std::all_of(cutoff.begin(), cutoff.end(), [](double c) { return c > 0.0 && std::isfinite(c); }))
+  {
+    throw std::invalid_argument("a smoothing scale needs one finite, positive length (mm) per point.");
+  }
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    if (!(s[i] > s[i - 1]))
+    {
+      throw std::invalid_argument("the abscissae of a smoothing spline must increase strictly.");
+    }
+  }
+  return FitOnce(s, xyz, stride, 0.0, &cutoff);
 }
 
 } // namespace mrnav

@@ -45,4 +45,14 @@ constexpr std::size_t MinimumCrossValidationPoints = 10;
 SmoothingSplineFit FitSmoothingSpline(
   const std::vector<double>& s, const double* xyz, std::size_t stride, double tolerance);
 
+/// Fits the points at a smoothing scale that may vary along the line: at each point, wiggles
+/// shorter than cutoff (mm, a half-power wavelength, one per point) are taken out and longer
+/// bends kept, whatever the wiggles' amplitude (the noise of a centerline from an image is
+/// correlated along it, which a residual tolerance or cross-validation mistakes for shape).
+/// Lambda is 1 (the weights are in the penalty) and Tolerance the RMS residual. Throws
+/// std::invalid_argument as FitSmoothingSpline does, and for a cutoff that is not finite and
+/// positive at every point.
+SmoothingSplineFit FitSmoothingSplineAtScale(
+  const std::vector<double>& s, const double* xyz, std::size_t stride, const std::vector<double>& cutoff);
+
 } // namespace mrnav

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -34,6 +35,8 @@ using mrnav::FloatImage;
 // Below this the structure found is indistinguishable from noise (measured on the synthetic
 // families and noise-only images in Python.BadInputCatalogue; a TOF angiogram gives far more).
 constexpr double LeastContrastToNoise = 2.0;
+// A label's vessel is at least a few voxels across along some length: a 3 x 3 x 3 block.
+constexpr std::uint64_t LeastLabelVoxels = 27;
 
 /// The ghost planes the steps after the vesselness need (a growth that is not a length yet, to
 /// be refused in RequestData, counts as none).
@@ -191,13 +194,14 @@ int vtkMRNavVesselSegmentation::RequestData(
   {
     problem = "the image must have at least 3 voxels along each axis (a 3-D volume).";
   }
-  else if (!(this->SigmaMinimum > 0.0 && this->SigmaMaximum >= this->SigmaMinimum &&
-             std::isfinite(this->SigmaMaximum) && this->NumberOfSigmaSteps >= 1 &&
-             this->NumberOfSigmaSteps <= 20))
+  else if (!this->AutomaticScales &&
+    !(this->SigmaMinimum > 0.0 && this->SigmaMaximum >= this->SigmaMinimum &&
+      std::isfinite(this->SigmaMaximum) && this->NumberOfSigmaSteps >= 1 && this->NumberOfSigmaSteps <= 20))
   {
     // each scale is a Hessian of the image: beyond 20 they cost minutes and change nothing
     problem =
-      "SigmaMinimum must be > 0 mm, SigmaMaximum finite and >= SigmaMinimum, NumberOfSigmaSteps within 1-20.";
+      "SigmaMinimum must be > 0 mm, SigmaMaximum finite and >= SigmaMinimum, NumberOfSigmaSteps within "
+      "1-20 (or turn AutomaticScales on).";
   }
   else if (this->GrowToEdge &&
     !(this->EdgeFraction > 0.0 && this->EdgeFraction < 1.0 && this->MaximumGrowth >= 0.0 &&
@@ -233,6 +237,7 @@ int vtkMRNavVesselSegmentation::RequestData(
   }
 
   mrnav::SegmentationOptions options;
+  options.AutomaticScales = this->AutomaticScales;
   options.Vesselness.SigmaMinimum = this->SigmaMinimum;
   options.Vesselness.SigmaMaximum = this->SigmaMaximum;
   options.Vesselness.NumberOfSigmaSteps = this->NumberOfSigmaSteps;
@@ -281,6 +286,13 @@ int vtkMRNavVesselSegmentation::RequestData(
             this->UpdateProgress(done);
             return !this->GetAbortExecute(); // ParaView's abort: stops after this scale
           });
+        if (result.FromLabel && result.LabelVoxels < LeastLabelVoxels && speaks)
+        {
+          vtkWarningMacro(
+            "VesselSegmentation: the image holds two values, so it is taken as a label, and the "
+            "component kept holds only "
+            << result.LabelVoxels << " voxels: it may hold no vessel; check the image and the seed point.");
+        }
         if (!(result.ContrastToNoise >= LeastContrastToNoise) && speaks)
         {
           vtkWarningMacro(
@@ -321,6 +333,13 @@ int vtkMRNavVesselSegmentation::RequestData(
         output->GetPointData()->SetScalars(labels);
         output->GetPointData()->AddArray(measure);
         output->GetFieldData()->Initialize();
+        // What was measured: the scales (chosen from the image by default), or none for a label.
+        vtkFieldData* field = output->GetFieldData();
+        mrnav::AddFieldValue(field, "InputIsLabel", result.FromLabel ? 1.0 : 0.0);
+        mrnav::AddFieldValue(field, "SigmaMinimumUsed", result.FromLabel ? 0.0 : result.Scales.SigmaMinimum);
+        mrnav::AddFieldValue(field, "SigmaMaximumUsed", result.FromLabel ? 0.0 : result.Scales.SigmaMaximum);
+        mrnav::AddFieldValue(
+          field, "NumberOfSigmaStepsUsed", result.FromLabel ? 0.0 : double(result.Scales.NumberOfSigmaSteps));
         if (result.Level)
         {
           // The wall to a fraction of a voxel, for the surface below and Centerline Extraction's radii.
@@ -401,6 +420,7 @@ int vtkMRNavVesselSegmentation::RequestData(
 void vtkMRNavVesselSegmentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "AutomaticScales: " << this->AutomaticScales << "\n";
   os << indent << "Sigma: " << this->SigmaMinimum << " - " << this->SigmaMaximum << " mm in "
      << this->NumberOfSigmaSteps << " steps\n"
      << indent << "Alpha, Beta, Gamma: " << this->Alpha << ", " << this->Beta << ", " << this->Gamma << "\n"

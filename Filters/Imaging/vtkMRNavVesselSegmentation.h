@@ -13,7 +13,13 @@
  * spacing and direction kept). Output 1: the lumen surface (flying edges at 0.5 of Label, in the
  * same physical frame), optionally smoothed. With SigmaMinimum = SigmaMaximum = 1, one step,
  * Alpha = Beta = 0.5, Gamma = 5, ScaleVesselness off and BrightVessels on, the vesselness is
- * VMTK's vmtkimagevesselenhancement (Frangi) with its defaults.
+ * VMTK's vmtkimagevesselenhancement (Frangi) with its defaults (AutomaticScales off).
+ *
+ * By default the scales come from the image (AutomaticScales): from 1.5 voxels to a third of
+ * the largest lumen radius found around the seed point (or in the brightest structures), on a
+ * decimated copy (VesselScales.h). An image of two values (a binary label, e.g. a TOF-MRA's vessel label) is
+ * taken as the lumen itself: its component holding the seed, with its wall blurred by half a
+ * voxel, and no vesselness measured.
  *
  * In parallel (pvbatch or pvserver under MPI, one piece per process) the work is spread: each
  * process asks its input for a slab of the image along z and the few ghost planes that the
@@ -44,6 +50,12 @@ public:
 
   ///@{
   /// Scales (mm) of the vesselness and the number of (logarithmic) steps between them.
+  /// On (the default): the scales from the image (the lumen radii present, VesselScales.h), and
+  /// SigmaMinimum, SigmaMaximum and NumberOfSigmaSteps unused; the scales used go to the output's
+  /// field data (SigmaMinimumUsed, SigmaMaximumUsed, NumberOfSigmaStepsUsed).
+  vtkSetMacro(AutomaticScales, bool);
+  vtkGetMacro(AutomaticScales, bool);
+  vtkBooleanMacro(AutomaticScales, bool);
   vtkSetMacro(SigmaMinimum, double);
   vtkGetMacro(SigmaMinimum, double);
   vtkSetMacro(SigmaMaximum, double);
@@ -110,6 +122,7 @@ protected:
   /// takes the whole image.
   bool SpreadExtent(vtkInformation* input, vtkInformation* output, int extent[6]) const;
 
+  bool AutomaticScales = true;
   double SigmaMinimum = 1.0, SigmaMaximum = 3.0;
   int NumberOfSigmaSteps = 3;
   double Alpha = 0.5, Beta = 0.5, Gamma = 5.0;

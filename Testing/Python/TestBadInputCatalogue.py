@@ -97,7 +97,7 @@ except mrnav.PipelineError as error:
              f"the figures name the scenario and the simulator's reason, not a traceback ({error})")
 
 angiogram = simple.SyntheticAngiogram(Dimensions=[48, 40, 40])
-expect_error("10 000 sigma steps", simple.VesselSegmentation(Input=angiogram, NumberOfSigmaSteps=10000),
+expect_error("10 000 sigma steps", simple.VesselSegmentation(Input=angiogram, AutomaticScales=0, NumberOfSigmaSteps=10000),
              "NumberOfSigmaSteps within 1-20")
 expect_error("a negative CostPower",
              simple.CenterlineExtraction(Input=simple.VesselSegmentation(Input=angiogram), CostPower=-1.0),
@@ -134,15 +134,15 @@ for what, value, fragment in (("an all-zero image", lambda i: 0.0, "no contrast 
 import numpy as np  # noqa: E402
 
 noise = np.random.default_rng(3)
-for what, voxels in (("Gaussian noise", noise.normal(100.0, 30.0, 12 ** 3)),
-                     ("uniform noise", noise.uniform(0.0, 1000.0, 12 ** 3)),
-                     ("sparse bright dots", 1000.0 * (noise.random(12 ** 3) < 0.01))):
+# Two values make a label (a binary segmentation), whose warning is about its size, not its contrast.
+for what, voxels, fragment in (("Gaussian noise", noise.normal(100.0, 30.0, 12 ** 3), "contrast-to-noise ratio of only"),
+                               ("uniform noise", noise.uniform(0.0, 1000.0, 12 ** 3), "contrast-to-noise ratio of only"),
+                               ("sparse bright dots", 1000.0 * (noise.random(12 ** 3) < 0.01), "taken as a label")):
     warnings = []
     data, errors = mrnav.update(simple.VesselSegmentation(Input=image_of(lambda i: voxels[i], vtkFloatArray,
                                                                          "Intensity")), warnings)
-    mt.check(not errors and len(warnings) == 1 and "contrast-to-noise ratio of only" in warnings[0] and
-             "vesselness" in warnings[0], f"{what} into the Vessel Segmentation: one warning that it holds no vessel "
-             f"({errors}, {warnings})")
+    mt.check(not errors and len(warnings) == 1 and fragment in warnings[0],
+             f"{what} into the Vessel Segmentation: one warning that it holds no vessel ({errors}, {warnings})")
 for what, image in (("the bundled phantom", simple.MedicalImageReader(FileName=mrnav.sample_path("phantom-mra.mha"))),
                     ("a synthetic angiogram", angiogram)):
     warnings = []

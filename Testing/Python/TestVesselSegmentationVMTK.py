@@ -31,7 +31,7 @@ mrnav.load_plugin()
 from paraview import simple  # noqa: E402
 
 image = simple.MetaFileSeriesReader(FileNames=[image_file])
-vmtk = simple.servermanager.Fetch(simple.VesselSegmentation(Input=image, SigmaMinimum=1, SigmaMaximum=1,
+vmtk = simple.servermanager.Fetch(simple.VesselSegmentation(Input=image, AutomaticScales=0, SigmaMinimum=1, SigmaMaximum=1,
                                                             NumberOfSigmaSteps=1, ScaleVesselness=0))
 ours = vtk_to_numpy(vmtk.GetPointData().GetArray("Vesselness")).astype(float)
 difference = np.abs(ours - vesselness_reference).max()

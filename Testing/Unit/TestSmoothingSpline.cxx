@@ -230,3 +230,94 @@ TEST(SmoothingSpline, BadInputIsRefusedWithAClearMessage)
               .find("SmoothingIterations"),
     std::string::npos);
 }
+
+// At a smoothing scale: parabolas in s pass unchanged whatever the scale, and a wiggle shorter
+// than the scale leaves an arc whose curvature it would otherwise swamp.
+TEST(SmoothingSplineAtScale, ParabolaPassesAndAShortWiggleLeavesTheArc)
+{
+  std::vector<double> s, parabola, arc;
+  const double radius = 30.0, wiggle = 0.2, wavelength = 3.0;
+  for (double t = 0.0; t < 60.0; t += 0.4)
+  {
+    s.push_back(t);
+    parabola.insert(parabola.end(), { t, 0.02 * t * t - t, 3.0 - 0.5 * t });
+    const double a = t / radius, w = wiggle * std::sin(2.0 * 3.14159265358979 * t / wavelength);
+    arc.insert(arc.end(), { (radius + w) * std::cos(a), (radius + w) * std::sin(a), 0.0 });
+  }
+  for (double cutoff : { 2.0, 12.0, 100.0 })
+  {
+    const auto fit =
+      mrnav::FitSmoothingSplineAtScale(s, parabola.data(), 3, std::vector<double>(s.size(), cutoff));
+    for (std::size_t i = 0; i < parabola.size(); ++i)
+    {
+      // to 2 um: a 100 mm scale on 0.4 mm knots weighs the penalty 4e9 times the data
+      ASSERT_NEAR(fit.Points[i], parabola[i], 2e-3) << "cutoff " << cutoff << ", coordinate " << i;
+    }
+  }
+  // 12 mm: the 3 mm wiggle (curvature 0.2 (2 pi / 3)^2 = 0.88 /mm) is gone, the arc's 1/30 kept.
+  const auto fit = mrnav::FitSmoothingSplineAtScale(s, arc.data(), 3, std::vector<double>(s.size(), 12.0));
+  double worst = 0.0;
+  for (std::size_t i = 20; i + 20 < s.size(); ++i)
+  {
+    worst = std::max(worst, std::abs(std::hypot(fit.Points[3 * i], fit.Points[3 * i + 1]) - radius));
+  }
+  EXPECT_LT(worst, 0.02) << "the fit within 0.02 mm of the arc (the wiggle is 0.2 mm)";
+  EXPECT_NEAR(fit.Tolerance, wiggle / std::sqrt(2.0), 0.01) << "the residual is the wiggle's RMS";
+  EXPECT_THROW(mrnav::FitSmoothingSplineAtScale(s, arc.data(), 3, std::vector<double>(s.size(), 0.0)),
+    std::invalid_argument);
+  EXPECT_THROW(
+    mrnav::FitSmoothingSplineAtScale(s, arc.data(), 3, std::vector<double>(3, 12.0)), std::invalid_argument);
+}
+
+// Two lines from one source (a trunk, then branches 60 degrees apart), smoothed at the vessel's
+// scale: they keep one trunk up to where their points part, and each radius shrinks where the
+// smoothing moved the line beyond a quarter of a voxel, so the corridor stays inside the lumen.
+TEST(SmoothingSplineAtScale, LinesThatShareATrunkKeepItShared)
+{
+  std::vector<std::vector<double>> lines(2), radii(2);
+  for (int b = 0; b < 2; ++b)
+  {
+    const double turn = (b ? 1.0 : -1.0) * 3.14159265358979 / 6.0;
+    for (double t = 0.0; t <= 60.0; t += 0.5)
+    {
+      const double along = t <= 30.0 ? t : 30.0 + (t - 30.0) * std::cos(turn);
+      const double across = t <= 30.0 ? 0.0 : (t - 30.0) * std::sin(turn);
+      lines[b].insert(lines[b].end(), { along, across + 0.05 * std::sin(1.7 * t), 0.0 });
+      radii[b].push_back(2.0);
+    }
+  }
+  const auto shared = mrnav::SharedPoints(lines);
+  EXPECT_EQ(shared[0][1], 61u);
+  ResampleOptions options;
+  options.StepLength = 0.0;
+  options.Smoothing = SmoothingMethod::Automatic;
+  options.ImageSpacing = 0.5;
+  std::vector<std::vector<double>> smoothed;
+  for (int b = 0; b < 2; ++b)
+  {
+    smoothed.push_back(CenterlineResampler(lines[b].data(), radii[b].data(), 121, options).Smoothed());
+  }
+  EXPECT_GT(std::abs(smoothed[0][3 * 50 + 1] - smoothed[1][3 * 50 + 1]), 0.05) << "apart they part early";
+  const auto trunks = mrnav::SharedTrunks(smoothed, shared);
+  std::vector<std::vector<double>> points(2, std::vector<double>(3 * 121)),
+    radius(2, std::vector<double>(121));
+  for (int b = 0; b < 2; ++b)
+  {
+    options.Trunk = trunks[b];
+    const CenterlineResampler line(lines[b].data(), radii[b].data(), 121, options);
+    mrnav::ResampleOutput out;
+    out.Points = points[b].data();
+    out.Radius = radius[b].data();
+    line.Evaluate(out);
+    for (std::size_t i = 0; i < 121; ++i)
+    {
+      const double moved =
+        std::hypot(points[b][3 * i] - lines[b][3 * i], points[b][3 * i + 1] - lines[b][3 * i + 1]);
+      EXPECT_LE(radius[b][i], 2.0 - std::max(moved - 0.125, 0.0) + 1e-9) << "line " << b << ", point " << i;
+    }
+  }
+  for (std::size_t i = 0; i < 3 * 61; ++i)
+  {
+    ASSERT_EQ(points[0][i], points[1][i]) << "the trunk, coordinate " << i;
+  }
+}

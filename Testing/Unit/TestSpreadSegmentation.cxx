@@ -6,6 +6,7 @@
 #include "LumenSegmentation.h"
 #include "SyntheticAngiogram.h"
 #include "ThreadProcesses.h"
+#include "VesselScales.h"
 
 #include "itkBinaryFillholeImageFilter.h"
 #include "itkBinaryThresholdImageFilter.h"
@@ -18,7 +19,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 namespace
 {
@@ -389,4 +393,119 @@ TEST(SpreadSegmentation, AFailureOnOneProcessStopsEveryProcessAtItsNextCollectiv
   {
     EXPECT_EQ(s, (std::vector<int>{ 0, 10, 20 }));
   }
+}
+
+namespace
+{
+// A tube of radius `radius` mm along x through the middle of 64 x 48 x 40 voxels of 0.5 mm: a
+// grey angiogram (lumen 1000 on 100, Gaussian noise of `noise`) or, with noise < 0, a label of
+// 0 and 1.
+Case Tube(double radius, double noise)
+{
+  Case c;
+  c.Size = { 64, 48, 40 };
+  c.Spacing = { 0.5, 0.5, 0.5 };
+  c.Image = FloatImage::New();
+  FloatImage::RegionType region;
+  region.SetSize({ 64, 48, 40 });
+  c.Image->SetRegions(region);
+  c.Image->SetSpacing(c.Spacing.data());
+  c.Image->Allocate();
+  std::mt19937 random(5);
+  std::normal_distribution<double> gauss(0.0, std::max(noise, 0.0));
+  float* out = c.Image->GetBufferPointer();
+  for (long k = 0; k < 40; ++k)
+  {
+    for (long j = 0; j < 48; ++j)
+    {
+      for (long i = 0; i < 64; ++i)
+      {
+        const bool inside = std::hypot((j - 23.5) * 0.5, (k - 19.5) * 0.5) < radius;
+        *out++ = noise < 0.0 ? float(inside) : float((inside ? 1000.0 : 100.0) + gauss(random));
+      }
+    }
+  }
+  c.Options.AutomaticScales = true;
+  c.Options.UseSeedPoint = true;
+  c.Options.SeedPoint = { 16.0, 11.75, 9.75 }; // on the axis
+  return c;
+}
+} // namespace
+
+// The scales cover the tube found around the seed: its radius to within a voxel and a half (the
+// deepest voxel lies up to 0.35 voxels off an axis between voxel centres), on any number of processes alike;
+// from 1.5 voxels (or the fixed default's 1 mm) to a third of the radius (or the fixed default's 3 mm).
+TEST(VesselScales, TheLargestRadiusAroundTheSeedAtAnyNumberOfProcesses)
+{
+  for (double radius : { 2.0, 3.5, 4.5 }) // within a quarter of the image's 20 mm height
+  {
+    const Case c = Tube(radius, 50.0);
+    std::vector<mrnav::VesselScaleEstimate> found;
+    for (int count : { 1, 3 })
+    {
+      std::mutex lock;
+      mrnav::RunOnProcesses(count,
+        [&](mrnav::Processes& group)
+        {
+          const mrnav::Spread spread =
+            mrnav::SpreadInSlabs(group, c.Size, mrnav::GhostPlanes(c.Image->GetSpacing(), c.Options));
+          const FloatImage::Pointer part = LocalPart(spread, c.Image);
+          const mrnav::VesselScaleEstimate e = mrnav::EstimateVesselScales(spread, part, c.Options);
+          std::lock_guard<std::mutex> guard(lock);
+          found.push_back(e);
+        });
+    }
+    for (const auto& e : found)
+    {
+      EXPECT_EQ(e.LargestRadius, found[0].LargestRadius) << radius;
+      EXPECT_NEAR(e.LargestRadius, radius, 0.75) << radius; // the deepest voxel is off the axis
+      EXPECT_DOUBLE_EQ(e.SigmaMinimum, 0.75);
+      EXPECT_DOUBLE_EQ(e.SigmaMaximum, std::max(e.LargestRadius / 3.0, 3.0));
+      EXPECT_EQ(e.NumberOfSigmaSteps, 1 + int(std::ceil(std::log2(e.SigmaMaximum / e.SigmaMinimum) - 1e-9)));
+    }
+  }
+}
+
+// An image of nothing but its background is refused with a sentence that names the way out.
+TEST(VesselScales, AnImageWithNothingBrighterIsRefused)
+{
+  Case c = Tube(2.0, 50.0);
+  std::fill(c.Image->GetBufferPointer(), c.Image->GetBufferPointer() + 64 * 48 * 40, 100.0f);
+  mrnav::Processes one;
+  const mrnav::Spread spread = mrnav::SpreadInSlabs(one, c.Size, 0);
+  try
+  {
+    mrnav::EstimateVesselScales(spread, c.Image, c.Options);
+    FAIL() << "no error";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("AutomaticScales off"), std::string::npos) << e.what();
+  }
+}
+
+// An image of two values is a label: its lumen is the component holding the seed, unchanged,
+// with no vesselness measured, and the same at any number of processes.
+TEST(VesselScales, ATwoValuedImageIsTakenAsALabel)
+{
+  const Case c = Tube(3.0, -1.0);
+  const std::size_t inside =
+    std::count(c.Image->GetBufferPointer(), c.Image->GetBufferPointer() + 64 * 48 * 40, 1.0f);
+  for (int count : { 1, 2 })
+  {
+    const Whole whole = Segment(c, count);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < whole.Label.size(); ++i)
+    {
+      differ += whole.Label[i] != (c.Image->GetBufferPointer()[i] == 1.0f);
+    }
+    EXPECT_EQ(differ, 0u) << count << " processes";
+    EXPECT_EQ(std::count(whole.Vesselness.begin(), whole.Vesselness.end(), 1.0f), std::ptrdiff_t(inside));
+    EXPECT_GT(*std::max_element(whole.Level.begin(), whole.Level.end()), 0.0f) << "a sub-voxel wall";
+  }
+  mrnav::Processes one;
+  const mrnav::Spread spread = mrnav::SpreadInSlabs(one, c.Size, 0);
+  const mrnav::Segmentation s = mrnav::SegmentVessel(spread, c.Image, c.Options);
+  EXPECT_TRUE(s.FromLabel);
+  EXPECT_EQ(s.LabelVoxels, inside);
 }

@@ -192,16 +192,22 @@ std::vector<std::array<double, 3>> Centre(const FloatImage* distance, const std:
   auto interpolate = Interpolator::New();
   interpolate->SetInputImage(distance);
   using Continuous = Interpolator::ContinuousIndexType;
+  const auto& spacing = distance->GetSpacing();
+  const double voxel = std::min({ spacing[0], spacing[1], spacing[2] });
   const auto n = path.size();
   std::vector<std::array<double, 3>> centred(n);
   for (std::size_t i = 0; i < n; ++i)
   {
-    const Index& before = path[i >= 2 ? i - 2 : 0];
-    const Index& after = path[std::min(i + 2, n - 1)];
+    // The voxel path zig-zags on the scale of the lumen: its direction from about a radius on
+    // either side (in mm, along the grid's axes: an isometry of the physical frame).
+    const double depth = distance->GetPixel(path[i]);
+    const std::size_t reach = std::max<std::size_t>(2, static_cast<std::size_t>(depth / voxel));
+    const Index& before = path[i >= reach ? i - reach : 0];
+    const Index& after = path[std::min(i + reach, n - 1)];
     double tangent[3], norm = 0.0;
     for (int c = 0; c < 3; ++c)
     {
-      tangent[c] = static_cast<double>(after[c] - before[c]);
+      tangent[c] = static_cast<double>(after[c] - before[c]) * spacing[c];
       norm += tangent[c] * tangent[c];
     }
     norm = std::sqrt(norm);
@@ -211,7 +217,12 @@ std::vector<std::array<double, 3>> Centre(const FloatImage* distance, const std:
       tangent[c] = norm > 0 ? tangent[c] / norm : 0.0;
       x[c] = start[c] = static_cast<double>(path[i][c]);
     }
-    for (int iteration = 0; iteration < 8; ++iteration)
+    // Up the distance map within the plane normal to the path, to its ridge (the axis), by at
+    // most half the depth (never out of the lumen, nor far into a fork) or a voxel.
+    const double limit = std::max(voxel, 0.5 * depth);
+    const int steps = 8 + static_cast<int>(4.0 * limit / voxel);
+    double here = interpolate->EvaluateAtContinuousIndex(x);
+    for (int iteration = 0; iteration < steps; ++iteration)
     {
       double gradient[3], along = 0.0;
       for (int c = 0; c < 3; ++c)
@@ -225,24 +236,25 @@ std::vector<std::array<double, 3>> Centre(const FloatImage* distance, const std:
           continue;
         }
         gradient[c] =
-          interpolate->EvaluateAtContinuousIndex(plus) - interpolate->EvaluateAtContinuousIndex(minus);
-        gradient[c] /= distance->GetSpacing()[c]; // per mm
+          (interpolate->EvaluateAtContinuousIndex(plus) - interpolate->EvaluateAtContinuousIndex(minus)) /
+          spacing[c]; // a slope, 1 at the wall
         along += gradient[c] * tangent[c];
       }
       double moved = 0.0;
       Continuous next = x;
       for (int c = 0; c < 3; ++c)
       {
-        // a quarter voxel per step at the wall's unit slope, less near the ridge
-        next[c] += 0.25 * (gradient[c] - along * tangent[c]);
-        moved += (next[c] - start[c]) * (next[c] - start[c]);
+        // a quarter of a voxel per step at the wall's unit slope, less near the ridge
+        next[c] += 0.25 * voxel * (gradient[c] - along * tangent[c]) / spacing[c];
+        moved += (next[c] - start[c]) * (next[c] - start[c]) * spacing[c] * spacing[c];
       }
-      if (moved > 1.0 ||
-        interpolate->EvaluateAtContinuousIndex(next) < interpolate->EvaluateAtContinuousIndex(x))
+      const double there = interpolate->EvaluateAtContinuousIndex(next);
+      if (moved > limit * limit || there < here) // on across a flat top (a ridge between voxel centres)
       {
         break;
       }
       x = next;
+      here = there;
     }
     FloatImage::PointType q;
     distance->TransformContinuousIndexToPhysicalPoint(x, q);

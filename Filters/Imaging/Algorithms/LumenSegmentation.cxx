@@ -1,4 +1,5 @@
 #include "LumenSegmentation.h"
+#include "VesselScales.h"
 
 #include "itkConnectedComponentImageFilter.h"
 #include "itkHistogram.h"
@@ -517,39 +518,14 @@ FloatImage::Pointer LumenLevel(
   return level;
 }
 
-Segmentation SegmentVessel(const Spread& s, FloatImage* image, const SegmentationOptions& options,
-  const std::function<bool(double)>& progress)
+namespace
 {
-  Segmentation result;
-  result.Vesselness = Vesselness(*s.Group, s.Slabs, image, s.Local(), options.Vesselness,
-    [&progress](double done) { return !progress || progress(0.8 * done); });
-  const float* v = result.Vesselness->GetBufferPointer();
-  const std::size_t n = s.Mine().Count();
-  const auto extremes = std::minmax_element(v, v + n);
-  const std::vector<float> all = GatherAll(*s.Group, std::vector<float>{ *extremes.first, *extremes.second });
-  result.VesselnessMinimum = *std::min_element(all.begin(), all.end());
-  result.VesselnessMaximum = *std::max_element(all.begin(), all.end());
-
-  // The threshold: Otsu's on the voxels with some vesselness, or the given value.
-  result.Threshold = options.OtsuThreshold ? SpreadOtsu(s, result.Vesselness) : options.ThresholdValue;
-  if (!(result.VesselnessMaximum > result.Threshold))
-  {
-    std::ostringstream message;
-    message << "no voxel's vesselness exceeds the threshold " << result.Threshold
-            << ": check BrightVessels and the sigmas against the vessels' size, or lower ThresholdValue.";
-    throw std::invalid_argument(message.str());
-  }
-  auto binary = ImageOver<unsigned char>(s.Mine(), result.Vesselness.GetPointer(), s.Mine());
-  unsigned char* b = binary->GetBufferPointer();
-  const float threshold = static_cast<float>(result.Threshold);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    b[i] = v[i] >= threshold;
-  }
-
-  // The component: the one holding the seed, or the largest (the first of them in raster order).
+// The component of `binary` (this process's slab) holding the seed point, else the largest (the
+// first of them in raster order), over the local box.
+MaskImage::Pointer KeptComponent(
+  const Spread& s, FloatImage* image, MaskImage* binary, const SegmentationOptions& options)
+{
   const Components components = SpreadComponents(s, binary, true);
-  binary = nullptr;
   std::uint32_t keep = 0;
   if (options.UseSeedPoint)
   {
@@ -583,7 +559,7 @@ Segmentation SegmentVessel(const Spread& s, FloatImage* image, const Segmentatio
   {
     std::vector<std::uint64_t> counts(components.Count, 0);
     const std::uint32_t* labels = components.Labels->GetBufferPointer();
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0, n = s.Mine().Count(); i < n; ++i)
     {
       if (labels[i])
       {
@@ -596,7 +572,102 @@ Segmentation SegmentVessel(const Spread& s, FloatImage* image, const Segmentatio
       keep = size[r] > size[keep] ? r : keep;
     }
   }
-  const MaskImage::Pointer core = LocalOf<unsigned char>(s, ComponentMask(s, components, keep), image);
+  return LocalOf<unsigned char>(s, ComponentMask(s, components, keep), image);
+}
+
+// The label's holes filled and, with the edge growth, its sub-voxel wall (LumenLevel).
+void FinishLabel(const Spread& s, FloatImage* image, const SegmentationOptions& options, double lumen,
+  double background, Segmentation& result)
+{
+  if (options.FillHoles)
+  {
+    FillHoles(s, result.Label);
+  }
+  if (options.GrowToEdge)
+  {
+    const MaskImage::Pointer label = LocalOf<unsigned char>(s, result.Label, image);
+    result.Level = LumenLevel(s, image, label, lumen, background);
+  }
+}
+
+// An image that is already a label (two values): its lumen is the component of the vessels'
+// value, its wall the label blurred by half a voxel (LumenLevel), and no vesselness is measured
+// (the Vesselness output is the label).
+Segmentation SegmentLabel(
+  const Spread& s, FloatImage* image, const SegmentationOptions& options, const TwoValues& two)
+{
+  Segmentation result;
+  const float lumen = static_cast<float>(options.Vesselness.BrightVessels ? two.High : two.Low);
+  const float background = static_cast<float>(options.Vesselness.BrightVessels ? two.Low : two.High);
+  auto binary = ImageOver<unsigned char>(s.Mine(), image, s.Local());
+  result.Vesselness = ImageOver<float>(s.Mine(), image, s.Local());
+  ForEachVoxel(s,
+    [&](long, long, long, std::size_t local, std::size_t m)
+    {
+      binary->GetBufferPointer()[m] = image->GetBufferPointer()[local] == lumen;
+      result.Vesselness->GetBufferPointer()[m] = binary->GetBufferPointer()[m];
+    });
+  const MaskImage::Pointer core = KeptComponent(s, image, binary, options);
+  result.FromLabel = true;
+  result.Threshold = 0.5;
+  result.VesselnessMinimum = 0.0;
+  result.VesselnessMaximum = 1.0;
+  result.ContrastToNoise = HUGE_VAL; // a label has no noise
+  result.Label = MineOf<unsigned char>(s, core, image);
+  FinishLabel(s, image, options, lumen, background, result);
+  const unsigned char* label = result.Label->GetBufferPointer();
+  const std::vector<std::uint64_t> counts = GatherAll(
+    *s.Group, std::vector<std::uint64_t>{ std::uint64_t(std::count(label, label + s.Mine().Count(), 1)) });
+  result.LabelVoxels = std::accumulate(counts.begin(), counts.end(), std::uint64_t(0));
+  return result;
+}
+} // namespace
+
+Segmentation SegmentVessel(const Spread& s, FloatImage* image, const SegmentationOptions& options,
+  const std::function<bool(double)>& progress)
+{
+  const TwoValues two = SpreadTwoValues(s, image);
+  if (two.IsLabel)
+  {
+    return SegmentLabel(s, image, options, two);
+  }
+  Segmentation result;
+  result.Scales = options.Vesselness;
+  if (options.AutomaticScales)
+  {
+    const VesselScaleEstimate estimate = EstimateVesselScales(s, image, options);
+    result.Scales.SigmaMinimum = estimate.SigmaMinimum;
+    result.Scales.SigmaMaximum = estimate.SigmaMaximum;
+    result.Scales.NumberOfSigmaSteps = estimate.NumberOfSigmaSteps;
+  }
+  result.Vesselness = Vesselness(*s.Group, s.Slabs, image, s.Local(), result.Scales,
+    [&progress](double done) { return !progress || progress(0.8 * done); });
+  const float* v = result.Vesselness->GetBufferPointer();
+  const std::size_t n = s.Mine().Count();
+  const auto extremes = std::minmax_element(v, v + n);
+  const std::vector<float> all = GatherAll(*s.Group, std::vector<float>{ *extremes.first, *extremes.second });
+  result.VesselnessMinimum = *std::min_element(all.begin(), all.end());
+  result.VesselnessMaximum = *std::max_element(all.begin(), all.end());
+
+  // The threshold: Otsu's on the voxels with some vesselness, or the given value.
+  result.Threshold = options.OtsuThreshold ? SpreadOtsu(s, result.Vesselness) : options.ThresholdValue;
+  if (!(result.VesselnessMaximum > result.Threshold))
+  {
+    std::ostringstream message;
+    message << "no voxel's vesselness exceeds the threshold " << result.Threshold
+            << ": check BrightVessels and the sigmas against the vessels' size, or lower ThresholdValue.";
+    throw std::invalid_argument(message.str());
+  }
+  auto binary = ImageOver<unsigned char>(s.Mine(), result.Vesselness.GetPointer(), s.Mine());
+  unsigned char* b = binary->GetBufferPointer();
+  const float threshold = static_cast<float>(result.Threshold);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    b[i] = v[i] >= threshold;
+  }
+
+  const MaskImage::Pointer core = KeptComponent(s, image, binary, options);
+  binary = nullptr;
   result.ContrastToNoise = (options.Vesselness.BrightVessels ? 1.0 : -1.0) * ContrastToNoise(s, image, core);
   if (progress)
   {
@@ -607,19 +678,11 @@ Segmentation SegmentVessel(const Spread& s, FloatImage* image, const Segmentatio
   result.Label = options.GrowToEdge
     ? GrowToLumenEdge(s, image, core, options.EdgeFraction, options.MaximumGrowth, lumen, background)
     : MineOf<unsigned char>(s, core, image);
-  if (options.FillHoles)
-  {
-    FillHoles(s, result.Label);
-  }
   if (progress)
   {
     progress(0.9);
   }
-  if (options.GrowToEdge)
-  {
-    const MaskImage::Pointer label = LocalOf<unsigned char>(s, result.Label, image);
-    result.Level = LumenLevel(s, image, label, lumen, background);
-  }
+  FinishLabel(s, image, options, lumen, background, result);
   return result;
 }
 

@@ -45,6 +45,8 @@ Spread SpreadInSlabs(Processes& group, const std::array<long, 3>& size, long gho
 struct SegmentationOptions
 {
   VesselnessOptions Vesselness;
+  /// The vesselness scales from the image (VesselScales.h) instead of Vesselness's sigmas.
+  bool AutomaticScales = false;
   bool OtsuThreshold = true;
   double ThresholdValue = 0.0; // used when OtsuThreshold is off
   bool UseSeedPoint = false;
@@ -67,10 +69,14 @@ struct Segmentation
   FloatImage::Pointer Level; // null without GrowToEdge
   double Threshold = 0.0;
   double VesselnessMinimum = 0.0, VesselnessMaximum = 0.0;
-  double ContrastToNoise = 0.0; // of the label against the rest, signed as the vessels' polarity
+  double ContrastToNoise = 0.0;  // of the label against the rest, signed as the vessels' polarity
+  VesselnessOptions Scales;      // the vesselness as measured (the automatic scales when chosen)
+  bool FromLabel = false;        // the image was a label already (two values): no vesselness measured
+  std::uint64_t LabelVoxels = 0; // FromLabel: the lumen voxels kept, over every process
 };
 
 /// The segmentation of an image spread as `spread` says; `image` holds this process's local box.
+/// An image of two values is taken as a label (see FromLabel).
 /// Throws std::invalid_argument, on every process alike, when no vessel is found (a sentence that
 /// names the fix); `progress` (0..1) returns false to stop (ITK's ProcessAborted).
 Segmentation SegmentVessel(const Spread& spread, FloatImage* image, const SegmentationOptions& options,

@@ -36,7 +36,8 @@ vtkSmartPointer<vtkImageData> Tube(bool withScalars = true)
       for (int i = 0; i < 40; ++i)
       {
         const double r = std::hypot((j - 14.5) * 0.5, (k - 14.5) * 0.5);
-        intensity->SetValue(i + 40 * (j + 30 * k), r < 2.0 ? 100.0f : 0.0f);
+        // a grey lumen, brightest on its axis (an image of two values would be taken as a label)
+        intensity->SetValue(i + 40 * (j + 30 * k), r < 2.0 ? static_cast<float>(100.0 - 10.0 * r) : 0.0f);
       }
     }
   }

@@ -1,0 +1,164 @@
+"""Seeded angiograms of real anatomy: real centerlines with their radii (VMTK's aorta lines, a
+tree extracted from the TOF-MRA label) turned into images, as VMTK's centerline modeller does —
+the inscribed spheres swept along each line into a lumen — at a scale of the whole anatomy
+(positions and radii together, so a x0.2 aorta is a 1 mm artery with five times its curvature),
+in a randomly oriented grid of isotropic or 1:2 voxels, as a grey angiogram (partial-volume wall,
+half-voxel blur, a smooth bias field, Rician noise) or a binary label.
+
+The truth is the generating line itself: each real line is first smoothed by a spline at
+REFERENCE_TOLERANCE (mm, at scale 1: the real line's own scatter is not anatomy), and the image
+is drawn from that smooth line, so its curvature is known in closed form at every point.
+
+    lines = aorta_lines(data_dir)                 # [(points n x 3, radii n)], real
+    case = make_anatomy(lines, scale=0.5, voxel=(0.4, 0.4, 0.8), grey=True, seed=1001)
+    case.write(path)                              # NRRD with the oblique frame
+    case.start, case.targets                      # on the axis, 1.5 radii in from each end
+    case.truth(points) -> distance to the axis, curvature, radius, line index (per point)
+"""
+import numpy as np
+from scipy import interpolate, ndimage
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+
+from mrnav_phantoms import BACKGROUND, LUMEN
+
+REFERENCE_TOLERANCE = 0.3  # mm RMS, at scale 1: the spline through each real line
+SAMPLE = 0.05              # mm between samples of the true axis, at scale 1
+
+
+def _smooth(points, radii, tolerance):
+    """The line as a smoothing spline of the chord length (FITPACK, s = n tolerance^2), sampled
+    every SAMPLE mm: (points, radii, curvature)."""
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(points, axis=0), axis=1) > 1e-6])
+    points, radii = points[keep], radii[keep]
+    u = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    tck, _ = interpolate.splprep(points.T, u=u, s=len(u) * tolerance ** 2, k=5)
+    radius = interpolate.UnivariateSpline(u, radii, k=3, s=len(u) * (0.1 * np.median(radii)) ** 2)
+    t = np.arange(0.0, u[-1], SAMPLE)
+    d1 = np.array(interpolate.splev(t, tck, der=1)).T
+    d2 = np.array(interpolate.splev(t, tck, der=2)).T
+    curvature = np.linalg.norm(np.cross(d1, d2), axis=1) / np.linalg.norm(d1, axis=1) ** 3
+    return np.array(interpolate.splev(t, tck)).T, np.maximum(radius(t), 0.2 * np.median(radii)), curvature
+
+
+class Anatomy:
+    def __init__(self, lines, scale, voxel, grey, rotation, seed, noise=60.0, bias=0.25):
+        self.scale, self.voxel, self.grey, self.seed = scale, np.asarray(voxel, float), grey, seed
+        self.noise, self.bias = noise, bias
+        self.direction = rotation
+        self.lines = []  # (points, radii, curvature, abscissa) per line, in mm at this scale
+        for points, radii in lines:
+            p, r, k = _smooth(np.asarray(points, float), np.asarray(radii, float), REFERENCE_TOLERANCE)
+            p, r, k = p * scale, r * scale, k / scale
+            s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))])
+            self.lines.append((p, r, k, s))
+        self.trees = [cKDTree(line[0]) for line in self.lines]
+        first = self.lines[0]
+        self.start = first[0][np.searchsorted(first[3], 1.5 * first[1][0])]
+        self.targets = [p[np.searchsorted(s, s[-1] - 1.5 * r[-1])] for p, r, _, s in self.lines]
+
+    @property
+    def radius_range(self):
+        return min(line[1].min() for line in self.lines), max(line[1].max() for line in self.lines)
+
+    def truth(self, points, line=None):
+        """Per point (n x 3): distance (mm) to the nearest true axis (of `line`, else of any),
+        the curvature (1/mm) and the radius there, and the line's index."""
+        points = np.asarray(points, float)
+        found = [tree.query(points) for tree in self.trees]
+        distances = np.array([f[0] for f in found])
+        which = np.full(len(points), line) if line is not None else distances.argmin(axis=0)
+        nearest = np.array([found[w][1][i] for i, w in enumerate(which)], dtype=int)
+        curvature = np.array([self.lines[w][2][j] for w, j in zip(which, nearest)])
+        radius = np.array([self.lines[w][1][j] for w, j in zip(which, nearest)])
+        return distances[which, np.arange(len(points))], curvature, radius, which
+
+    def _distance_to_wall(self, origin, sizes):
+        """min over the swept spheres of |x - c| - r on the grid (negative inside), from each
+        sphere's own box of voxels; far voxels keep a large value."""
+        inverse = self.direction.T
+        distance = np.full(tuple(sizes[::-1]), 1e9, dtype=np.float32)
+        for points, radii, _, abscissa in self.lines:
+            step = max(SAMPLE * self.scale, 0.25 * min(self.voxel.min(), radii.min()))
+            take = np.unique(np.searchsorted(abscissa, np.arange(0.0, abscissa[-1], step)))
+            for c, r in zip(points[take], radii[take]):
+                local = (c - origin) @ inverse.T  # the sphere's centre in the grid's frame (mm)
+                reach = r + 2.0 * self.voxel.max()
+                low = np.maximum(np.floor((local - reach) / self.voxel).astype(int), 0)
+                high = np.minimum(np.ceil((local + reach) / self.voxel).astype(int) + 1, sizes)
+                if np.any(high <= low):
+                    continue
+                axes = [np.arange(low[a], high[a]) * self.voxel[a] - local[a] for a in range(3)]
+                dz, dy, dx = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij", sparse=True)
+                here = np.sqrt(dx * dx + dy * dy + dz * dz) - r
+                box = distance[low[2]:high[2], low[1]:high[1], low[0]:high[0]]
+                np.minimum(box, here, out=box)
+        return distance
+
+    def image(self):
+        """(values z-y-x, origin, spacing, direction): a grey angiogram (float) or a label (0/1)."""
+        largest = max(line[1].max() for line in self.lines)
+        margin = largest + 4.0 * self.voxel.max()
+        local = np.concatenate([line[0] for line in self.lines]) @ self.direction
+        low, high = local.min(axis=0) - margin, local.max(axis=0) + margin
+        sizes = np.ceil((high - low) / self.voxel).astype(int) + 1
+        origin = self.direction @ low
+        distance = self._distance_to_wall(origin, sizes)
+        if not self.grey:
+            return (distance < 0).astype(np.uint8), origin, self.voxel, self.direction
+        step = np.cbrt(np.prod(self.voxel))
+        lumen = np.clip(0.5 - distance / step, 0.0, 1.0)
+        lumen = ndimage.gaussian_filter(lumen, sigma=0.5)
+        random = np.random.default_rng(self.seed)
+        # A smooth multiplicative bias across the field of view (a receive coil's), +-bias.
+        k, j, i = np.meshgrid(*(np.linspace(-1, 1, n) for n in sizes[::-1]), indexing="ij", sparse=True)
+        tilt = random.normal(size=3)
+        tilt /= np.linalg.norm(tilt)
+        gain = 1.0 + self.bias * (tilt[0] * i + tilt[1] * j + tilt[2] * k) / np.sqrt(3.0)
+        signal = (BACKGROUND + (LUMEN - BACKGROUND) * lumen) * gain
+        if self.noise > 0:
+            signal = np.hypot(signal + random.normal(0, self.noise, signal.shape),
+                              random.normal(0, self.noise, signal.shape))
+        return signal.astype(np.float32), origin, self.voxel, self.direction
+
+    def write(self, path):
+        values, origin, spacing, direction = self.image()
+        columns = [direction[:, c] * spacing[c] for c in range(3)]
+        kind = "float" if values.dtype == np.float32 else "uchar"
+        header = ["NRRD0004", f"type: {kind}", "dimension: 3", "space: left-posterior-superior",
+                  f"sizes: {values.shape[2]} {values.shape[1]} {values.shape[0]}",
+                  "space directions: " + " ".join("(" + ",".join(f"{v:.12g}" for v in col) + ")" for col in columns),
+                  "kinds: domain domain domain", "endian: little", "encoding: raw",
+                  "space origin: (" + ",".join(f"{v:.12g}" for v in origin) + ")"]
+        with open(path, "wb") as stream:
+            stream.write(("\n".join(header) + "\n\n").encode())
+            stream.write(values.astype("<f4" if kind == "float" else "u1").tobytes())
+
+
+def make_anatomy(lines, scale, voxel, grey=True, seed=1, noise=60.0, bias=0.25):
+    """The anatomy of `lines` at `scale` in a grid of `voxel` (mm) turned by a random rotation
+    drawn from `seed`."""
+    rotation = Rotation.random(random_state=seed).as_matrix()
+    return Anatomy(lines, scale, voxel, grey, rotation, seed, noise, bias)
+
+
+def polydata_lines(data):
+    """[(points, radii)] of a vtkPolyData's lines (MaximumInscribedSphereRadius)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    points = vtk_to_numpy(data.GetPoints().GetData()).astype(float)
+    radii = vtk_to_numpy(data.GetPointData().GetArray("MaximumInscribedSphereRadius")).astype(float)
+    lines = []
+    for c in range(data.GetNumberOfCells()):
+        ids = [data.GetCell(c).GetPointId(i) for i in range(data.GetCell(c).GetNumberOfPoints())]
+        lines.append((points[ids], radii[ids]))
+    return lines
+
+
+def aorta_lines(data_dir):
+    """VMTK's two aorta centerlines (RAS, as VMTK writes them), with their radii."""
+    import os
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(os.path.join(data_dir, "vmtk-aorta", "aorta-centerline.vtp"))
+    reader.Update()
+    return polydata_lines(reader.GetOutput())
