@@ -41,6 +41,7 @@ mrnav_add_pvpython_test(Validation.VesselSegmentationVMTK Python/TestVesselSegme
 mrnav_add_pvpython_test(Validation.MedicalImageReader Python/TestMedicalImageReader.py LABELS validation)
 mrnav_add_pvpython_test(Validation.CenterlineExtractionVMTK Python/TestCenterlineExtractionVMTK.py LABELS validation)
 mrnav_add_pvpython_test(Validation.CenterlineExtractionTOF Python/TestCenterlineExtractionTOF.py LABELS validation)
+mrnav_add_pvpython_test(Validation.AnatomyFamilies Python/TestAnatomyFamilies.py LABELS validation)
 mrnav_add_pvpython_test(Validation.FlowWaveformOpenBF Python/TestFlowWaveformOpenBF.py LABELS validation)
 mrnav_add_pvpython_test(Python.NavigationSeedScenario Python/TestNavigationSeedScenario.py LABELS python)
 mrnav_add_pvpython_test(Python.SafetySeedScenarios Python/TestSafetySeedScenarios.py LABELS python)

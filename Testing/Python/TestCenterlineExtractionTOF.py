@@ -1,7 +1,11 @@
 """Centerline Extraction on a real TOF-MRA vessel label (Lausanne cohort, sub-000, NIfTI read by
 the Medical Image Reader) with automatic endpoints: every centerline point lies inside the mask,
 and the radius never exceeds the distance map (SciPy's exact Euclidean distance transform of the
-label, computed here) by more than one voxel."""
+label, computed here) by more than one voxel. Then the study's chain with every default (Vessel
+Segmentation, which takes the label as it is, Centerline Extraction, Centerline PCHIP Resample):
+the path's curvature is a cerebral artery's, not the label's staircase — the real-anatomy issue's
+aims, a median within 0.15 /mm and a 99th percentile within 0.8 /mm (0.57 and 2.6 /mm before the
+smoothing at the vessel's scale)."""
 import numpy as np
 from scipy import ndimage
 
@@ -31,4 +35,12 @@ inside = np.array([i >= 0 and mask.ravel()[i] for i in ids])
 mt.check(inside.all(), f"every point inside the mask ({inside.sum()} of {len(inside)})")
 excess = radius - distance.ravel()[ids]
 mt.check(excess.max() <= max(spacing), f"radius at most one voxel over the distance map (max {excess.max():.3f} mm)")
+# The study's chain, every default.
+path = simple.servermanager.Fetch(simple.CenterlinePCHIPResample(Input=simple.CenterlineExtraction(
+    Input=simple.VesselSegmentation(Input=reader))))
+curvature = mt.point_array(path, "Curvature")
+median, p99 = np.median(curvature), np.percentile(curvature, 99)
+print(f"the path with every default: {path.GetNumberOfPoints()} samples, curvature median {median:.3f} /mm, "
+      f"99th percentile {p99:.3f} /mm, largest {curvature.max():.2f} /mm")
+mt.check(median <= 0.15 and p99 <= 0.8, "the curvature of cerebral arteries: median <= 0.15 /mm, p99 <= 0.8 /mm")
 mt.finish()

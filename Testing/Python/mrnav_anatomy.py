@@ -14,6 +14,11 @@ is drawn from that smooth line, so its curvature is known in closed form at ever
     case.write(path)                              # NRRD with the oblique frame
     case.start, case.targets                      # on the axis, 1.5 radii in from each end
     case.truth(points) -> distance to the axis, curvature, radius, line index (per point)
+    family(seed)                                  # the seeded draw of scale, voxel and contrast
+    score(case, path)                             # the path's errors against the truth
+
+Seeds 1-12 chose the Automatic smoothing's constants; seeds 1001 and up are for tests and the
+README's figures only (Testing/README.md).
 """
 import numpy as np
 from scipy import interpolate, ndimage
@@ -162,3 +167,51 @@ def aorta_lines(data_dir):
     reader.SetFileName(os.path.join(data_dir, "vmtk-aorta", "aorta-centerline.vtp"))
     reader.Update()
     return polydata_lines(reader.GetOutput())
+
+
+def family(seed):
+    """The seeded draw: a scale of the anatomy log-uniform in 0.2-3 (VMTK's aorta: radii 0.8 to
+    22 mm), voxels of 0.3-1.0 mm, isotropic or 1:2, kept to at least 1.2 voxels across the
+    narrowest radius, and a grey angiogram or a binary label: (scale, voxel sizes, grey)."""
+    random = np.random.default_rng(seed)
+    scale = float(np.exp(random.uniform(np.log(0.2), np.log(3.0))))
+    anisotropy = float(random.choice([1.0, 2.0]))
+    voxel = float(random.uniform(0.3, 1.0))
+    narrowest = 3.9 * scale  # the smoothed aorta lines' narrowest radius, mm at scale 1
+    if voxel * anisotropy > narrowest / 1.2:
+        voxel = max(0.3, narrowest / 1.2 / anisotropy)
+        if voxel * anisotropy > narrowest / 1.2:
+            anisotropy, voxel = 1.0, max(0.3, narrowest / 1.2)
+    return scale, (voxel, voxel, voxel * anisotropy), bool(random.integers(2))
+
+
+def score(case, path):
+    """The errors of a path (vtkPolyData of lines, Curvature and MaximumInscribedSphereRadius) whose
+    line i follows true line i: mean distance to the axis (mm), median radius ratio, median
+    curvature's relative error and the 95th percentile of the curvature's absolute error (1/mm).
+    Two radii at each end are left out, and so is the fork, where the true lines have parted by a
+    fifth to two radii: there the lumen of two swept tubes has an axis of its own, which neither
+    generating line is."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    points = vtk_to_numpy(path.GetPoints().GetData())
+    curvature = vtk_to_numpy(path.GetPointData().GetArray("Curvature"))
+    radius = vtk_to_numpy(path.GetPointData().GetArray("MaximumInscribedSphereRadius"))
+    distance, ratio, ours, truth = [], [], [], []
+    for c in range(path.GetNumberOfCells()):
+        cell = path.GetCell(c)
+        ids = [cell.GetPointId(i) for i in range(cell.GetNumberOfPoints())]
+        d, k, r, _ = case.truth(points[ids], line=c)
+        s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points[ids], axis=0), axis=1))])
+        keep = (s > 2 * r) & (s < s[-1] - 2 * r)
+        for other in range(len(case.lines)):
+            if other != c:
+                parted = case.truth(points[ids], line=other)[0]
+                keep &= ~((parted > 0.2 * r) & (parted < 2 * r))
+        distance += list(d[keep])
+        ratio += list(radius[ids][keep] / r[keep])
+        ours += list(curvature[ids][keep])
+        truth += list(k[keep])
+    ours, truth = np.array(ours), np.array(truth)
+    return dict(axis=float(np.mean(distance)), radius=float(np.median(ratio)),
+                curvature=float(np.median(ours) / np.median(truth) - 1.0),
+                curvature_p95=float(np.percentile(np.abs(ours - truth), 95)))
