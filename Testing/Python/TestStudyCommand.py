@@ -200,6 +200,11 @@ for arguments, fragment in ((["--image", os.path.join(work, "missing.nii.gz"), "
                             (study_file("mode.json", dict(good, safety_mode="Off")), "unknown safety mode"),
                             (inlet + [outlet, "--spline-tolerance", "-1"], "must be a length in mm >= 0"),
                             (inlet + [outlet, "--smoothing-iterations", "20"], "applies to --smoothing-method Laplacian"),
+                            (inlet + [outlet, "--scales", "3,1,2"], "0 < MIN <= MAX mm and 1 to 20 steps"),
+                            (inlet + [outlet, "--scales", "1,x"], "is not auto or MIN,MAX,STEPS"),
+                            (study_file("scales.json", dict(good, scales=[1, 2])), "0 < MIN <= MAX mm"),
+                            (inlet + [outlet, "--threshold", "-0.5"], "must be a vesselness value > 0"),
+                            (inlet + [outlet, "--maximum-growth", "-1"], "must be a length in mm >= 0"),
                             (inlet + [outlet, "--smoothing-method", "Laplacian", "--smoothing-iterations", "1000000000"],
                              "more than 10000 passes")):
     bad_output = arguments[-1] if "--output" in arguments else os.path.join(work, "bad")

@@ -27,9 +27,13 @@ class StudyConfig:
     gravity: tuple = SUPINE_GRAVITY          # m/s^2 in the image frame
     safety_mode: str = "Normal"              # IEC 60601-2-33 mode of the gradient ramps
     scanner_profiles: tuple = ("Clinical", "HighGradientInsert")
+    scales: tuple = ()                       # vesselness sigmas (min mm, max mm, steps); (): from the image
+    threshold: float = 0.0                   # vesselness threshold; 0: Otsu's
+    grow_to_edge: bool = True                # the vesselness core grown to the lumen's half-maximum edge
+    maximum_growth: float = 2.0              # mm of that growth at most
     step_length: float = 0.1                 # mm between path samples
     curvature_method: str = "Smooth"
-    smoothing_method: str = "Automatic"      # the spline at a tenth of the voxel from an image
+    smoothing_method: str = "Automatic"      # from an image: the spline at the vessel's own scale
     spline_tolerance: float = 0.0            # mm; 0: from the voxel size, else cross-validation
     smoothing_iterations: int = 0            # Laplacian passes
     shown_flow: str = "Normal"               # the flow the 3-D view animates (when asked for)
@@ -65,11 +69,19 @@ def waveform(flow, config=None, name=None):
                                     Duration=config.waveform_duration)
 
 
-def segment(image, start=None, name=None):
-    """The Vessel Segmentation: the component that holds `start` (mm), else the largest."""
+def segment(image, start=None, config=None, name=None):
+    """The Vessel Segmentation: the component that holds `start` (mm), else the largest, at the
+    study's scales (chosen from the image by default), threshold and growth."""
+    config = current(config)
     from paraview import simple
-    seed = {"UseSeedPoint": 1, "SeedPoint": list(start)} if start is not None else {}
-    return simple.VesselSegmentation(registrationName=name, Input=image, **seed)
+    options = {"UseSeedPoint": 1, "SeedPoint": list(start)} if start is not None else {}
+    if config.scales:
+        minimum, maximum, steps = config.scales
+        options.update(AutomaticScales=0, SigmaMinimum=minimum, SigmaMaximum=maximum, NumberOfSigmaSteps=int(steps))
+    if config.threshold > 0:
+        options.update(ThresholdMode="Value", ThresholdValue=config.threshold)
+    return simple.VesselSegmentation(registrationName=name, Input=image, GrowToEdge=int(config.grow_to_edge),
+                                     MaximumGrowth=config.maximum_growth, **options)
 
 
 def extract_centerline(vessel, start=None, targets=(), name=None):
@@ -159,7 +171,7 @@ def build_gui_study(image=None, config=None):
     image = image or simple.GetActiveSource()
     if image is None:
         raise ValueError("select an image (an angiogram) in the Pipeline Browser first.")
-    vessel = segment(image, name="Vessel")
+    vessel = segment(image, config=config, name="Vessel")
     centerline = extract_centerline(vessel, name="Centerline")
     path = resample(centerline, config, name="Path")
     tube = corridor(path, config, name="Corridor")

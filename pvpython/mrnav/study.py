@@ -59,6 +59,7 @@ SCANNER_PROFILES = ("Clinical", "HighGradientInsert")  # the presets; their limi
 SCREEN_BAND, SCREEN_TOP = (0.1, 0.9), 2  # --screen: the borderline probabilities, the top candidates
 # The options that are the study's settings (mrnav.pipeline.StudyConfig, where their defaults are).
 CONFIG_OPTIONS = ("flows", "tracking_periods", "sphere_radius", "gravity", "safety_mode", "scanner_profiles",
+                  "scales", "threshold", "grow_to_edge", "maximum_growth",
                   "step_length", "curvature_method", "smoothing_method", "spline_tolerance", "smoothing_iterations")
 
 
@@ -146,12 +147,23 @@ def parse_arguments(argv):
                              f"{SCREEN_TOP})")
     parser.add_argument("--safety-mode", choices=SAFETY_MODES,
                         help=f"IEC 60601-2-33 mode the gradient ramps are planned in (default {d.safety_mode})")
+    segmentation = parser.add_argument_group("the Vessel Segmentation (an image)")
+    segmentation.add_argument("--scales", type=scales, metavar="auto|MIN,MAX,STEPS",
+                              help="vesselness scales: auto (the default: from the image, from 1.5 voxels to a "
+                                   "third of the largest lumen radius around the start) or sigmas in mm and a "
+                                   "number of steps, e.g. 1,15,6")
+    segmentation.add_argument("--threshold", type=threshold, metavar="otsu|VALUE",
+                              help="vesselness threshold: otsu (the default) or a value")
+    segmentation.add_argument("--grow-to-edge", action=argparse.BooleanOptionalAction, default=None,
+                              help="grow the vesselness core to the lumen's half-maximum edge (default: on)")
+    segmentation.add_argument("--maximum-growth", type=float, metavar="MM",
+                              help=f"how far that growth may reach in mm (default {d.maximum_growth:g})")
     parser.add_argument("--step-length", type=float, help=f"resampling step in mm (default {d.step_length:g})")
     parser.add_argument("--curvature-method", choices=CURVATURE_METHODS, help=f"default {d.curvature_method}")
     parser.add_argument("--smoothing-method", choices=SMOOTHING_METHODS,
                         help=f"smoothing of the centerline before the path is fitted (default "
-                             f"{d.smoothing_method}; Automatic: the spline at a tenth of the voxel for a centerline "
-                             "from the image, none for a given one)")
+                             f"{d.smoothing_method}; Automatic: for a centerline from the image, the spline at "
+                             "the vessel's own scale, 8 radii and at least 12 voxels; none for a given one)")
     parser.add_argument("--spline-tolerance", type=float,
                         help=f"Spline: RMS scatter of the centerline points in mm (default "
                              f"{d.spline_tolerance:g}; 0: from the voxel size, else cross-validation)")
@@ -171,6 +183,27 @@ def parse_arguments(argv):
             value = getattr(defaults, key)
             setattr(options, key, list(value) if isinstance(value, tuple) else value)
     return options
+
+
+def scales(text):
+    """--scales: auto, or MIN,MAX,STEPS (mm, mm, a count)."""
+    if text.strip().lower() == "auto":
+        return ()
+    try:
+        minimum, maximum, steps = (float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not auto or MIN,MAX,STEPS (e.g. 1,15,6)")
+    return [minimum, maximum, steps]
+
+
+def threshold(text):
+    """--threshold: otsu, or a vesselness value > 0."""
+    if text.strip().lower() == "otsu":
+        return 0.0
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not otsu or a number")
 
 
 def study_config(options):
@@ -226,6 +259,9 @@ STUDY_KEYS = {
     "scanner_profiles": ("scanner_profiles", lambda v, w: _list(v, w, _text)),
     "screen": ("screen", _flag), "screen_band": ("screen_band", lambda v, w: _list(v, w, _number)),
     "screen_top": ("screen_top", _count),
+    "scales": ("scales", lambda v, w: [] if v == "auto" else _list(v, w, _number)),
+    "threshold": ("threshold", lambda v, w: 0.0 if v == "otsu" else _number(v, w)),
+    "grow_to_edge": ("grow_to_edge", _flag), "maximum_growth": ("maximum_growth", _number),
 }
 
 
@@ -362,6 +398,15 @@ def check_inputs(options):
                          "use --smoothing-method Spline for a smoother path.")
     if options.smoothing_iterations and options.smoothing_method != "Laplacian":
         raise StudyError("--smoothing-iterations applies to --smoothing-method Laplacian; add it, or drop the passes.")
+    if options.scales:
+        minimum, maximum, steps = options.scales if len(options.scales) == 3 else (0, 0, 0)
+        if not (0 < minimum <= maximum and math.isfinite(maximum) and steps == int(steps) and 1 <= steps <= 20):
+            raise StudyError(f"--scales {','.join(f'{v:g}' for v in options.scales)} must be MIN,MAX,STEPS with "
+                             "0 < MIN <= MAX mm and 1 to 20 steps, or auto.")
+    if not (_number(options.threshold, "--threshold") >= 0):
+        raise StudyError(f"--threshold {options.threshold:g} must be a vesselness value > 0, or otsu.")
+    if not (_number(options.maximum_growth, "--maximum-growth") >= 0):
+        raise StudyError(f"--maximum-growth {options.maximum_growth:g} must be a length in mm >= 0.")
     if not (_number(options.spline_tolerance, "--spline-tolerance") >= 0):
         raise StudyError(f"--spline-tolerance {options.spline_tolerance} must be a length in mm >= 0 "
                          "(0: from the voxel size).")
@@ -449,8 +494,13 @@ def plan_path(options, steps):
         for k, target in enumerate(options.target):
             check_point_in_image(image, extent, target, f"target {k + 1}")
         progress(2, steps, "segmenting the vessel that holds the start point")
-        vessel = pipeline.segment(reader, options.start, name="Vessel")
-        update(vessel, "the start point is not in a vessel the segmentation finds")
+        vessel = pipeline.segment(reader, options.start, study_config(options), name="Vessel")
+        field = update(vessel, "the start point is not in a vessel the segmentation finds").GetFieldData()
+        used = {n: field.GetArray(n).GetValue(0) for n in ("InputIsLabel", "SigmaMinimumUsed", "SigmaMaximumUsed",
+                                                           "NumberOfSigmaStepsUsed") if field.GetArray(n)}
+        options.segmentation_used = {"image_is_label": bool(used.get("InputIsLabel")),
+                                     "scales_mm": [used.get("SigmaMinimumUsed"), used.get("SigmaMaximumUsed")],
+                                     "scale_steps": int(used.get("NumberOfSigmaStepsUsed", 0))}
         surface = simple.OutputPort(vessel, 1)
         progress(3, steps, f"extracting the centerline from the start to {len(options.target)} target(s)")
         centerline = pipeline.extract_centerline(vessel, options.start, options.target, name="Centerline")
@@ -872,7 +922,10 @@ def run(options, folder):
                    "scanner_profiles": profiles, "screen": options.screen,
                    "step_length_mm": options.step_length, "curvature_method": options.curvature_method,
                    "smoothing_method": options.smoothing_method, "spline_tolerance_mm": options.spline_tolerance,
-                   "smoothing_iterations": options.smoothing_iterations, "radius_array": radius_name},
+                   "smoothing_iterations": options.smoothing_iterations, "radius_array": radius_name,
+                   "scales": list(options.scales) or "auto", "threshold": options.threshold or "otsu",
+                   "grow_to_edge": options.grow_to_edge, "maximum_growth_mm": options.maximum_growth,
+                   "segmentation_used": getattr(options, "segmentation_used", None)},
         "software": {"mrnav": VERSION, "paraview": servermanager.vtkSMProxyManager.GetParaViewSourceVersion(),
                      "plugin": mrnav.plugin_path(),
                      "server": options.server and "%s:%d" % options.server},
