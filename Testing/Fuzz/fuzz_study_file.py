@@ -85,13 +85,7 @@ def main():
         options.study = path
         try:
             study.load_study_file(options)
-            for key, value in {"flows": ["Steady"], "tracking_periods": [0.1], "sphere_radius": 0.3,
-                               "gravity": [0.0, 9.81, 0.0], "safety_mode": "Normal", "step_length": 0.1,
-                               "curvature_method": "Smooth", "smoothing_method": "Automatic",
-                               "spline_tolerance": 0.0, "smoothing_iterations": 0,
-                               "scanner_profiles": ["Clinical"]}.items():
-                if getattr(options, key) is None:
-                    setattr(options, key, value)
+            study.fill_defaults(options)  # as the command line does for what the file leaves out
             study.check_inputs(options)
         except study.StudyError:
             refused += 1

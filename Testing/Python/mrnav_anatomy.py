@@ -25,7 +25,7 @@ from scipy import interpolate, ndimage
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
-from mrnav_phantoms import BACKGROUND, LUMEN
+from mrnav_phantoms import BACKGROUND, LUMEN, write_nrrd
 
 REFERENCE_TOLERANCE = 0.3  # mm RMS, at scale 1: the spline through each real line
 SAMPLE = 0.05              # mm between samples of the true axis, at scale 1
@@ -127,17 +127,7 @@ class Anatomy:
         return signal.astype(np.float32), origin, self.voxel, self.direction
 
     def write(self, path):
-        values, origin, spacing, direction = self.image()
-        columns = [direction[:, c] * spacing[c] for c in range(3)]
-        kind = "float" if values.dtype == np.float32 else "uchar"
-        header = ["NRRD0004", f"type: {kind}", "dimension: 3", "space: left-posterior-superior",
-                  f"sizes: {values.shape[2]} {values.shape[1]} {values.shape[0]}",
-                  "space directions: " + " ".join("(" + ",".join(f"{v:.12g}" for v in col) + ")" for col in columns),
-                  "kinds: domain domain domain", "endian: little", "encoding: raw",
-                  "space origin: (" + ",".join(f"{v:.12g}" for v in origin) + ")"]
-        with open(path, "wb") as stream:
-            stream.write(("\n".join(header) + "\n\n").encode())
-            stream.write(values.astype("<f4" if kind == "float" else "u1").tobytes())
+        write_nrrd(path, *self.image())
 
 
 def make_anatomy(lines, scale, voxel, grey=True, seed=1, noise=60.0, bias=0.25):

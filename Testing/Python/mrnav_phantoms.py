@@ -77,16 +77,22 @@ class Case:
         return signal.astype(np.float32), origin, self.voxel, self.direction
 
     def write(self, path):
-        values, origin, spacing, direction = self.image()
-        columns = [direction[:, c] * spacing[c] for c in range(3)]
-        header = ["NRRD0004", "type: float", "dimension: 3", "space: left-posterior-superior",
-                  f"sizes: {values.shape[2]} {values.shape[1]} {values.shape[0]}",
-                  "space directions: " + " ".join("(" + ",".join(f"{v:.12g}" for v in col) + ")" for col in columns),
-                  "kinds: domain domain domain", "endian: little", "encoding: raw",
-                  "space origin: (" + ",".join(f"{v:.12g}" for v in origin) + ")"]
-        with open(path, "wb") as stream:
-            stream.write(("\n".join(header) + "\n\n").encode())
-            stream.write(values.astype("<f4").tobytes())
+        write_nrrd(path, *self.image())
+
+
+def write_nrrd(path, values, origin, spacing, direction):
+    """An image (values z-y-x, float32 or uint8) as NRRD: its `space directions` carry the rotation
+    and the spacing unambiguously."""
+    columns = [direction[:, c] * spacing[c] for c in range(3)]
+    kind = "float" if values.dtype == np.float32 else "uchar"
+    header = ["NRRD0004", f"type: {kind}", "dimension: 3", "space: left-posterior-superior",
+              f"sizes: {values.shape[2]} {values.shape[1]} {values.shape[0]}",
+              "space directions: " + " ".join("(" + ",".join(f"{v:.12g}" for v in col) + ")" for col in columns),
+              "kinds: domain domain domain", "endian: little", "encoding: raw",
+              "space origin: (" + ",".join(f"{v:.12g}" for v in origin) + ")"]
+    with open(path, "wb") as stream:
+        stream.write(("\n".join(header) + "\n\n").encode())
+        stream.write(values.astype("<f4" if kind == "float" else "u1").tobytes())
 
 
 def make_case(kind, voxel=(0.5, 0.5, 0.5), noise=50.0, radius=2.0, rotation=(20.0, 30.0, 10.0), seed=1):

@@ -122,6 +122,24 @@ struct Whole
   double Threshold = 0.0;
 };
 
+// `compute(spread, part)` on each of `count` processes, spread as the filter spreads `c`; then,
+// one process at a time, `keep(spread, its result)`.
+template <class Compute, class Keep>
+void OnSlabs(const Case& c, int count, Compute compute, Keep keep)
+{
+  std::mutex lock;
+  mrnav::RunOnProcesses(count,
+    [&](mrnav::Processes& group)
+    {
+      const mrnav::Spread spread =
+        mrnav::SpreadInSlabs(group, c.Size, mrnav::GhostPlanes(c.Image->GetSpacing(), c.Options));
+      const FloatImage::Pointer part = LocalPart(spread, c.Image);
+      const auto result = compute(spread, part);
+      std::lock_guard<std::mutex> guard(lock);
+      keep(spread, result);
+    });
+}
+
 // The segmentation of `c` on `count` processes, put together from their slabs.
 Whole Segment(const Case& c, int count)
 {
@@ -130,15 +148,12 @@ Whole Segment(const Case& c, int count)
   whole.Label.assign(n, 255);
   whole.Vesselness.assign(n, -1.0f);
   whole.Level.assign(n, -1.0f);
-  std::mutex lock;
-  mrnav::RunOnProcesses(count,
-    [&](mrnav::Processes& group)
+  OnSlabs(
+    c, count,
+    [&](const mrnav::Spread& spread, FloatImage* part)
+    { return mrnav::SegmentVessel(spread, part, c.Options); },
+    [&](const mrnav::Spread& spread, const mrnav::Segmentation& s)
     {
-      const mrnav::Spread spread =
-        mrnav::SpreadInSlabs(group, c.Size, mrnav::GhostPlanes(c.Image->GetSpacing(), c.Options));
-      const FloatImage::Pointer part = LocalPart(spread, c.Image);
-      const mrnav::Segmentation s = mrnav::SegmentVessel(spread, part, c.Options);
-      std::lock_guard<std::mutex> guard(lock);
       const Box all = spread.Whole(), &mine = spread.Mine();
       mrnav::CopyRegion(s.Label->GetBufferPointer(), mine, whole.Label.data(), all, mine);
       mrnav::CopyRegion(s.Vesselness->GetBufferPointer(), mine, whole.Vesselness.data(), all, mine);
@@ -443,17 +458,11 @@ TEST(VesselScales, TheLargestRadiusAroundTheSeedAtAnyNumberOfProcesses)
     std::vector<mrnav::VesselScaleEstimate> found;
     for (int count : { 1, 3 })
     {
-      std::mutex lock;
-      mrnav::RunOnProcesses(count,
-        [&](mrnav::Processes& group)
-        {
-          const mrnav::Spread spread =
-            mrnav::SpreadInSlabs(group, c.Size, mrnav::GhostPlanes(c.Image->GetSpacing(), c.Options));
-          const FloatImage::Pointer part = LocalPart(spread, c.Image);
-          const mrnav::VesselScaleEstimate e = mrnav::EstimateVesselScales(spread, part, c.Options);
-          std::lock_guard<std::mutex> guard(lock);
-          found.push_back(e);
-        });
+      OnSlabs(
+        c, count,
+        [&](const mrnav::Spread& spread, FloatImage* part)
+        { return mrnav::EstimateVesselScales(spread, part, c.Options); },
+        [&](const mrnav::Spread&, const mrnav::VesselScaleEstimate& e) { found.push_back(e); });
     }
     for (const auto& e : found)
     {

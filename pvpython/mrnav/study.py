@@ -177,6 +177,12 @@ def parse_arguments(argv):
         load_study_file(options)
     if options.centerline and options.image:
         raise StudyError("give either an image or a centerline, not both.")
+    return fill_defaults(options)
+
+
+def fill_defaults(options):
+    """The study's settings that neither the command line nor the study file gave, from
+    mrnav.pipeline's defaults."""
     defaults = pipeline.current()
     for key in CONFIG_OPTIONS:
         if getattr(options, key) is None:
