@@ -191,6 +191,19 @@ std::vector<double> VesselScale(const std::vector<double>& values, double voxel)
   return cutoff;
 }
 
+// How far the smoothing may move each point (x, y, z, radius quadruples): a fraction of the
+// local radius, or of the voxel where that is more (the extracted points' own scatter), so that
+// the path does not cut a bend out of the lumen it was extracted from.
+std::vector<double> VesselBound(const std::vector<double>& values, double voxel)
+{
+  std::vector<double> bound(values.size() / 4);
+  for (std::size_t i = 0; i < bound.size(); ++i)
+  {
+    bound[i] = std::max(VesselBoundFraction * values[4 * i + 3], VoxelBoundFraction * voxel);
+  }
+  return bound;
+}
+
 // The smoothed line (x, y, z, radius quadruples, at chord lengths s) onto the trunk it shares
 // with other lines: its first `shared` points become the trunk's, and the rest is moved to meet
 // the last of them, the move fading smoothly over `fade` mm.
@@ -308,7 +321,8 @@ CenterlineResampler::CenterlineResampler(
     const std::vector<double> cutoff =
       atVesselScale ? VesselScale(this->Values, options.ImageSpacing) : std::vector<double>();
     const SmoothingSplineFit fit = atVesselScale
-      ? FitSmoothingSplineAtScale(s, this->Values.data(), stride, cutoff)
+      ? FitSmoothingSplineAtScale(
+          s, this->Values.data(), stride, cutoff, VesselBound(this->Values, options.ImageSpacing))
       : FitSmoothingSpline(s, this->Values.data(), stride, tolerance);
     const std::vector<double> extracted = this->Values;
     for (std::size_t i = 0; i < n; ++i)
@@ -333,7 +347,10 @@ CenterlineResampler::CenterlineResampler(
       for (std::size_t i = 0; i < n; ++i)
       {
         const double excess = Distance(&this->Values[4 * i], &extracted[4 * i]) - 0.25 * options.ImageSpacing;
-        this->Values[4 * i + 3] = std::max(this->Values[4 * i + 3] - std::max(excess, 0.0), 0.0);
+        // never below half a voxel, the least radius the extraction measures
+        const double radius = this->Values[4 * i + 3];
+        this->Values[4 * i + 3] =
+          std::max(radius - std::max(excess, 0.0), std::min(radius, 0.5 * options.ImageSpacing));
       }
     }
   }

@@ -68,6 +68,11 @@ struct ResampleOptions
 /// tried; fewer radii leave the wiggle, more flatten the bends).
 constexpr double VesselScaleFactor = 8.0;
 constexpr double VoxelScaleFactor = 12.0;
+/// ... but the smoothing moves no point by more than this fraction of its radius (or of the
+/// voxel, where that is more: the points' own scatter): beyond, the line bends tighter than the
+/// scale, which shrinks there, or the path would cut the bend out of the lumen.
+constexpr double VesselBoundFraction = 0.5;
+constexpr double VoxelBoundFraction = 1.0;
 
 /// Spline smoothing of a line from an image without a radius, and the tolerance that
 /// SplineTolerance 0 stands for there: this fraction of its voxel. Centerline Extraction centres

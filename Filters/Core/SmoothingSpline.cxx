@@ -180,10 +180,14 @@ std::vector<BandRow> LocalPenalty(
     });
 }
 
+// Rounds of the bound: each shrinks a straying point's scale by up to half.
+constexpr int MaximumBoundRounds = 12;
+
 // tolerance > 0: mu for that RMS residual; 0 without `cutoff`: mu by GCV; `cutoff` (per point,
-// mm): a penalty weighted along the line for that half-power wavelength, no search.
+// mm): a penalty weighted along the line for that half-power wavelength, no search, the points
+// held within `bound` (per point, mm) when given.
 SmoothingSplineFit FitOnce(const std::vector<double>& s, const double* xyz, std::size_t stride,
-  double tolerance, const std::vector<double>* cutoff)
+  double tolerance, const std::vector<double>* cutoff, const std::vector<double>* bound = nullptr)
 {
   const std::size_t n = s.size();
   // Cubic B-splines on a uniform grid of the chord length, one interval per mean point spacing:
@@ -218,8 +222,9 @@ SmoothingSplineFit FitOnce(const std::vector<double>& s, const double* xyz, std:
   // One system, one coefficient and one fit buffer for every trial weight: fresh megabytes per
   // trial cost more in page faults than the solve itself.
   BandedSystem system(m);
-  const std::vector<BandRow> penalty =
-    cutoff ? LocalPenalty(s, *cutoff, spacing, m) : PenaltyBand(m, [](std::size_t) { return 1.0; });
+  std::vector<double> scale = cutoff ? *cutoff : std::vector<double>();
+  std::vector<BandRow> penalty =
+    cutoff ? LocalPenalty(s, scale, spacing, m) : PenaltyBand(m, [](std::size_t) { return 1.0; });
   std::vector<double> coefficients(3 * m), fitted(3 * n);
   double fittedLogMu = std::nan("");
   // The fit at weight e^logMu into `fitted`; returns its residual sum of squares.
@@ -254,7 +259,47 @@ SmoothingSplineFit FitOnce(const std::vector<double>& s, const double* xyz, std:
   double chosen = lowest, noise = tolerance;
   if (cutoff)
   {
-    chosen = 0.0; // the weights are in the penalty
+    // The weights are in the penalty. Where the fit strays beyond a point's bound (a tight bend:
+    // shape, not scatter), the scale shrinks there and over half a scale around (a smooth
+    // change, no kink), in proportion to the excess, until every point is held.
+    chosen = 0.0;
+    for (int round = 0; bound && round < MaximumBoundRounds; ++round)
+    {
+      fit(chosen, nullptr);
+      std::vector<double> shrink(n, 1.0);
+      bool held = true;
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        double squared = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          squared += (fitted[3 * i + c] - data[3 * i + c]) * (fitted[3 * i + c] - data[3 * i + c]);
+        }
+        const double excess = std::sqrt(squared) / (*bound)[i];
+        if (excess > 1.0 && scale[i] > 2.0 * spacing)
+        {
+          shrink[i] = std::max(1.0 / excess, 0.5);
+          held = false;
+        }
+      }
+      if (held)
+      {
+        break;
+      }
+      std::vector<double> next(scale);
+      for (std::size_t j = 0; j < n; ++j) // a straying point shrinks the scales that reach it
+      {
+        for (std::size_t i = 0; shrink[j] < 1.0 && i < n; ++i)
+        {
+          if (std::abs(s[j] - s[i]) <= 0.5 * scale[i])
+          {
+            next[i] = std::min(next[i], scale[i] * shrink[j]);
+          }
+        }
+      }
+      scale.swap(next);
+      penalty = LocalPenalty(s, scale, spacing, m);
+    }
   }
   else if (tolerance > 0.0)
   {
@@ -398,8 +443,8 @@ SmoothingSplineFit FitSmoothingSpline(
   return FitOnce(s, xyz, stride, tolerance, nullptr);
 }
 
-SmoothingSplineFit FitSmoothingSplineAtScale(
-  const std::vector<double>& s, const double* xyz, std::size_t stride, const std::vector<double>& cutoff)
+SmoothingSplineFit FitSmoothingSplineAtScale(const std::vector<double>& s, const double* xyz,
+  std::size_t stride, const std::vector<double>& cutoff, const std::vector<double>& bound)
 {
   const std::size_t n = s.size();
   if (n < 4)
@@ -407,10 +452,15 @@ SmoothingSplineFit FitSmoothingSplineAtScale(
     throw std::invalid_argument("a smoothing spline needs at least 4 points; the line has " +
       std::to_string(n) + " (use SmoothingMethod None for it).");
   }
-  if (cutoff.size() != n ||
-    !std::all_of(cutoff.begin(), cutoff.end(), [](double c) { return c > 0.0 && std::isfinite(c); }))
+  auto positive = [n](const std::vector<double>& v)
   {
-    throw std::invalid_argument("a smoothing scale needs one finite, positive length (mm) per point.");
+    return v.size() == n &&
+      std::all_of(v.begin(), v.end(), [](double c) { return c > 0.0 && std::isfinite(c); });
+  };
+  if (!positive(cutoff) || !(bound.empty() || positive(bound)))
+  {
+    throw std::invalid_argument(
+      "a smoothing scale needs one finite, positive length (mm) per point, and a bound one or none.");
   }
   for (std::size_t i = 1; i < n; ++i)
   {
@@ -419,7 +469,7 @@ SmoothingSplineFit FitSmoothingSplineAtScale(
       throw std::invalid_argument("the abscissae of a smoothing spline must increase strictly.");
     }
   }
-  return FitOnce(s, xyz, stride, 0.0, &cutoff);
+  return FitOnce(s, xyz, stride, 0.0, &cutoff, bound.empty() ? nullptr : &bound);
 }
 
 } // namespace mrnav

@@ -49,10 +49,12 @@ SmoothingSplineFit FitSmoothingSpline(
 /// shorter than cutoff (mm, a half-power wavelength, one per point) are taken out and longer
 /// bends kept, whatever the wiggles' amplitude (the noise of a centerline from an image is
 /// correlated along it, which a residual tolerance or cross-validation mistakes for shape).
-/// Lambda is 1 (the weights are in the penalty) and Tolerance the RMS residual. Throws
-/// std::invalid_argument as FitSmoothingSpline does, and for a cutoff that is not finite and
-/// positive at every point.
-SmoothingSplineFit FitSmoothingSplineAtScale(
-  const std::vector<double>& s, const double* xyz, std::size_t stride, const std::vector<double>& cutoff);
+/// With a bound (mm, one per point), the fit stays within it of each point: where the smoothing
+/// would move a point farther (a tight bend, shape rather than scatter), the scale shrinks there
+/// until it does. Lambda is 1 (the weights are in the penalty) and Tolerance the RMS residual.
+/// Throws std::invalid_argument as FitSmoothingSpline does, and for a cutoff (or a bound given)
+/// that is not finite and positive at every point.
+SmoothingSplineFit FitSmoothingSplineAtScale(const std::vector<double>& s, const double* xyz,
+  std::size_t stride, const std::vector<double>& cutoff, const std::vector<double>& bound = {});
 
 } // namespace mrnav

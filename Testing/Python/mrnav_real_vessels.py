@@ -1,7 +1,7 @@
 """The real vessels the Navigation Predictor learns from and is validated on: the centerline of a
 real TOF-MRA vessel label (Lausanne cohort, sub-000) and that of VMTK's aorta.mha, both through
-MRNav's own pipeline (Vessel Segmentation for the image, Centerline Extraction, CenterlinePCHIP
-every 0.1 mm), cut along their length into blocks of BLOCK_MM. The even blocks (the first, the
+MRNav's own pipeline (Vessel Segmentation, which takes the label as it is, Centerline
+Extraction, CenterlinePCHIP every 0.1 mm), cut along their length into blocks of BLOCK_MM. The even blocks (the first, the
 third, ...) are the training family "real"; the odd blocks are held out for validation, so that
 no point of a validation window was ever trained on.
 
@@ -26,7 +26,9 @@ def _centerlines():
     label = simple.MedicalImageReader(FileName=mt.require_data("lausanne-tof-mra", "sub-000_segmentation.nii.gz"))
     image = simple.MedicalImageReader(FileName=mt.require_data("vmtk-aorta", "aorta.mha"))
     found = []
-    for name, source in (("TOF-MRA", label), ("aorta", simple.VesselSegmentation(Input=image))):
+    # The study's chain for both: the Vessel Segmentation takes the label as it is, with its wall.
+    for name, source in (("TOF-MRA", simple.VesselSegmentation(Input=label)),
+                         ("aorta", simple.VesselSegmentation(Input=image))):
         path = simple.CenterlinePCHIPResample(Input=simple.CenterlineExtraction(Input=source), StepLength=STEP_MM)
         found.append((name, simple.servermanager.Fetch(path)))
     return found

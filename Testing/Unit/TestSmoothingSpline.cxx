@@ -321,3 +321,30 @@ TEST(SmoothingSplineAtScale, LinesThatShareATrunkKeepItShared)
     ASSERT_EQ(points[0][i], points[1][i]) << "the trunk, coordinate " << i;
   }
 }
+
+// A right-angled corner is shape, not scatter: with a bound the fit keeps it within the bound
+// (the scale shrinks at the corner), without one a 20 mm scale cuts it by millimetres.
+TEST(SmoothingSplineAtScale, ABoundKeepsACorner)
+{
+  std::vector<double> s, xyz;
+  for (double t = 0.0; t <= 40.0; t += 0.5)
+  {
+    s.push_back(t);
+    xyz.insert(xyz.end(), { std::min(t, 20.0), std::max(t - 20.0, 0.0), 0.0 });
+  }
+  const std::vector<double> scale(s.size(), 20.0), bound(s.size(), 0.3);
+  auto worst = [&](const mrnav::SmoothingSplineFit& fit)
+  {
+    double largest = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+    {
+      largest =
+        std::max(largest, std::hypot(fit.Points[3 * i] - xyz[3 * i], fit.Points[3 * i + 1] - xyz[3 * i + 1]));
+    }
+    return largest;
+  };
+  EXPECT_GT(worst(mrnav::FitSmoothingSplineAtScale(s, xyz.data(), 3, scale)), 1.0);
+  EXPECT_LE(worst(mrnav::FitSmoothingSplineAtScale(s, xyz.data(), 3, scale, bound)), 0.3 * 1.05);
+  EXPECT_THROW(mrnav::FitSmoothingSplineAtScale(s, xyz.data(), 3, scale, std::vector<double>(s.size(), -1.0)),
+    std::invalid_argument);
+}
