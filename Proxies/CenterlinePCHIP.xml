@@ -70,8 +70,11 @@
         </EnumerationDomain>
         <Documentation>
           How the input points are smoothed before PCHIP and the curvature are fitted to them.
-          Automatic (default): Spline when the input carries an ImageSpacing field array (a
-          centerline from Centerline Extraction), else None. Spline: a penalised smoothing spline
+          Automatic (default): for a line from an image (an ImageSpacing field array, as Centerline
+          Extraction writes) with a radius, the spline at the vessel's own scale (wiggles shorter
+          than 8 local radii and 12 voxels taken out, no point moved by more than half its radius
+          or a voxel, shared trunks kept shared); from an image without a radius, Spline at Spline
+          Tolerance; else None. Spline: a penalised smoothing spline
           (cubic P-spline, third-difference penalty) whose RMS distance from the points is the
           Spline Tolerance: it removes the voxel staircase without flattening the vessel.
           Laplacian: VMTK's passes (Smoothing Iterations, Smoothing Factor), which flatten bends
@@ -84,8 +87,9 @@
         <Documentation>
           Spline smoothing: the RMS scatter of the input points across the path (mm). 0
           (default): a tenth of the mean voxel size in the input's ImageSpacing, else estimated
-          from the points by generalised cross-validation (at least 10 points per line). The
-          tolerance used is written per line as the SplineTolerance cell array.
+          from the points by generalised cross-validation (at least 10 points per line). Automatic
+          at the vessel's scale does not read it. The tolerance used (at the vessel's scale: the RMS
+          distance of the path from the points) is written per line as the SplineTolerance cell array.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="CompositeDecorator">

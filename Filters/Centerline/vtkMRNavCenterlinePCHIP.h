@@ -59,7 +59,7 @@ public:
     SMOOTHING_NONE = 0,      ///< the points as they are
     SMOOTHING_LAPLACIAN = 1, ///< VMTK's passes: SmoothingIterations, SmoothingFactor
     SMOOTHING_SPLINE = 2,    ///< penalised smoothing spline at SplineTolerance
-    SMOOTHING_AUTOMATIC = 3  ///< Spline when the input carries ImageSpacing, else None (default)
+    SMOOTHING_AUTOMATIC = 3  ///< from an image: at the vessel's scale with a radius, else Spline; else None
   };
   ///@{
   /// How the input points are smoothed before PCHIP and the curvature are fitted to them.
