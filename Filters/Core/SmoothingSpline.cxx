@@ -287,13 +287,18 @@ SmoothingSplineFit FitOnce(const std::vector<double>& s, const double* xyz, std:
         break;
       }
       std::vector<double> next(scale);
+      const double reach = 0.5 * *std::max_element(scale.begin(), scale.end());
       for (std::size_t j = 0; j < n; ++j) // a straying point shrinks the scales that reach it
       {
-        for (std::size_t i = 0; shrink[j] < 1.0 && i < n; ++i)
+        if (shrink[j] < 1.0)
         {
-          if (std::abs(s[j] - s[i]) <= 0.5 * scale[i])
+          const auto first = std::lower_bound(s.begin(), s.end(), s[j] - reach) - s.begin();
+          for (std::size_t i = std::size_t(first); i < n && s[i] <= s[j] + reach; ++i)
           {
-            next[i] = std::min(next[i], scale[i] * shrink[j]);
+            if (std::abs(s[j] - s[i]) <= 0.5 * scale[i])
+            {
+              next[i] = std::min(next[i], scale[i] * shrink[j]);
+            }
           }
         }
       }
