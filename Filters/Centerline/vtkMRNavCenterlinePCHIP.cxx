@@ -22,6 +22,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -156,7 +157,12 @@ int vtkMRNavCenterlinePCHIP::RequestData(
   {
     smoothed.push_back(line->Smoothed());
   }
-  const std::vector<std::vector<double>> trunks = mrnav::SharedTrunks(smoothed, mrnav::SharedPoints(xyz));
+  // (only lines smoothed at the vessel's scale have a trunk to share: skip the pairing otherwise)
+  const bool atScale =
+    std::any_of(smoothed.begin(), smoothed.end(), [](const auto& p) { return !p.empty(); });
+  const std::vector<std::vector<double>> trunks = atScale
+    ? mrnav::SharedTrunks(smoothed, mrnav::SharedPoints(xyz))
+    : std::vector<std::vector<double>>(numberOfLines);
   for (lineIndex = 0; lineIndex < numberOfLines; ++lineIndex)
   {
     if (!trunks[lineIndex].empty())

@@ -342,15 +342,14 @@ CenterlineResampler::CenterlineResampler(
         JoinTrunk(this->Values, s, options.Trunk, shared, cutoff[shared - 1]);
       }
       // A sphere about a point that the smoothing moved beyond the extracted points' own scatter
-      // (a quarter of a voxel) fits the lumen short by the excess: the radius, and so the corridor, stays
-      // inside the wall the extraction measured.
+      // fits the lumen short by the excess: the radius, and so the corridor, stays inside the wall
+      // the extraction measured, but never below the least radius the extraction measures.
+      const double scatter = ScatterInVoxels * options.ImageSpacing, least = 0.5 * options.ImageSpacing;
       for (std::size_t i = 0; i < n; ++i)
       {
-        const double excess = Distance(&this->Values[4 * i], &extracted[4 * i]) - 0.25 * options.ImageSpacing;
-        // never below half a voxel, the least radius the extraction measures
+        const double excess = Distance(&this->Values[4 * i], &extracted[4 * i]) - scatter;
         const double radius = this->Values[4 * i + 3];
-        this->Values[4 * i + 3] =
-          std::max(radius - std::max(excess, 0.0), std::min(radius, 0.5 * options.ImageSpacing));
+        this->Values[4 * i + 3] = std::max(radius - std::max(excess, 0.0), std::min(radius, least));
       }
     }
   }

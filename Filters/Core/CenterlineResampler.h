@@ -73,6 +73,10 @@ constexpr double VoxelScaleFactor = 12.0;
 /// scale, which shrinks there, or the path would cut the bend out of the lumen.
 constexpr double VesselBoundFraction = 0.5;
 constexpr double VoxelBoundFraction = 1.0;
+/// A point moved by more than this many voxels (the extracted points' own scatter) has its radius
+/// reduced by the excess. Chosen on aorta.mha's corridor (half a voxel lets it cross the wall) and
+/// the TOF-MRA windows (a tenth of a voxel narrows them below the predictor's 0.45 mm).
+constexpr double ScatterInVoxels = 0.25;
 
 /// Spline smoothing of a line from an image without a radius, and the tolerance that
 /// SplineTolerance 0 stands for there: this fraction of its voxel. Centerline Extraction centres
