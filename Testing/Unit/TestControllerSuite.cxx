@@ -1,6 +1,7 @@
 // The controller benchmark suite in small (the full table is BenchmarkControllers): on seeded
 // paths and conditions no controller was tuned on, the Predictive default against the seed's
-// PID and the plain feedforward baseline.
+// PID and the plain feedforward baseline. The controllers' constants were chosen on the suite's
+// seeds 1-18 (Testing/README.md); the tests draw from the reserved seeds, 1000 and above.
 #include "ControllerSuite.h"
 
 #include <gtest/gtest.h>
@@ -15,8 +16,8 @@ using namespace mrnav::suite;
 
 TEST(ControllerSuite, PredictiveArrivesCleanlyWhereTheBaselineDoesAndWhereThePIDDoesNot)
 {
-  const std::vector<SuiteCase> cases = MakeCases(
-    AllGeometries(), { 4, 5, 6 }, { FlowPreset::Steady, FlowPreset::Normal }, { 0.1, 0.2 }, { 0.0, 0.1e-3 });
+  const std::vector<SuiteCase> cases = MakeCases(AllGeometries(), { 1001, 1002, 1003 },
+    { FlowPreset::Steady, FlowPreset::Normal }, { 0.1, 0.2 }, { 0.0, 0.1e-3 });
   int predictive = 0, pid = 0, baseline = 0, missed = 0, steadyCurved = 0, steadyCurvedClean = 0;
   for (const SuiteCase& c : cases)
   {
@@ -72,7 +73,7 @@ TEST(ControllerSuite, AFolioAndFerreiraScaleScenarioTracksWithinTheirPublishedEr
   {
     double worst = 0.0, rms = 0.0;
     int runs = 0;
-    for (unsigned seed : { 1, 2, 3 })
+    for (unsigned seed : { 1004, 1005, 1006 })
     {
       SuitePath geometry = MakePath(Geometry::SBend, seed);
       std::fill(geometry.Radius.begin(), geometry.Radius.end(), 1.5);

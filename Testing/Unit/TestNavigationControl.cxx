@@ -304,10 +304,69 @@ TEST(Requirements, StillBloodWithGravityAcrossThePathNeedsTheLevitationGradient)
   EXPECT_EQ(needs.RequiredFlowFraction, 1.0); // 40 mT/m is enough already
   for (double factor : { 1.05, 0.95 })
   {
-    o.MaxGradient = Vector3::Constant(factor * needs.RequiredMaxGradient);
+    o.MaxGradient = Vector3::Constant(factor * levitation);
     const NavigationResult run = SimulateNavigation(path, still, o);
     const bool clean = run.Reached && run.WallContacts == 0;
     EXPECT_EQ(clean, factor > 1.0) << factor << ": " << run.Explanation;
+  }
+}
+
+// What it would take in a straight tube of steady Poiseuille flow without gravity, in closed form:
+// the scanner holds the sphere at the planned speed v against the blood on the axis, u = 2 Q /
+// (pi R^2), so G = F(u - v) / (M V) with F the drag law in force: Schiller-Naumann, 6 pi mu a w
+// (1 + 0.15 Re^0.687), or Stokes, 6 pi mu a w, times Francis's wall factor ((1 - 0.475 k) /
+// (1 - k))^4, k = a / R. The seed's plan, eq (3), is V0 on a straight line released at the
+// catheter's radius. The Predictive plan's slowest point is where the need is largest, and it
+// spends at most 0.8 of each axis's limit along the path (PlanBudget: the rest is kept for
+// corrections across it), so it needs the balance / 0.8.
+TEST(Requirements, AStraightTubeInSteadyFlowNeedsTheDragBalanceAtThePlannedSpeed)
+{
+  const double R = 2.0e-3, Q = 1.0e-6; // m, m3/s (1 ml/s)
+  const StraightLine line(R * 1e3);
+  const NavigationPath path = line.Path();
+  const PeriodicFlow steady(Q * 1e6);
+  struct Case
+  {
+    ControllerMode Controller;
+    DragModel Drag;
+    bool Wall;
+  };
+  for (const Case c : { Case{ ControllerMode::SeedPID, DragModel::SchillerNaumann, false },
+         Case{ ControllerMode::SeedPID, DragModel::Stokes, true },
+         Case{ ControllerMode::Predictive, DragModel::SchillerNaumann, false } })
+  {
+    NavigationOptions o;
+    o.Controller = c.Controller;
+    o.Drag = c.Drag;
+    o.WallEffect = c.Wall;
+    o.Gravity = Vector3::Zero();
+    const NavigabilityRequirements needs = AssessRequirements(path, steady, o);
+    double v = o.V0;
+    if (c.Controller == ControllerMode::Predictive)
+    {
+      o.MaxGradient = Vector3::Constant(needs.RequiredMaxGradient);
+      const auto map = AssessNavigability(path, steady, o);
+      v = std::min_element(map.begin(), map.end(),
+        [](const NavigabilityPoint& a, const NavigabilityPoint& b) {
+          return a.SetpointSpeed < b.SetpointSpeed;
+        })->SetpointSpeed;
+    }
+    const double a = o.Sphere.Radius, mu = o.BloodViscosity, pi = 3.14159265358979323846;
+    const double w = 2.0 * Q / (pi * R * R) - v;
+    const double reynolds = o.BloodDensity * w * 2.0 * a / mu;
+    const double k = a / R;
+    const double law = c.Drag == DragModel::Stokes ? 1.0 : 1.0 + 0.15 * std::pow(reynolds, 0.687);
+    const double wall = c.Wall ? std::pow((1.0 - 0.475 * k) / (1.0 - k), 4) : 1.0;
+    const double force = 6.0 * pi * mu * a * w * law * wall;
+    const double moment = 4.0 / 3.0 * pi * a * a * a * o.Sphere.Magnetization;
+    const double budget = c.Controller == ControllerMode::Predictive ? 0.8 : 1.0;
+    const double closedForm = force / moment / budget;
+    std::cout << "straight tube, " << (c.Controller == ControllerMode::Predictive ? "Predictive" : "SeedPID")
+              << ", drag " << (c.Drag == DragModel::Stokes ? "Stokes" : "Schiller-Naumann")
+              << (c.Wall ? " with the wall" : "") << ": planned " << v * 1e3 << " mm/s, required "
+              << needs.RequiredMaxGradient * 1e3 << " mT/m, closed form " << closedForm * 1e3 << " mT/m\n";
+    EXPECT_GT(v, 0.0);
+    EXPECT_NEAR(needs.RequiredMaxGradient / closedForm, 1.0, 0.02);
   }
 }
 
