@@ -7,7 +7,9 @@
         The distance to the wall D (Danielsson distance map) sets the speed (D / Dmax)^p of a
         fast-marching front from the source; each target joins the source by steepest descent on
         the arrival time, so the lines share their trunk. Points snap to the nearest lumen voxel;
-        without targets the ends of the longest geodesic path are used, moved in from the vessel's tips to where the lumen is half the line's median radius. Point array
+        without targets every outlet of the tree reached from the source is one (the longest
+        line first, then each branch of at least Minimum Branch Length and Minimum Branch Radius);
+        automatic ends are moved in from the vessel's tips to where the lumen is half the line's median radius. Point array
         MaximumInscribedSphereRadius (mm), cell array Length (mm). Feeds CenterlinePCHIP.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
@@ -29,7 +31,15 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TargetPoints" label="Target Points" command="AddTargetPoint" clean_command="RemoveAllTargetPoints"
         repeat_command="1" number_of_elements_per_command="3" number_of_elements="0">
-        <Documentation>(mm) Where the lines end, one line per target; none: the far end of the longest geodesic path.</Documentation>
+        <Documentation>(mm) Where the lines end, one line per target; none: every outlet of the tree reached from the source.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumBranchLength" label="Minimum Branch Length" command="SetMinimumBranchLength" number_of_elements="1" default_values="5">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>(mm) Without Target Points: the shortest branch, beyond the lumen the longer lines claim, that counts as an outlet (shorter ones are wall bulges and tips). Ignored, with a warning, when Target Points are given.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumBranchRadius" label="Minimum Branch Radius" command="SetMinimumBranchRadius" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>(mm) Without Target Points: the narrowest branch (its median distance to the wall) that counts as an outlet; 0 keeps every one. Ignored, with a warning, when Target Points are given.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CostPower" panel_visibility="advanced" label="Cost Power" command="SetCostPower" number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0"/>

@@ -13,6 +13,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -219,6 +220,12 @@ int vtkMRNavCenterlineExtraction::RequestData(
   {
     problem << "CostPower is " << this->CostPower << "; it must be a finite power >= 0 (2 by default).";
   }
+  else if (!(this->MinimumBranchLength >= 0.0) || !std::isfinite(this->MinimumBranchLength) ||
+    !(this->MinimumBranchRadius >= 0.0) || !std::isfinite(this->MinimumBranchRadius))
+  {
+    problem << "MinimumBranchLength is " << this->MinimumBranchLength << " and MinimumBranchRadius "
+            << this->MinimumBranchRadius << "; each must be a finite length >= 0 mm (5 and 0 by default).";
+  }
   if (!problem.str().empty())
   {
     if (group.Rank() == 0) // every process refuses alike; one says so
@@ -343,19 +350,51 @@ int vtkMRNavCenterlineExtraction::RequestData(
     {
       vtkWarningMacro("CenterlineExtraction: " << ignored);
     }
+    const mrnav::OutletOptions defaults;
+    if (!this->TargetPoints.empty() &&
+      (this->MinimumBranchLength != defaults.MinimumBranchLength ||
+        this->MinimumBranchRadius != defaults.MinimumBranchRadius))
+    {
+      vtkWarningMacro(
+        "CenterlineExtraction: MinimumBranchLength and MinimumBranchRadius choose the outlets only "
+        "without Target Points; with targets given they are ignored.");
+    }
     const Index source = this->UseSourcePoint ? Snap(distance, this->SourcePoint, "source point")
                                               : Farthest(March(speed, deepest), distance);
     this->UpdateProgress(0.4);
     FloatImage::Pointer time = March(speed, source);
     this->UpdateProgress(0.8);
     std::vector<Index> targets;
+    std::vector<std::size_t> branchVoxels; // per automatic target: its own branch, for its end's trim
+    int passedOver = 0;
     for (const auto& p : this->TargetPoints)
     {
       targets.push_back(Snap(distance, p.data(), "target point"));
     }
     if (targets.empty())
     {
-      targets.push_back(Farthest(time, distance));
+      mrnav::OutletOptions outlets;
+      outlets.MinimumBranchLength = this->MinimumBranchLength;
+      outlets.MinimumBranchRadius = this->MinimumBranchRadius;
+      const mrnav::OutletSearch search = mrnav::Outlets(time, distance, outlets);
+      targets = search.Ends;
+      branchVoxels = search.BranchVoxels;
+      passedOver = static_cast<int>(search.Rejected);
+      if (targets.empty())
+      {
+        std::ostringstream none;
+        none << "no branch of the vessel tree reached from the source is at least MinimumBranchLength ("
+             << outlets.MinimumBranchLength
+             << " mm) long with a median radius of at least MinimumBranchRadius ("
+             << outlets.MinimumBranchRadius << " mm): lower them, or give target points.";
+        throw std::invalid_argument(none.str());
+      }
+      if (search.Truncated)
+      {
+        vtkWarningMacro("CenterlineExtraction: the tree has more than "
+          << outlets.MaximumOutlets << " outlets; the first " << outlets.MaximumOutlets
+          << " are kept. Raise MinimumBranchLength or MinimumBranchRadius, or give target points.");
+      }
     }
 
     auto* toBackground = map->GetVectorDistanceMap();
@@ -381,11 +420,12 @@ int vtkMRNavCenterlineExtraction::RequestData(
     {
       wall.Edge = edgeArray->GetTuple1(0);
     }
-    for (const Index& target : targets)
+    for (std::size_t k = 0; k < targets.size(); ++k)
     {
-      std::vector<Index> path = Descend(time, target);
+      std::vector<Index> path = Descend(time, targets[k]);
       std::reverse(path.begin(), path.end()); // source to target
-      TrimAutomaticEnds(path, distance, !this->UseSourcePoint, this->TargetPoints.empty());
+      TrimAutomaticEnds(path, distance, !this->UseSourcePoint, this->TargetPoints.empty(),
+        branchVoxels.empty() ? 0 : branchVoxels[k]);
       lines->InsertNextCell(static_cast<vtkIdType>(path.size()));
       double total = 0.0;
       auto centred = Centre(distance, path);
@@ -440,6 +480,13 @@ int vtkMRNavCenterlineExtraction::RequestData(
     imageSpacing->SetNumberOfComponents(3);
     imageSpacing->InsertNextTuple3(spacing[0], spacing[1], spacing[2]);
     output->GetFieldData()->AddArray(imageSpacing);
+    if (this->TargetPoints.empty())
+    {
+      vtkNew<vtkIntArray> rejected;
+      rejected->SetName("OutletsPassedOver");
+      rejected->InsertNextValue(passedOver);
+      output->GetFieldData()->AddArray(rejected);
+    }
   }
   catch (const itk::ExceptionObject& e)
   {
@@ -458,5 +505,7 @@ void vtkMRNavCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Targets: " << this->TargetPoints.size() << "\n"
-     << indent << "CostPower: " << this->CostPower << "\n";
+     << indent << "CostPower: " << this->CostPower << "\n"
+     << indent << "MinimumBranchLength: " << this->MinimumBranchLength << "\n"
+     << indent << "MinimumBranchRadius: " << this->MinimumBranchRadius << "\n";
 }

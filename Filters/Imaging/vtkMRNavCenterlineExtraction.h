@@ -9,9 +9,14 @@
  * FastMarchingImageFilter); each target is joined to the source by steepest descent on the
  * arrival time, so every line runs from the source to its target and the lines share their
  * trunk, as VMTK's centerlines do. SourcePoint and the TargetPoints (mm, the image's physical
- * frame) snap to the nearest lumen voxel; without targets the two ends of the longest geodesic
- * path are used, each moved in from the vessel's tip to where the lumen is half the line's median
- * radius (the farthest voxels lie on the tips' walls). Each point is then centred: it climbs the trilinear D
+ * frame) snap to the nearest lumen voxel. Without a source, the source is one end of the longest
+ * geodesic path. Without targets every outlet of the tree reached from the source is a target, as
+ * VMTK's network extraction finds them (mrnav::Outlets): the farthest end first (line 0, the
+ * longest), then each end whose branch runs at least MinimumBranchLength beyond the lumen the
+ * lines before it claim, with a median radius of at least MinimumBranchRadius; field data
+ * OutletsPassedOver counts the ends too short or too narrow. Automatic ends are moved in from the
+ * vessel's tip to where the lumen is half the line's median radius (the farthest voxels lie on
+ * the tips' walls). Each point is then centred: it climbs the trilinear D
  * across the vessel (within the plane normal to the path) by at most a voxel. Point array
  * MaximumInscribedSphereRadius (mm): D there less half the largest voxel spacing, because D reaches the first
  * background voxel's centre and the lumen's surface lies up to half a voxel nearer. Cell array Length (mm).
@@ -48,9 +53,17 @@ public:
   vtkGetVector3Macro(SourcePoint, double);
   ///@}
   ///@{
-  /// Targets (mm); none: the far end of the longest geodesic path from the source.
+  /// Targets (mm); none: every outlet of the tree reached from the source.
   void AddTargetPoint(double x, double y, double z);
   void RemoveAllTargetPoints();
+  ///@}
+  ///@{
+  /// Without targets: the shortest branch (mm beyond the lumen the other lines claim) and the
+  /// narrowest (its median radius, mm) that counts as an outlet. Both are ignored with targets.
+  vtkSetMacro(MinimumBranchLength, double);
+  vtkGetMacro(MinimumBranchLength, double);
+  vtkSetMacro(MinimumBranchRadius, double);
+  vtkGetMacro(MinimumBranchRadius, double);
   ///@}
   /// Exponent p of the speed (D / Dmax)^p: larger keeps the paths nearer the lumen's middle.
   vtkSetMacro(CostPower, double);
@@ -67,6 +80,8 @@ protected:
   double SourcePoint[3] = { 0.0, 0.0, 0.0 };
   std::vector<std::array<double, 3>> TargetPoints;
   double CostPower = 2.0;
+  double MinimumBranchLength = 5.0;
+  double MinimumBranchRadius = 0.0;
 
 private:
   vtkMRNavCenterlineExtraction(const vtkMRNavCenterlineExtraction&) = delete;

@@ -10,9 +10,13 @@ Testing/README.md). The aims are the real-anatomy issue's: axis mean within 0.5 
 voxel, median radius within 10 %, median curvature within 15 % and its 95th percentile error within
 0.05 /mm. Every case must meet the axis aim; the radius aim is met by 11 of the 12 and the curvature
 aims by 7 (measured), and the test holds floors one under them, named as floors: the misses are
-small vessels (0.8-2.5 mm radius), mostly in 1:2 voxels, said in the README."""
+small vessels (0.8-2.5 mm radius), mostly in 1:2 voxels, said in the README. Without targets, the
+tree from the start must find both outlets in each case (a line ending within four end radii of
+each); the extra lines are counted and reported."""
 import os
 import tempfile
+
+import numpy as np
 
 import mrnav
 import mrnav_anatomy as ma
@@ -27,9 +31,10 @@ from mrnav import pipeline  # noqa: E402
 # Regression floors, one under what was measured (7 and 11 of 12): the aims are not met by all.
 CURVATURE_FLOOR, RADIUS_FLOOR = 6, 10
 work = tempfile.mkdtemp()
-met = radius_met = 0
-print("| seed | scale | voxel (mm) | kind | axis (mm) | axis (voxels) | radius | curvature median | p95 error (1/mm) |")
-print("|---|---|---|---|---|---|---|---|---|")
+met = radius_met = outlets_found = extra = 0
+print("| seed | scale | voxel (mm) | kind | axis (mm) | axis (voxels) | radius | curvature median | p95 error (1/mm) | "
+      "outlets found, nearest end (radii) | lines without targets |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
 for seed in range(1001, 1013):
     scale, voxel, grey = ma.family(seed)
     case = ma.make_anatomy(lines, scale, voxel, grey, seed=seed)
@@ -43,18 +48,30 @@ for seed in range(1001, 1013):
     mt.check(not errors and path.GetNumberOfLines() == len(case.lines), f"seed {seed}: one path per line ({errors})")
     if errors:
         continue
+    # Without targets, the tree from the start: each generating line's outlet is found when a line
+    # ends within four of its end radii (the automatic ends step in from the tips), the rest extra.
+    extraction = pipeline.extract_centerline(vessel, case.start)
+    tree = simple.servermanager.Fetch(extraction)
+    ends = np.array([mt.points(tree)[ids[-1]] for ids in mt.line_ids(tree)])
+    reach = [np.linalg.norm(ends - target, axis=1).min() / line[1][-1] for target, line in zip(case.targets, case.lines)]
+    found = sum(d <= 4.0 for d in reach)
+    outlets_found += found == len(case.targets)
+    extra += max(0, len(ends) - found)
     r = ma.score(case, path)
     mean_voxel = sum(voxel) / 3.0
     print(f"| {seed} | {scale:.2f} | {voxel[0]:.2f} x {voxel[2] / voxel[0]:.0f} | {'grey' if grey else 'label'} | "
           f"{r['axis']:.3f} | {r['axis'] / mean_voxel:.2f} | {r['radius']:.3f} | {100 * r['curvature']:+.0f} % | "
-          f"{r['curvature_p95']:.3f} |")
+          f"{r['curvature_p95']:.3f} | {found} of {len(case.targets)}, {' '.join(f'{d:.1f}' for d in reach)} | "
+          f"{len(ends)} |")
     mt.check(r["axis"] <= 0.5 and r["axis"] <= 0.5 * mean_voxel, f"seed {seed}: axis within 0.5 mm and half a voxel")
     radius_met += abs(r["radius"] - 1.0) <= 0.1
     met += abs(r["curvature"]) <= 0.15 and r["curvature_p95"] <= 0.05
-    for proxy in (resampled, centerline, vessel, reader):
+    for proxy in (resampled, centerline, extraction, vessel, reader):
         simple.Delete(proxy)
     os.remove(image)
-print(f"curvature aims met by {met} of 12, the radius aim by {radius_met}")
+print(f"curvature aims met by {met} of 12, the radius aim by {radius_met}; every outlet found in {outlets_found} "
+      f"of 12, {extra} extra lines")
+mt.check(outlets_found == 12, f"every outlet found without targets in each of the 12 (the aim; {outlets_found})")
 mt.check(met >= CURVATURE_FLOOR, f"the curvature aims met by at least {CURVATURE_FLOOR} of 12 (a floor; {met})")
 mt.check(radius_met >= RADIUS_FLOOR, f"the radius aim met by at least {RADIUS_FLOOR} of 12 (a floor; {radius_met})")
 mt.finish()

@@ -155,8 +155,22 @@ expect_error("a label with no background", simple.CenterlineExtraction(Input=ima
              "has no background voxel")
 expect_error("a one-voxel label", simple.CenterlineExtraction(Input=image_of(lambda i: int(i == 942))),
              "holds 1 lumen voxels, too few")
+# Found only after the front has run, so after some work: one error and an empty output.
+data, errors = mrnav.update(
+    simple.CenterlineExtraction(Input=simple.VesselSegmentation(Input=angiogram), MinimumBranchLength=1000.0))
+mt.check(data.GetNumberOfPoints() == 0 and len(errors) == 1 and
+         "no branch of the vessel tree reached from the source is at least MinimumBranchLength (1000 mm)" in errors[0],
+         f"a tree with no branch as long as Minimum Branch Length: one error naming it, an empty output ({errors})")
+expect_error("a negative Minimum Branch Radius",
+             simple.CenterlineExtraction(Input=simple.VesselSegmentation(Input=angiogram), MinimumBranchRadius=-1.0),
+             "each must be a finite length >= 0 mm")
 # A point set while the switch that uses it is off would silently do nothing: each filter warns.
 for what, proxy, fragment in (
+        ("a minimum branch length with target points", simple.CenterlineExtraction(
+            Input=simple.VesselSegmentation(Input=angiogram), MinimumBranchLength=9.0,
+            TargetPoints=list(mt.points(mrnav.update(simple.CenterlineExtraction(
+                Input=simple.VesselSegmentation(Input=angiogram)))[0])[-1])),
+         "MinimumBranchLength and MinimumBranchRadius choose the outlets only without Target Points"),
         ("a Source Point without Use Source Point", simple.CenterlineExtraction(
             Input=simple.VesselSegmentation(Input=angiogram), SourcePoint=[1.0, 2.0, 3.0]),
          "SourcePoint (1.000000, 2.000000, 3.000000) is ignored while UseSourcePoint is 0"),

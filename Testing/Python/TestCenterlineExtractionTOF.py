@@ -22,9 +22,10 @@ out = simple.servermanager.Fetch(simple.CenterlineExtraction(Input=reader))
 points, radius = mt.points(out), mt.point_array(out, "MaximumInscribedSphereRadius")
 length = mt.cell_array(out, "Length")
 print(f"{len(points)} points, length {length.sum():.0f} mm, radius {radius.min():.2f}-{radius.max():.2f} mm")
-# Only a floor: the automatic ends join two distant arteries of the tree (385 mm measured), not two
-# voxels of one vessel.
-mt.check(len(points) > 100 and length.sum() > 50, "a long centerline through the vessel tree")
+# Without targets, every outlet of the tree: only floors, the tree's own count is not known (71
+# lines measured, the longest 385 mm, joining two distant arteries).
+print(f"{out.GetNumberOfCells()} outlets, {mt.field(out, 'OutletsPassedOver')} ends passed over as bulges or tips")
+mt.check(out.GetNumberOfCells() >= 10 and length.max() > 50, "a tree of centerlines through the arteries")
 
 dims = image.GetDimensions()
 mask = mt.point_array(image, "ImageScalars").reshape(dims[::-1]) > 0.5
@@ -39,8 +40,14 @@ mt.check(excess.max() <= max(spacing), f"radius at most one voxel over the dista
 path = simple.servermanager.Fetch(simple.CenterlinePCHIPResample(Input=simple.CenterlineExtraction(
     Input=simple.VesselSegmentation(Input=reader))))
 curvature = mt.point_array(path, "Curvature")
-median, p99 = np.median(curvature), np.percentile(curvature, 99)
-print(f"the path with every default: {path.GetNumberOfPoints()} samples, curvature median {median:.3f} /mm, "
-      f"99th percentile {p99:.3f} /mm, largest {curvature.max():.2f} /mm")
-mt.check(median <= 0.15 and p99 <= 0.8, "the curvature of cerebral arteries: median <= 0.15 /mm, p99 <= 0.8 /mm")
+# The aims on the longest line (the one line this test measured before the extraction found the whole
+# tree); the tree's figures beside them, its 99th percentile a miss (0.87 /mm measured): the narrowest
+# branches, 0.2-0.4 mm, bend more than the aim allows, each trunk counted once per line that shares it.
+longest = curvature[mt.line_ids(path)[0]]
+for what, values in (("the longest line", longest), ("the whole tree", curvature)):
+    print(f"{what} with every default: {len(values)} samples, curvature median {np.median(values):.3f} /mm, "
+          f"99th percentile {np.percentile(values, 99):.3f} /mm, largest {values.max():.2f} /mm")
+median, p99 = np.median(longest), np.percentile(longest, 99)
+mt.check(median <= 0.15 and p99 <= 0.8,
+         "the longest line has the curvature of cerebral arteries: median <= 0.15 /mm, p99 <= 0.8 /mm")
 mt.finish()

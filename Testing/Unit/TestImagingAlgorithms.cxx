@@ -65,31 +65,52 @@ MaskImage::Pointer Label(double radius)
   }
   return label;
 }
-} // namespace
 
-TEST(ImagingAlgorithms, FrontDescentAndCentringAlongACylinder)
+using DistanceFilter = itk::DanielssonDistanceMapImageFilter<MaskImage, FloatImage>;
+
+// Danielsson's map of the background marked 1 (as Centerline Extraction marks it).
+DistanceFilter::Pointer DistanceMap(const MaskImage* label)
 {
-  auto label = Label(Radius);
-  // The background marked 1 for Danielsson's map (as Centerline Extraction marks it).
-  auto background = Grid<MaskImage>();
+  auto background = MaskImage::New();
+  background->CopyInformation(label);
+  background->SetRegions(label->GetLargestPossibleRegion());
+  background->Allocate();
   for (itk::ImageRegionIteratorWithIndex<MaskImage> it(background, background->GetLargestPossibleRegion());
        !it.IsAtEnd(); ++it)
   {
     it.Set(label->GetPixel(it.GetIndex()) == 0);
   }
-  auto map = itk::DanielssonDistanceMapImageFilter<MaskImage, FloatImage>::New();
+  auto map = DistanceFilter::New();
   map->SetInput(background);
   map->InputIsBinaryOn();
   map->SetUseImageSpacing(true);
   map->Update();
-  const FloatImage* distance = map->GetOutput();
-  auto speed = Grid<FloatImage>();
+  return map;
+}
+
+// The front's speed D / 2 mm inside the lumen, 0 outside.
+FloatImage::Pointer Speed(const FloatImage* distance)
+{
+  auto speed = FloatImage::New();
+  speed->CopyInformation(distance);
+  speed->SetRegions(distance->GetLargestPossibleRegion());
+  speed->Allocate();
   for (itk::ImageRegionIteratorWithIndex<FloatImage> it(speed, speed->GetLargestPossibleRegion());
        !it.IsAtEnd(); ++it)
   {
     it.Set(distance->GetPixel(it.GetIndex()) > 0 ? std::max(distance->GetPixel(it.GetIndex()) / 2.0f, 1e-6f)
                                                  : 0.0f);
   }
+  return speed;
+}
+} // namespace
+
+TEST(ImagingAlgorithms, FrontDescentAndCentringAlongACylinder)
+{
+  auto label = Label(Radius);
+  auto map = DistanceMap(label);
+  const FloatImage* distance = map->GetOutput();
+  auto speed = Speed(distance);
 
   const double start[3] = { 3.0, 6.3, 5.8 }, end[3] = { 26.0, 5.6, 6.4 };
   const auto source = mrnav::Snap(distance, start, "source point");
@@ -150,6 +171,62 @@ TEST(ImagingAlgorithms, FrontDescentAndCentringAlongACylinder)
   EXPECT_GE(std::min(d.front(), d.back()), 0.5f * *std::max_element(d.begin(), d.end()) - 0.5f);
   EXPECT_GT(distance->GetPixel(across.front()), Spacing * 1.01f); // the voxels at the caps are gone
   EXPECT_GT(distance->GetPixel(across.back()), Spacing * 1.01f);
+}
+
+// The tree's outlets: the cylinder along x (radius 2 mm, x 1-28 mm) with a branch of radius 1 mm
+// up y from its middle to y = 16 mm (8 mm beyond the wall) and a bulge of 0.75 mm down y, 1.5 mm
+// beyond the wall. From a source at one end: the far end and the branch's tip (the farthest in
+// arrival time first, whichever it is), the bulge passed over; a longer minimum length or a wider
+// minimum radius keeps none.
+TEST(ImagingAlgorithms, EveryOutletOfATreeAndNoBulge)
+{
+  auto label = MaskImage::New();
+  MaskImage::RegionType region;
+  region.SetSize({ 60, 40, 25 });
+  label->SetRegions(region);
+  label->SetSpacing(Spacing);
+  label->Allocate();
+  for (itk::ImageRegionIteratorWithIndex<MaskImage> it(label, region); !it.IsAtEnd(); ++it)
+  {
+    MaskImage::PointType p;
+    label->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+    const bool trunk = AxisDistance(p) < Radius && p[0] > 1.0 && p[0] < 28.0;
+    const double across = std::hypot(p[0] - 14.0, p[2] - 6.0);
+    const bool branch = across < 1.0 && p[1] > 6.0 && p[1] < 16.0;
+    const bool bulge = across < 0.75 && p[1] < 6.0 && p[1] > 2.5;
+    it.Set(trunk || branch || bulge);
+  }
+  auto map = DistanceMap(label);
+  const FloatImage* distance = map->GetOutput();
+  const double start[3] = { 1.5, 6.0, 6.0 };
+  const auto time = mrnav::March(Speed(distance), mrnav::Snap(distance, start, "source point"));
+  const mrnav::OutletSearch tree = mrnav::Outlets(time, distance, {});
+  ASSERT_EQ(tree.Ends.size(), 2u);
+  EXPECT_EQ(tree.Ends[0], mrnav::Farthest(time, distance)) << "the longest line first";
+  FloatImage::PointType a, b;
+  time->TransformIndexToPhysicalPoint(tree.Ends[0], a);
+  time->TransformIndexToPhysicalPoint(tree.Ends[1], b);
+  const bool trunkFirst = a[0] > b[0];
+  const auto& far = trunkFirst ? a : b;
+  const auto& tip = trunkFirst ? b : a;
+  EXPECT_GT(far[0], 26.0) << "the trunk's far end";
+  EXPECT_GT(tip[1], 14.5) << "the branch's tip";
+  EXPECT_NEAR(tip[0], 14.0, 1.0);
+  EXPECT_GE(tree.Rejected, 1u) << "the bulge";
+  EXPECT_FALSE(tree.Truncated);
+  ASSERT_EQ(tree.BranchVoxels.size(), 2u);
+  EXPECT_EQ(tree.BranchVoxels[0], mrnav::Descend(time, tree.Ends[0]).size()) << "the first's whole line";
+  EXPECT_LT(tree.BranchVoxels[1] + 10, mrnav::Descend(time, tree.Ends[1]).size())
+    << "the second's own voxels, not its trunk's";
+  mrnav::OutletOptions longer;
+  longer.MinimumBranchLength = 50.0;
+  EXPECT_TRUE(mrnav::Outlets(time, distance, longer).Ends.empty());
+  mrnav::OutletOptions wider;
+  wider.MinimumBranchRadius = 2.5;
+  EXPECT_TRUE(mrnav::Outlets(time, distance, wider).Ends.empty());
+  mrnav::OutletOptions few;
+  few.MaximumOutlets = 1;
+  EXPECT_TRUE(mrnav::Outlets(time, distance, few).Truncated);
 }
 
 TEST(ImagingAlgorithms, BadPathsAreRefused)

@@ -1,8 +1,9 @@
 """The MRNav planning study: `pvpython -m mrnav.study [options]` (pvpython/ on PYTHONPATH).
 
-From an angiogram, a start point and one or more targets (mm, the image's LPS frame), or a saved
-study file, or a centerline: Medical Image Reader -> Vessel Segmentation (the component holding
-the start) -> Centerline Extraction (start to every target) -> Centerline PCHIP -> Virtual
+From an angiogram, a start point and one or more targets (mm, the image's LPS frame; without
+targets, every outlet of the vessel tree reached from the start), or a saved study file, or a
+centerline: Medical Image Reader -> Vessel Segmentation (the component holding the start) ->
+Centerline Extraction (start to every target or outlet) -> Centerline PCHIP -> Virtual
 Fixture Tube -> Navigability Map -> the navigation of the sphere along every line under each
 flow and tracking period asked for -> dB/dt against IEC 60601-2-33. With no arguments it runs
 Data/phantom-study.json: the bundled synthetic angiogram, its inlet and both outlets.
@@ -111,7 +112,8 @@ def parse_arguments(argv):
                         help="where the sphere starts (mm, the image's LPS frame); write --start=X,Y,Z "
                              "when X is negative (pvpython takes -12.5 for one of its own options)")
     source.add_argument("--target", type=point, action="append", metavar="X,Y,Z",
-                        help="where it must go (mm); repeat for several targets")
+                        help="where it must go (mm); repeat for several targets; none: every outlet of the "
+                             "tree reached from --start")
     source.add_argument("--centerline", help="plan on a centerline polydata (.vtp, mm) instead of an image")
     parser.add_argument("--output", default="mrnav-output",
                         help="output folder (default: %(default)s); a new or empty folder is written, a folder "
@@ -380,12 +382,14 @@ def ensure_display(argv, destination):
 def check_inputs(options):
     """Every input checked before anything runs (the command line's and a study file's alike)."""
     if not (options.image or options.centerline):
-        raise StudyError("nothing to plan: give --image (with --start and --target) or --centerline.")
+        raise StudyError("nothing to plan: give --image (with --start, and --target or none for every outlet) or "
+                         "--centerline.")
     if options.image:
         if not os.path.exists(options.image):
             raise StudyError(f"the image {options.image} does not exist; pass --image FILE (or a DICOM folder).")
-        if options.start is None or not options.target:
-            raise StudyError("an image needs a start point and at least one target: --start=X,Y,Z --target=X,Y,Z.")
+        if options.start is None:
+            raise StudyError("an image needs a start point: --start=X,Y,Z (and --target=X,Y,Z for each target, or "
+                             "none to plan every outlet).")
         for p in [options.start] + list(options.target):
             _point(p, "a start or target point (mm)")
     elif not os.path.isfile(options.centerline):
@@ -508,7 +512,8 @@ def plan_path(options, steps):
                                      "scales_mm": [used.get("SigmaMinimumUsed"), used.get("SigmaMaximumUsed")],
                                      "scale_steps": int(used.get("NumberOfSigmaStepsUsed", 0))}
         surface = simple.OutputPort(vessel, 1)
-        progress(3, steps, f"extracting the centerline from the start to {len(options.target)} target(s)")
+        progress(3, steps, f"extracting the centerline from the start to {len(options.target)} target(s)"
+                 if options.target else "extracting the centerline from the start to every outlet")
         centerline = pipeline.extract_centerline(vessel, options.start, options.target, name="Centerline")
         update(centerline, "no path through the vessel")
     progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
@@ -847,7 +852,6 @@ def show_state(folder, path, surface, options, line_count):
     scene = simple.GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
     scene.AnimationTime = scene.EndTime
-    view.ResetCamera()
     simple.Render(view)
     simple.SaveScreenshot(os.path.join(folder, "view.png"), view, ImageResolution=[1200, 800])
     simple.SaveState(os.path.join(folder, "study.pvsm"))

@@ -85,6 +85,136 @@ Index Farthest(const FloatImage* time, const FloatImage* distance)
   return far;
 }
 
+namespace
+{
+// How far beyond its inscribed sphere a line claims the lumen: far enough that the wall beside
+// it, and a bulge of the wall, are not taken for an outlet's tip.
+constexpr double ClaimFactor = 1.5;
+// A branch is longer than it is wide (its largest inscribed diameter, over its own stretch); a
+// bulge of the wall, however far it reaches, is not.
+constexpr double BranchAspect = 2.0;
+
+// Marks the lumen within ClaimFactor inscribed spheres of each point of `stretch` (at least a
+// voxel), painting a sphere only where the last painted one is a quarter radius behind.
+void Claim(const FloatImage* distance, const std::vector<Index>& stretch, std::vector<unsigned char>& claimed)
+{
+  const auto region = distance->GetLargestPossibleRegion();
+  const auto& spacing = distance->GetSpacing();
+  const double voxel = std::max({ spacing[0], spacing[1], spacing[2] });
+  const Index* painted = nullptr;
+  double paintedRadius = 0.0;
+  for (const Index& centre : stretch)
+  {
+    const double radius = std::max(ClaimFactor * distance->GetPixel(centre), voxel);
+    if (painted)
+    {
+      double gap = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        gap += std::pow((centre[c] - (*painted)[c]) * spacing[c], 2);
+      }
+      if (std::sqrt(gap) < 0.25 * std::min(radius, paintedRadius))
+      {
+        continue;
+      }
+    }
+    painted = &centre;
+    paintedRadius = radius;
+    Index lo, hi;
+    for (int c = 0; c < 3; ++c)
+    {
+      const auto reach = static_cast<Index::IndexValueType>(std::ceil(radius / spacing[c]));
+      lo[c] = std::max(centre[c] - reach, region.GetIndex()[c]);
+      hi[c] = std::min(centre[c] + reach, region.GetUpperIndex()[c]);
+    }
+    Index at;
+    for (at[2] = lo[2]; at[2] <= hi[2]; ++at[2])
+    {
+      for (at[1] = lo[1]; at[1] <= hi[1]; ++at[1])
+      {
+        for (at[0] = lo[0]; at[0] <= hi[0]; ++at[0])
+        {
+          double r2 = 0.0;
+          for (int c = 0; c < 3; ++c)
+          {
+            r2 += std::pow((at[c] - centre[c]) * spacing[c], 2);
+          }
+          if (r2 <= radius * radius)
+          {
+            claimed[distance->ComputeOffset(at)] = 1;
+          }
+        }
+      }
+    }
+  }
+}
+} // namespace
+
+OutletSearch Outlets(const FloatImage* time, const FloatImage* distance, const OutletOptions& options)
+{
+  // The reached lumen voxels, farthest first (ties in the order Farthest meets them).
+  const std::size_t count = distance->GetLargestPossibleRegion().GetNumberOfPixels();
+  const float* d = distance->GetBufferPointer();
+  const float* t = time->GetBufferPointer();
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    if (d[i] > 0 && t[i] < 1e30)
+    {
+      order.push_back(i);
+    }
+  }
+  std::stable_sort(order.begin(), order.end(), [t](std::size_t a, std::size_t b) { return t[a] > t[b]; });
+  const auto& spacing = distance->GetSpacing();
+  std::vector<unsigned char> claimed(count, 0);
+  OutletSearch found;
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    if (claimed[order[k]])
+    {
+      continue;
+    }
+    if (found.Ends.size() == options.MaximumOutlets)
+    {
+      found.Truncated = true;
+      break;
+    }
+    const Index end = distance->ComputeIndex(static_cast<itk::OffsetValueType>(order[k]));
+    // The branch: the descent until it meets the claimed lumen (the source's own line, for the first).
+    std::vector<Index> stretch = Descend(time, end);
+    const auto joins = std::find_if(stretch.begin(), stretch.end(),
+      [&](const Index& voxel) { return claimed[distance->ComputeOffset(voxel)] != 0; });
+    stretch.erase(joins, stretch.end());
+    double length = 0.0;
+    std::vector<float> depth;
+    for (std::size_t i = 0; i < stretch.size(); ++i)
+    {
+      depth.push_back(distance->GetPixel(stretch[i]));
+      double step = 0.0;
+      for (int c = 0; i > 0 && c < 3; ++c)
+      {
+        step += std::pow((stretch[i][c] - stretch[i - 1][c]) * spacing[c], 2);
+      }
+      length += std::sqrt(step);
+    }
+    const double widest = 2.0 * *std::max_element(depth.begin(), depth.end());
+    std::nth_element(depth.begin(), depth.begin() + depth.size() / 2, depth.end());
+    if (length >= options.MinimumBranchLength && length >= BranchAspect * widest &&
+      depth[depth.size() / 2] >= options.MinimumBranchRadius)
+    {
+      found.Ends.push_back(end);
+      found.BranchVoxels.push_back(stretch.size());
+    }
+    else
+    {
+      ++found.Rejected;
+    }
+    Claim(distance, stretch, claimed);
+    claimed[order[k]] = 1; // a one-voxel stretch is claimed too
+  }
+  return found;
+}
+
 // Steepest descent on the arrival time from `target` to the source (time 0), over 26 neighbours.
 std::vector<Index> Descend(const FloatImage* time, const Index& target)
 {
@@ -131,7 +261,8 @@ std::vector<Index> Descend(const FloatImage* time, const Index& target)
 // Automatic endpoints are the lumen's extreme voxels, on the wall of a vessel's tip, where the
 // inscribed sphere shrinks to a voxel: step in from such an end to the first voxel whose
 // distance to the wall is half the line's median (user-given points are kept as they are).
-void TrimAutomaticEnds(std::vector<Index>& path, const FloatImage* distance, bool start, bool end)
+void TrimAutomaticEnds(
+  std::vector<Index>& path, const FloatImage* distance, bool start, bool end, std::size_t branchVoxels)
 {
   if (path.size() < 8 || !(start || end))
   {
@@ -142,15 +273,21 @@ void TrimAutomaticEnds(std::vector<Index>& path, const FloatImage* distance, boo
   {
     d.push_back(distance->GetPixel(voxel));
   }
-  std::vector<float> sorted = d;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const float enough = 0.5f * sorted[sorted.size() / 2];
+  auto halfMedian = [](std::vector<float> part)
+  {
+    std::nth_element(part.begin(), part.begin() + part.size() / 2, part.end());
+    return 0.5f * part[part.size() / 2];
+  };
+  const float enough = halfMedian(d);
+  const std::size_t branch =
+    branchVoxels == 0 ? d.size() : std::min(std::max<std::size_t>(branchVoxels, 1), d.size());
+  const float enoughAtEnd = halfMedian(std::vector<float>(d.end() - branch, d.end()));
   std::size_t first = 0, last = path.size() - 1;
   while (start && first < last && d[first] < enough)
   {
     ++first;
   }
-  while (end && last > first && d[last] < enough)
+  while (end && last > first && d[last] < enoughAtEnd)
   {
     --last;
   }

@@ -29,13 +29,41 @@ FloatImage::Pointer March(const FloatImage* speed, const Index& source);
 /// The reached lumen voxel farthest (in arrival time) from the front's source.
 Index Farthest(const FloatImage* time, const FloatImage* distance);
 
+/// What makes an end of the tree an outlet (Outlets).
+struct OutletOptions
+{
+  double MinimumBranchLength = 5.0; ///< mm of the branch beyond the lumen the other lines claim
+  double MinimumBranchRadius = 0.0; ///< mm: the branch's median distance to the wall
+  std::size_t MaximumOutlets = 1000;
+};
+
+/// What Outlets found: the ends, farthest first (the first, when long and wide enough, is
+/// Farthest's), and how many ends it passed over as too short or too narrow.
+struct OutletSearch
+{
+  std::vector<Index> Ends;
+  std::vector<std::size_t> BranchVoxels; ///< per end: its descent's voxels outside the lines before it
+  std::size_t Rejected = 0;
+  bool Truncated = false; ///< MaximumOutlets reached with ends left
+};
+
+/// Every end of the tree the front from the source reached, as VMTK's network extraction finds
+/// them: the farthest reached voxel (in arrival time) first; then, again and again, the farthest
+/// voxel outside the lumen the lines so far claim — each line point's inscribed sphere enlarged
+/// by ClaimFactor, so the wall and the bulges beside a line are its own. An end is kept when its
+/// descent runs at least MinimumBranchLength outside the claimed lumen with a median distance to
+/// the wall of at least MinimumBranchRadius; a kept or a passed-over branch is claimed alike.
+OutletSearch Outlets(const FloatImage* time, const FloatImage* distance, const OutletOptions& options);
+
 /// Steepest descent on the arrival time from `target` to the source (time 0), over 26
 /// neighbours; throws std::invalid_argument when the target is not reached or the descent stops.
 std::vector<Index> Descend(const FloatImage* time, const Index& target);
 
 /// Automatic ends (`start`, `end`) step in from a vessel's tip to the first voxel whose distance
-/// to the wall is half the path's median.
-void TrimAutomaticEnds(std::vector<Index>& path, const FloatImage* distance, bool start, bool end);
+/// to the wall is half the median of the path, the end's over its last `branchVoxels` only (a
+/// branch off a wider trunk would otherwise lose itself whole).
+void TrimAutomaticEnds(
+  std::vector<Index>& path, const FloatImage* distance, bool start, bool end, std::size_t branchVoxels = 0);
 
 /// The distance (mm) from a physical point to the nearest background voxel's centre.
 double BackgroundDistance(const OffsetImage* toBackground, const FloatImage::PointType& point);
