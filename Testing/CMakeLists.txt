@@ -13,16 +13,16 @@ set(mrnav_test_environment
   "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   "OMPI_MCA_rmaps_base_oversubscribe=1")
 
-# mrnav_add_pvpython_test(<name> <script> LABELS <label>... [MPI <ranks>])
+# mrnav_add_pvpython_test(<name> <script> LABELS <label>... [MPI <ranks>] [ARGS <argument>...])
 function(mrnav_add_pvpython_test name script)
-  cmake_parse_arguments(arg "" "MPI" "LABELS" ${ARGN})
+  cmake_parse_arguments(arg "" "MPI" "LABELS;ARGS" ${ARGN})
   if (arg_MPI)
     set(command "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${arg_MPI}
       $<TARGET_FILE:ParaView::pvbatch> --force-offscreen-rendering)
   else ()
     set(command $<TARGET_FILE:ParaView::pvpython> --force-offscreen-rendering)
   endif ()
-  add_test(NAME "${name}" COMMAND ${command} "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
+  add_test(NAME "${name}" COMMAND ${command} "${CMAKE_CURRENT_SOURCE_DIR}/${script}" ${arg_ARGS})
   set_tests_properties("${name}" PROPERTIES
     LABELS "${arg_LABELS}"
     ENVIRONMENT "${mrnav_test_environment}"
@@ -63,6 +63,11 @@ mrnav_add_pvpython_test(Python.EnsembleStudy Python/TestEnsembleStudy.py LABELS 
 mrnav_add_pvpython_test(Python.NavigationPredictor Python/TestNavigationPredictor.py LABELS python)
 mrnav_add_pvpython_test(Python.PropertySweep Python/TestPropertySweep.py LABELS python)
 mrnav_add_pvpython_test(Validation.PredictorRealBranches Python/TestPredictorRealBranches.py LABELS validation)
+# Two models, each trained without one real vessel on the bundled model's sets (16,960 runs,
+# simulated here over two processes) and tested on all of that vessel through the filters.
+mrnav_add_pvpython_test(Validation.PredictorVesselLeftOut Python/TestPredictorVesselLeftOut.py LABELS validation
+  ARGS $<TARGET_FILE:MRNavTrainingSet> "${MPIEXEC_EXECUTABLE}")
+set_tests_properties(Validation.PredictorVesselLeftOut PROPERTIES PROCESSORS 2 TIMEOUT 1800)
 mrnav_add_pvpython_test(MPI.EnsembleStudyParallel MPI/TestEnsembleStudyParallel.py LABELS mpi MPI 2)
 # The two-process table is compared with the one the serial test wrote.
 set_tests_properties(Python.EnsembleStudy PROPERTIES FIXTURES_SETUP ensemble_serial)
@@ -98,6 +103,13 @@ add_test(NAME Unit.VersionOnce
   COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckVersionOnce.cmake")
 set_tests_properties(Unit.VersionOnce PROPERTIES LABELS unit)
 
+# docs/filters.md is the reference scripts/make_filter_reference.py writes from Proxies/*.xml:
+# the test fails when the committed file is out of date (plain Python, the XML only).
+add_test(NAME Unit.FilterReference
+  COMMAND Python3::Interpreter scripts/make_filter_reference.py --check docs/filters.md
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(Unit.FilterReference PROPERTIES LABELS unit)
+
 # The VTK-free core must stay free of VTK and ITK (as TTK checks its base layer).
 add_test(NAME Unit.CoreIsVTKFree
   COMMAND "${CMAKE_COMMAND}" -DCORE_DIR=${PROJECT_SOURCE_DIR}/Filters/Core
@@ -108,11 +120,15 @@ set_tests_properties(Unit.CoreIsVTKFree PROPERTIES LABELS unit)
 # XML events and compares the render view with the baseline (smTestDriver fails on a mismatch).
 set(CenterlinePCHIPMenu_USES_DIRECT_DATA ON)
 set(StudyToolbar_USES_DIRECT_DATA ON)
-paraview_add_client_tests(
-  LOAD_PLUGIN MRNav
-  PLUGIN_PATH "${CMAKE_BINARY_DIR}/${MRNAV_PLUGINS_DIR}/MRNav"
+set(mrnav_client_test_plugin LOAD_PLUGIN MRNav PLUGIN_PATH "${CMAKE_BINARY_DIR}/${MRNAV_PLUGINS_DIR}/MRNav")
+paraview_add_client_tests(${mrnav_client_test_plugin}
   BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
-  TEST_SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/XML/CenterlinePCHIPMenu.xml" "${CMAKE_CURRENT_SOURCE_DIR}/XML/StudyToolbar.xml")
+  TEST_SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/XML/CenterlinePCHIPMenu.xml")
+# The study's XML compares its view itself (pqcompareview, the baseline in the data directory),
+# at 600x600 rather than the harness's 300x300: a changed trajectory moves enough pixels.
+paraview_add_client_tests(${mrnav_client_test_plugin}
+  DATA_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/Data"
+  TEST_SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/XML/StudyToolbar.xml")
 set_tests_properties(pv.CenterlinePCHIPMenu pv.StudyToolbar PROPERTIES LABELS gui TIMEOUT 300)
 # A trace of building the study in the GUI, replayed in pvpython (the test starts the GUI itself).
 mrnav_add_pvpython_test(GUI.TraceReplay Python/TestTraceReplay.py LABELS gui)

@@ -135,29 +135,37 @@ def predict(path, flow, config=None, tracking_period=None, name=None, **settings
                                                                            tracking_period), **settings)
 
 
-def show_solid(port, view, colour, opacity=1.0, line_width=1.0):
-    """Shows `port` in `view` in one colour."""
+def show_solid(port, view, colour, opacity=1.0, line_width=1.0, lit=True):
+    """Shows `port` in `view` in one colour (unlit: that exact colour, whatever the light)."""
     from paraview import simple
     display = simple.Show(port, view)
     simple.ColorBy(display, ("POINTS", None))
     display.DiffuseColor = display.AmbientColor = list(colour)
     display.Opacity = opacity
     display.LineWidth = line_width
+    if not lit:
+        display.Ambient, display.Diffuse = 1.0, 0.0
     return display
 
 
 def show_study(view, surface, path, tube, runs):
     """The study's 3-D view: the vessel surface, the white path and corridor, the red actual
-    paths and the sphere of the first run."""
+    paths and the sphere of the first run, framed on the paths. The vessel and corridor are faint
+    and the paths unlit and wide, so that the navigation stands out: a changed trajectory changes
+    the picture by more than an image comparison's tolerance (two pixels, 105 per colour)."""
     from paraview import simple
     if surface is not None:
-        show_solid(surface, view, VESSEL, 0.25)
-    show_solid(tube, view, WHITE, 0.2)
-    show_solid(path, view, WHITE, 1.0, 2.0)
-    for k, run in enumerate(runs):
-        show_solid(simple.OutputPort(run, 0), view, RED, 1.0, 3.0)
-        if k == 0:
-            show_solid(simple.OutputPort(run, 2), view, SPHERE)
+        show_solid(surface, view, VESSEL, 0.15)
+    show_solid(tube, view, WHITE, 0.1)
+    show_solid(path, view, WHITE, 1.0, 2.0, lit=False)
+    trajectories = [simple.OutputPort(run, 0) for run in runs]
+    for trajectory in trajectories:
+        show_solid(trajectory, view, RED, 1.0, 4.0, lit=False)
+    if runs:
+        show_solid(simple.OutputPort(runs[0], 2), view, SPHERE)
+    boxes = [port.GetDataInformation().GetBounds() for port in [path] + trajectories]
+    # Their bounding sphere, not a closest fit: the framing holds at any view size (a test's).
+    view.ResetCamera(*[(max if i % 2 else min)(b[i] for b in boxes) for i in range(6)])
 
 
 def build_gui_study(image=None, config=None):
@@ -182,7 +190,6 @@ def build_gui_study(image=None, config=None):
     view = simple.GetActiveViewOrCreate("RenderView")
     simple.Hide(image, view)
     show_study(view, simple.OutputPort(vessel, 1), path, tube, [run])
-    view.ResetCamera()
     chart = simple.CreateView("XYChartView")
     simple.AssignViewToLayout(chart)
     series = simple.Show(simple.OutputPort(run, 1), chart)
