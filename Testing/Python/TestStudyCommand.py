@@ -25,8 +25,8 @@ run = study("--output", output)
 # On failure show the start of stderr (VTK's message), not only the backtrace that ends it.
 mt.check(run.returncode in (0, 1), f"the study completes (got {run.returncode}): {run.stderr[:1500]} ... {run.stderr[-500:]}")
 mt.check("[10/10]" in run.stdout, "progress is shown")
-expected = [".mrnav-output.json", "centerline-geometry.csv", "curvature.png", "figures", "path.vtp", "study.json", "study.pvsm",
-            "view.png"]
+expected = [".mrnav-output.json", "atlas.png", "centerline-geometry.csv", "curvature.png", "figures", "path.vtp", "study.json",
+            "study.pvsm", "view.png"]
 mt.check(sorted(os.listdir(output)) == expected if os.path.isdir(output) else False, f"files {expected}")
 mt.check(sorted(os.listdir(os.path.join(output, "figures"))) == ["line-0", "line-1"], "figures per line")
 for line in ("line-0", "line-1"):
@@ -36,10 +36,10 @@ for line in ("line-0", "line-1"):
     mt.check(os.path.isfile(os.path.join(folder, "Clinical", "report.html")), f"{line}: a report per profile")
 mt.check(not [f for f in os.listdir(work) if ".partial-" in f], "no partial folder left behind")
 
-for picture, size in (("view.png", (1200, 800)), ("curvature.png", (800, 600)),
+for picture, size in (("view.png", (1200, 800)), ("curvature.png", (800, 600)), ("atlas.png", None),
                       ("figures/line-0/required-gradient.png", (720, 360))):
     dims, spread = mt.picture(os.path.join(output, picture))
-    mt.check(dims == size, f"{picture} is a {size[0]}x{size[1]} PNG (got {dims})")
+    mt.check(size is None or dims == size, f"{picture} is a {size} PNG (got {dims})")
     mt.check(spread > 50, f"{picture} is not a blank image")
 
 path = mt.read_vtp(os.path.join(output, "path.vtp"))
@@ -82,11 +82,30 @@ mt.check(len(scenarios) == 24 and all(r["SafetyMode"] == "Normal" for r in scena
          "24 scenarios (2 lines x 3 flows x 2 Tp x 2 scanner profiles), ramps planned in normal mode")
 verdict = result["verdict"]
 mt.check_verdict(result, run.returncode)
+# The reachability atlas: one entry per outlet, sorted by the gradient it requires, which is the
+# line's own requirement; the predictor's probabilities under each of the study's flows and Tp.
+atlas = result["atlas"]
+needs = [a["required_max_gradient_mT_per_m"] for a in atlas]
+mt.check(sorted(a["line"] for a in atlas) == [0, 1] and needs == sorted(needs) and
+         all(a["required_max_gradient_mT_per_m"] == result["lines"][a["line"]]["requirements"]["RequiredMaxGradient"] and
+             len(a["clean_arrival_probability"]) == 6 and a["predicted_on"] == "Clinical" for a in atlas),
+         f"the atlas: each outlet once, sorted by what it takes, with six predictions ({atlas})")
+print("atlas: " + "; ".join(f"line {a['line']} {a['required_max_gradient_mT_per_m']:.0f} mT/m, least p "
+                              f"{a['least_clean_arrival_probability']}" for a in atlas))
 # At 1 ml/s the phantom's narrow branches need more than 40 mT/m to hold the sphere back.
 clinical = verdict["profiles"]["Clinical"]
 mt.check(not clinical["navigable"] and "need more than the maximum gradient" in clinical["reasons"][0],
          f"the phantom is not navigable on a clinical scanner, and says why ({clinical['reasons'][:1]})")
 mt.check("it would take" in clinical["reasons"][0], "the reason says what it would take")
+# The phantom's verdict, asserted: navigable and safe on no profile, exit 1. On the insert the map
+# finds both lines navigable (about 190 and 245 of its 443 mT/m), and runs touch the wall in a
+# systole (the verdict issue's case): every reason is a run's, none the map's.
+insert = verdict["profiles"]["HighGradientInsert"]
+mt.check(verdict["navigable_and_safe_on"] == [] and run.returncode == 1 and
+         all(line["navigability"]["HighGradientInsert"]["Navigable"] for line in result["lines"]) and
+         insert["reasons"] and all(" Tp " in r for r in insert["reasons"]),
+         f"the phantom's verdict: navigable and safe on no profile, exit 1; on the insert for its runs alone "
+         f"({insert['reasons']})")
 print(f"phantom verdict: navigable and safe on {verdict['navigable_and_safe_on']}; {clinical['reasons'][0]}")
 # ... and what it would take: a gradient beyond 40 mT/m but within the insert's 443, a sphere that
 # fits, a flow fraction; the map's estimate checked by simulation.
@@ -123,6 +142,20 @@ mt.check(reloaded.GetDataInformation().GetNumberOfPoints() == path.GetNumberOfPo
 simple.FindSource("Navigation0").UpdatePipelineInformation()
 steps = simple.GetTimeKeeper().TimestepValues
 mt.check(len(steps) > 10, f"the sphere is animated over time ({len(steps)} steps)")
+
+# Only --image and --start: every outlet of the phantom's tree, each a line (the targets' ends, by
+# make_phantom.py: one branch towards +x, one towards -x, each beyond y = 100 mm).
+outlets_output = os.path.join(work, "outlets")
+run = study("--image", mrnav.sample_path("phantom-mra.mha"), "--start=0,1,0", "--flows", "Steady",
+            "--tracking-periods", "0.1", "--scanner-profiles", "Clinical", "--output", outlets_output)
+mt.check(run.returncode in (0, 1), f"the study with only --image and --start completes: {run.stderr[-1500:]}")
+if run.returncode in (0, 1):
+    with open(os.path.join(outlets_output, "study.json")) as stream:
+        outlets = json.load(stream)
+    planned = mt.read_vtp(os.path.join(outlets_output, "path.vtp"))
+    ends = sorted(mt.points(planned)[ids[-1]][0] for ids in mt.line_ids(planned))
+    mt.check(len(outlets["lines"]) == 2 and outlets["inputs"]["targets_mm"] == [] and ends[0] < -20 and ends[1] > 5,
+             f"with only --image and --start, both outlets are planned ({ends})")
 
 # The seed's vessel without gravity: navigable and safe, exit 0.
 seed_output = os.path.join(work, "seed")

@@ -14,7 +14,11 @@ Written into the output folder:
   view.png                  the 3-D view of that state
   study.json                inputs, software versions, per-line geometry and navigability,
                             the geometry of every branch (split at the bifurcations), every
-                            scenario's results, and the verdict with its reasons
+                            scenario's results, the reachability atlas ("atlas": per outlet,
+                            sorted by the gradient it requires, with each profile's answer and
+                            the predictor's clean-arrival probabilities) and the verdict
+  atlas.png                 every line coloured by the gradient each point needs, each outlet
+                            numbered by its rank in the atlas
   path.vtp, centerline-geometry.csv, curvature.png   the planned path and its geometry
   figures/line-N/           required-gradient.png (what the line takes against each scanner's
                             limit, with the simulator's confirmation); PROFILE/: the seed's
@@ -390,7 +394,8 @@ def check_inputs(options):
         if options.start is None:
             raise StudyError("an image needs a start point: --start=X,Y,Z (and --target=X,Y,Z for each target, or "
                              "none to plan every outlet).")
-        for p in [options.start] + list(options.target):
+        options.target = list(options.target or [])  # none: every outlet
+        for p in [options.start] + options.target:
             _point(p, "a start or target point (mm)")
     elif not os.path.isfile(options.centerline):
         raise StudyError(f"the centerline file {options.centerline} does not exist; pass --centerline FILE.vtp.")
@@ -556,7 +561,8 @@ def write_geometry(folder, data, radius_name):
         ids = connectivity[offsets[index]:offsets[index + 1]]
         line_radius = radius[ids] if radius is not None else [float("nan")] * len(ids)
         lines.append({"abscissa": abscissa[ids], "curvature": curvature[ids], "radius": line_radius,
-                      "length_mm": float(length[index]), "tortuosity": float(tortuosity[index])})
+                      "points": points[ids], "length_mm": float(length[index]),
+                      "tortuosity": float(tortuosity[index])})
         for j, i in enumerate(ids):
             table.append((index, abscissa[i], *points[i], line_radius[j], curvature[i], torsion[i]))
     from mrnav.figures import write_csv
@@ -601,7 +607,8 @@ def navigability(path, index, options, profile):
     from paraview import simple
     from mrnav.figures import _field
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    proxy = simple.NavigabilityMap(Path=path, PathIndex=index, SphereRadius=options.sphere_radius,
+    proxy = simple.NavigabilityMap(registrationName=f"Navigability{index}-{profile}", Path=path, PathIndex=index,
+                                   SphereRadius=options.sphere_radius,
                                    Gravity=list(options.gravity), ScannerProfile=profile)
     data = update(proxy, f"the navigability map of line {index}")
     result = {name: _field(data, name) for name in ("Navigable", "CanLevitate", "WorstMargin", "WorstAbscissa",
@@ -612,7 +619,8 @@ def navigability(path, index, options, profile):
     result["Fits"] = int(fits is None or fits.GetRange()[0] > 0)
     along = {name: vtk_to_numpy(data.GetPointData().GetArray(name)).tolist()
              for name in ("Abscissa", "PointRequiredMaxGradient")}
-    simple.Delete(proxy)
+    if profile != options.scanner_profiles[0]:
+        simple.Delete(proxy)  # the first profile's maps stay, for the state's atlas view
     return result, along
 
 
@@ -832,9 +840,77 @@ def plot_requirements(folder, index, line, profiles):
     pyplot.close(figure)
 
 
+def reachability_atlas(lines, profiles, predicted):
+    """The reachability atlas: per outlet (each line's end), what it takes from the injection
+    point — the gradient the Navigability Map requires on the first profile, whether each profile
+    is navigable, and the Navigation Predictor's clean-arrival probability under each of the
+    study's flows and tracking periods on the first profile (None where it refused the line,
+    with its reason) — sorted by the gradient it requires, then by the least probability."""
+    first = profiles[0]
+    atlas = []
+    for index, line in enumerate(lines):
+        mine = [r for r in predicted if r["Line"] == index and r["ScannerProfile"] == first]
+        probability = {f"{r['Flow']}, Tp {r['TrackingPeriod']:g} s": r.get("CleanArrivalProbability") for r in mine}
+        known = [p for p in probability.values() if p is not None]
+        atlas.append({"line": index, "outlet_mm": [float(c) for c in line["points"][-1]],
+                      "length_mm": line["length_mm"], "min_radius_mm": float(min(line["radius"])),
+                      "required_max_gradient_mT_per_m": line["requirements"]["RequiredMaxGradient"],
+                      "navigable": {p: bool(line["navigability"][p]["Navigable"]) for p in profiles},
+                      "predicted_on": first, "clean_arrival_probability": probability,
+                      "least_clean_arrival_probability": min(known) if known else None,
+                      "predictor_refused": next((r["Refused"] for r in mine if "Refused" in r), None)})
+    atlas.sort(key=lambda a: (a["required_max_gradient_mT_per_m"], -(a["least_clean_arrival_probability"] or 0.0)))
+    return atlas
+
+
+def plot_atlas(folder, lines, atlas, profile):
+    """atlas.png: every line of the tree seen along the axis in which it is thinnest, coloured by the
+    per-axis gradient each point needs on `profile` (the Navigability Map's), each outlet numbered
+    by its rank in the atlas with what it takes and the predictor's least clean-arrival probability."""
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib import colors, pyplot
+    from matplotlib.collections import LineCollection
+    import numpy as np
+    every = np.concatenate([line["points"] for line in lines])
+    shown = np.sort(np.argsort(np.ptp(every, axis=0))[1:])  # the two widest axes
+    needs = np.concatenate([line["along"][profile]["PointRequiredMaxGradient"] for line in lines])
+    finite = needs[np.isfinite(needs) & (needs > 0)]
+    scale = colors.LogNorm(*(finite.min(), max(finite.max(), finite.min() * 1.01)) if finite.size else (1.0, 10.0))
+    extent = np.ptp(every[:, shown], axis=0)
+    wide = float(np.clip(extent[0] / max(extent[1], 1e-9), 0.4, 2.5))  # the figure takes the tree's shape
+    figure, axes = pyplot.subplots(figsize=(2.5 + 6.0 * wide, 7.5))
+    for line in lines:
+        xy = line["points"][:, shown]
+        need = np.asarray(line["along"][profile]["PointRequiredMaxGradient"], dtype=float)
+        segments = LineCollection(np.stack([xy[:-1], xy[1:]], axis=1), cmap="viridis", norm=scale, linewidths=2.5)
+        segments.set_array(np.where(np.isfinite(need[:-1]), need[:-1], finite.max() if finite.size else 1.0))
+        axes.add_collection(segments)
+    for rank, outlet in enumerate(atlas, start=1):
+        x, y = np.asarray(outlet["outlet_mm"])[shown]
+        chance = outlet["least_clean_arrival_probability"]
+        axes.annotate(f"{rank}: {outlet['required_max_gradient_mT_per_m']:.0f} mT/m"
+                      + (f", p {chance:.2f}" if chance is not None else ""), (x, y), fontsize=7,
+                      xytext=(3, 3), textcoords="offset points")
+        axes.plot([x], [y], "o", color="black", markersize=3)
+    axes.autoscale()
+    axes.set_aspect("equal")
+    names = "xyz"
+    axes.set_xlabel(f"{names[shown[0]]} (mm)")
+    axes.set_ylabel(f"{names[shown[1]]} (mm)")
+    axes.set_title(f"Reachability from the start: the gradient each point needs ({profile}); "
+                   "outlets by what they take", fontsize=9)
+    figure.colorbar(pyplot.cm.ScalarMappable(norm=scale, cmap="viridis"), ax=axes,
+                    label="gradient per axis the point needs (mT/m)")
+    figure.tight_layout()
+    figure.savefig(os.path.join(folder, "atlas.png"), dpi=80)
+    pyplot.close(figure)
+
+
 def show_state(folder, path, surface, options, line_count):
     """The 3-D view and the state: vessel surface, white path and corridor, red actual paths, and
-    the sphere of line 0 (Normal flow if asked, fastest tracking) animated over time."""
+    the sphere of line 0 (Normal flow if asked, fastest tracking) animated over time; and a second
+    view, the reachability atlas."""
     from paraview import simple
     view = simple.CreateView("RenderView")
     view.ViewSize = [1200, 800]
@@ -854,6 +930,20 @@ def show_state(folder, path, surface, options, line_count):
     scene.AnimationTime = scene.EndTime
     simple.Render(view)
     simple.SaveScreenshot(os.path.join(folder, "view.png"), view, ImageResolution=[1200, 800])
+    # The reachability atlas as a view of its own: every line by the gradient each point needs
+    # (the first profile's Navigability Maps, a log scale from the easiest to the hardest point).
+    atlas = simple.CreateView("RenderView")
+    for index in range(line_count):
+        display = simple.Show(simple.FindSource(f"Navigability{index}-{options.scanner_profiles[0]}"), atlas)
+        simple.ColorBy(display, ("POINTS", "PointRequiredMaxGradient"))
+        display.RescaleTransferFunctionToDataRange(index > 0, False)
+        display.LineWidth = 4.0
+        display.SetScalarBarVisibility(atlas, True)
+    simple.GetColorTransferFunction("PointRequiredMaxGradient").UseLogScale = 1
+    simple.Render(atlas)  # the representations' bounds, for the camera
+    atlas.ResetCamera(False)
+    simple.Render(atlas)
+    simple.SetActiveView(view)
     simple.SaveState(os.path.join(folder, "study.pvsm"))
 
 
@@ -912,6 +1002,8 @@ def run(options, folder):
     if options.screen:
         compare_screen(screened, scenarios)
         plot_screening(folder, screened)
+    atlas = reachability_atlas(lines, profiles, screened if options.screen else screen(path, len(lines), options))
+    plot_atlas(folder, lines, atlas, profiles[0])
 
     progress(step + 1, steps, "rendering view.png and saving study.pvsm")
     show_state(folder, path, surface, options, len(lines))
@@ -946,6 +1038,7 @@ def run(options, folder):
                    "navigability": line["navigability"],
                    "requirements": line["requirements"]} for line in lines],
         "branches": branches,
+        "atlas": atlas,
         "scenarios": scenarios,
         "screening": {"band": options.screen_band, "top": options.screen_top, "scenarios": screened,
                       "agreement": screen_agreement(screened)} if options.screen else None,
