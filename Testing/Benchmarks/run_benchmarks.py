@@ -173,6 +173,19 @@ def imaging(build):
     print(f"  two threads on 256^3: {one / two:.2f}x one thread (parallel efficiency {one / two / 2:.0%})")
     summarise("Segmentation + centerline", "512 x 512 x 200, two threads", f"{totals[((512, 512, 200), 2)]:.0f} s, "
               f"{peak / 1024:.2f} GB", "60 s, 3 GB", f"256^3: two threads {one / two:.2f}x one")
+    # A large vessel at the aorta case's size: the automatic scales and every outlet from the inlet,
+    # against six scales set by hand (1 mm to the trunk's 15 mm) in the same run.
+    r = run(build, "BenchmarkImaging", 222, 338, 380, 2, 0.5, 3.75)
+    total = r["segmentation_seconds"] + r["centerline_seconds"]
+    print(f"  222x338x380, 0.5 mm, radii 5.6-15 mm: automatic scales {r['automatic_sigma_minimum']:.2f}-"
+          f"{r['automatic_sigma_maximum']:.2f} mm in {r['automatic_sigma_steps']:.0f} steps, segmentation "
+          f"{r['segmentation_seconds']:.1f} s, every outlet {r['centerline_seconds']:.1f} s "
+          f"({r['centerline_lines']:.0f} lines), peak {r['peak_megabytes']:.0f} MB; six scales by hand "
+          f"{r['fixed_scales_segmentation_seconds']:.1f} s")
+    summarise("Aorta-size image, automatic scales + every outlet", "222 x 338 x 380, two threads",
+              f"{total:.0f} s, {r['segmentation_peak_megabytes'] / 1024:.2f} GB", "60 s, 2 GB",
+              f"six scales by hand {r['fixed_scales_segmentation_seconds'] / r['segmentation_seconds']:.2f}x "
+              "the automatic segmentation's time")
     r = run(build, "BenchmarkVesselness", 160, 160, 100)
     print(f"  vesselness of 160 x 160 x 100, three scales: ITK's filter {r['itk_seconds']:.2f} s, MRNav's "
           f"{r['mrnav_seconds']:.2f} s ({r['speedup']:.2f}x), largest difference {r['relative_difference']:.1e} "
