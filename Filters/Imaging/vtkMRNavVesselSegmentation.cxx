@@ -47,6 +47,13 @@ long GhostPlanes(const double spacing[3], bool growToEdge, double growth)
   options.MaximumGrowth = std::isfinite(growth) ? std::max(0.0, growth) : 0.0;
   return mrnav::GhostPlanes(FloatImage::SpacingType(spacing), options);
 }
+
+/// The largest scale (mm) that fits the whole image: a quarter of its narrowest side.
+double FittingScale(vtkImageData* input, const int dims[3])
+{
+  const double* spacing = input->GetSpacing();
+  return 0.25 * std::min({ dims[0] * spacing[0], dims[1] * spacing[1], dims[2] * spacing[2] });
+}
 } // namespace
 
 vtkMRNavVesselSegmentation::vtkMRNavVesselSegmentation()
@@ -202,6 +209,17 @@ int vtkMRNavVesselSegmentation::RequestData(
     problem =
       "SigmaMinimum must be > 0 mm, SigmaMaximum finite and >= SigmaMinimum, NumberOfSigmaSteps within "
       "1-20 (or turn AutomaticScales on).";
+  }
+  else if (!this->AutomaticScales && this->SigmaMaximum > FittingScale(input, dims))
+  {
+    // A Hessian at sigma reads about three sigmas around each voxel: a quarter of the image's
+    // narrowest side is the most a vessel's scale can be (the automatic scales read no radius
+    // larger than that).
+    std::ostringstream text;
+    text << "SigmaMaximum (" << this->SigmaMaximum << " mm) cannot fit the image: a scale may be at most a "
+         << "quarter of its narrowest side (" << FittingScale(input, dims)
+         << " mm); lower the scales or turn AutomaticScales on.";
+    problem = text.str();
   }
   else if (this->GrowToEdge &&
     !(this->EdgeFraction > 0.0 && this->EdgeFraction < 1.0 && this->MaximumGrowth >= 0.0 &&

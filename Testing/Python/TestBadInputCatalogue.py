@@ -99,6 +99,9 @@ except mrnav.PipelineError as error:
 angiogram = simple.SyntheticAngiogram(Dimensions=[48, 40, 40])
 expect_error("10 000 sigma steps", simple.VesselSegmentation(Input=angiogram, AutomaticScales=0, NumberOfSigmaSteps=10000),
              "NumberOfSigmaSteps within 1-20")
+expect_error("scales that cannot fit the image",
+             simple.VesselSegmentation(Input=angiogram, AutomaticScales=0, SigmaMaximum=500.0),
+             "SigmaMaximum (500 mm) cannot fit the image: a scale may be at most a quarter of its narrowest side")
 expect_error("a negative CostPower",
              simple.CenterlineExtraction(Input=simple.VesselSegmentation(Input=angiogram), CostPower=-1.0),
              "CostPower is -1")

@@ -221,6 +221,8 @@ for arguments, fragment in ((["--image", os.path.join(work, "missing.nii.gz"), "
                              "does not exist"),
                             (["--study", os.path.join(work, "missing.json")], "does not exist"),
                             (inlet + ["--target=500,0,0"], "lies outside the image"),
+                            (["--image", phantom, "--start=500,0,0", outlet], "lies outside the image"),
+                            (inlet + [outlet, "--scales", "1,500,3"], "cannot fit the image"),
                             (["--image", phantom, "--start=-30,20,20", outlet], "is not in a vessel"),
                             (inlet + ["--target=1,2"], "not three comma-separated numbers"),
                             (inlet + [outlet, "--step-length", "-1"], "greater than 0"),

@@ -510,7 +510,7 @@ def plan_path(options, steps):
             check_point_in_image(image, extent, target, f"target {k + 1}")
         progress(2, steps, "segmenting the vessel that holds the start point")
         vessel = pipeline.segment(reader, options.start, study_config(options), name="Vessel")
-        field = update(vessel, "the start point is not in a vessel the segmentation finds").GetFieldData()
+        field = update(vessel, "the segmentation of the start point's vessel").GetFieldData()
         used = {n: field.GetArray(n).GetValue(0) for n in ("InputIsLabel", "SigmaMinimumUsed", "SigmaMaximumUsed",
                                                            "NumberOfSigmaStepsUsed") if field.GetArray(n)}
         options.segmentation_used = {"image_is_label": bool(used.get("InputIsLabel")),
