@@ -42,6 +42,7 @@ mrnav_add_pvpython_test(Validation.MedicalImageReader Python/TestMedicalImageRea
 mrnav_add_pvpython_test(Validation.CenterlineExtractionVMTK Python/TestCenterlineExtractionVMTK.py LABELS validation)
 mrnav_add_pvpython_test(Validation.CenterlineExtractionTOF Python/TestCenterlineExtractionTOF.py LABELS validation)
 mrnav_add_pvpython_test(Validation.AnatomyFamilies Python/TestAnatomyFamilies.py LABELS validation)
+mrnav_add_pvpython_test(Validation.AnatomyTreeFamilies Python/TestAnatomyTreeFamilies.py LABELS validation)
 mrnav_add_pvpython_test(Validation.FlowWaveformOpenBF Python/TestFlowWaveformOpenBF.py LABELS validation)
 mrnav_add_pvpython_test(Python.NavigationSeedScenario Python/TestNavigationSeedScenario.py LABELS python)
 mrnav_add_pvpython_test(Python.SafetySeedScenarios Python/TestSafetySeedScenarios.py LABELS python)
@@ -64,10 +65,11 @@ mrnav_add_pvpython_test(Python.NavigationPredictor Python/TestNavigationPredicto
 mrnav_add_pvpython_test(Python.PropertySweep Python/TestPropertySweep.py LABELS python)
 mrnav_add_pvpython_test(Validation.PredictorRealBranches Python/TestPredictorRealBranches.py LABELS validation)
 # Two models, each trained without one real vessel on the bundled model's sets (16,960 runs,
-# simulated here over two processes) and tested on all of that vessel through the filters.
+# simulated here over two processes) and tested on all of that vessel through the filters: about
+# 4 minutes on two shared cores.
 mrnav_add_pvpython_test(Validation.PredictorVesselLeftOut Python/TestPredictorVesselLeftOut.py LABELS validation
   ARGS $<TARGET_FILE:MRNavTrainingSet> "${MPIEXEC_EXECUTABLE}")
-set_tests_properties(Validation.PredictorVesselLeftOut PROPERTIES PROCESSORS 2 TIMEOUT 1800)
+set_tests_properties(Validation.PredictorVesselLeftOut PROPERTIES PROCESSORS 2 TIMEOUT 1200)
 mrnav_add_pvpython_test(MPI.EnsembleStudyParallel MPI/TestEnsembleStudyParallel.py LABELS mpi MPI 2)
 # The two-process table is compared with the one the serial test wrote.
 set_tests_properties(Python.EnsembleStudy PROPERTIES FIXTURES_SETUP ensemble_serial)

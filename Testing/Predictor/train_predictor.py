@@ -2,7 +2,7 @@
 MRNavTrainingSet and validates them on sets it never saw.
 
     python3 train_predictor.py --training T.csv --validation V.csv --out DIR [--seed 1] [--rounds 100]
-                               [--held-out-family branch]
+                               [--held-out-family branch] [--leave-out VESSEL T.vessels V.vessels]
     python3 train_predictor.py --record-ranges --training T.csv --out DIR
 
 Writes to DIR: CleanArrival.json (binary:logistic, the probability of a clean arrival),
@@ -13,6 +13,10 @@ uncertainty the filter reports), card.json (the feature names, the conditions' a
 features' training ranges, the hyper-parameters, the set's size and seeds, the validation report) and calibration.png. The
 held-out family is left out of training entirely; the validation set's seeds are not the
 training set's, and its real family holds the real vessels' blocks that training never saw.
+--leave-out VESSEL also leaves out of training, and of the validation report, every real run on
+a line of VESSEL (both files name the vessel of each line of the --lines file the set was
+written from, as mrnav_real_vessels.py writes them beside it): a model that never saw that vessel,
+for Testing/Python/TestPredictorVesselLeftOut.py to test on all of it.
 --record-ranges writes only the training ranges of T.csv into the model already in DIR (its
 boosters' attributes and card.json), leaving its trees as they are: for a model trained before a
 range was recorded.
@@ -60,6 +64,16 @@ def read(path):
     X = np.array([[float(r[k]) for k in names] for r in rows])
     Y = {k: np.array([float(r[k]) for r in rows]) for k in OUTCOMES}
     return names, X, Y, [r["family"] for r in rows], [int(r["seed"]) for r in rows], drawn
+
+
+def vessel_rows(families, seeds, vessels_file, vessel):
+    """The real runs on a line of `vessel`: MRNavTrainingSet gives seed s the line s modulo the
+    lines' number, and `vessels_file` names each line's vessel, one a line."""
+    with open(vessels_file) as f:
+        lines = f.read().splitlines()
+    if vessel not in lines:
+        sys.exit(f"{vessels_file}: no line of the vessel {vessel!r} (it names {sorted(set(lines))})")
+    return np.array([family == REAL and lines[seed % len(lines)] == vessel for family, seed in zip(families, seeds)])
 
 
 def auc(labels, scores):
@@ -173,7 +187,7 @@ def record_ranges(a):
     print(f"path ranges of {int(keep.sum())} training runs written to {a.out}")
 
 
-def main():
+def main(arguments=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--training", required=True)
     parser.add_argument("--validation")
@@ -183,16 +197,20 @@ def main():
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--rounds", type=int, default=100)
     parser.add_argument("--held-out-family", default="branch")
+    parser.add_argument("--leave-out", nargs=3, metavar=("VESSEL", "TRAINING_VESSELS", "VALIDATION_VESSELS"),
+                        help="leave out the real runs on the lines of VESSEL, named per line by the two files")
     parser.add_argument("--no-figure", action="store_true")
-    a = parser.parse_args()
+    a = parser.parse_args(arguments)
     if a.record_ranges:
         return record_ranges(a)
     if not a.validation:
         parser.error("--validation is required to train")
 
     names, X, Y, families, seeds, drawn = read(a.training)
-    keep = np.array([f != a.held_out_family for f in families])
-    held_family = ~keep
+    held_family = np.array([f == a.held_out_family for f in families])
+    keep = ~held_family
+    if a.leave_out:
+        keep &= ~vessel_rows(families, seeds, a.leave_out[1], a.leave_out[0])
     Xt, Yt = X[keep], {k: v[keep] for k, v in Y.items()}
     reached = Yt["Reached"] == 1
     models = {"CleanArrival": fit(Xt, Yt["Clean"], a.seed, "binary:logistic", a.rounds, names)}
@@ -205,7 +223,7 @@ def main():
         residual = np.abs(out_of_fold(Xt[reached], target, a.seed, a.rounds, names) - target)
         models[name + "Spread"] = fit(Xt[reached], residual, a.seed, "reg:squarederror", a.rounds // 2, names)
 
-    vnames, VX, VY, vfamilies, _, _ = read(a.validation)
+    vnames, VX, VY, vfamilies, vseeds, _ = read(a.validation)
     if vnames != names:
         sys.exit("the validation set's features are not the training set's")
     vfamilies = np.array(vfamilies)
@@ -218,8 +236,12 @@ def main():
     family_Y = {k: np.concatenate([Y[k][held_family], VY[k][family]]) for k in OUTCOMES}
     validation[f"family not used ({a.held_out_family})"], family_probability = report(models, names, family_X, family_Y)
     real = vfamilies == REAL
+    real_title = "real vessels, blocks not used"
+    if a.leave_out:  # the vessel left out is the test's, not the validation's
+        real &= ~vessel_rows(vfamilies, vseeds, a.leave_out[2], a.leave_out[0])
+        real_title = f"real vessels but the {a.leave_out[0]}, blocks not used"
     if real.any():
-        validation["real vessels, blocks not used"], _ = report(
+        validation[real_title], _ = report(
             models, names, VX[real], {k: v[real] for k, v in VY.items()})
 
     os.makedirs(a.out, exist_ok=True)
@@ -243,6 +265,8 @@ def main():
         card["training"]["real"] = ("blocks of 30 mm along the centerlines of the Lausanne TOF-MRA label (sub-000) "
                                     "and of VMTK's aorta.mha through MRNav's pipeline: the even blocks trained on, "
                                     "the odd ones validated on (Testing/Python/mrnav_real_vessels.py)")
+    if a.leave_out:
+        card["training"]["vessel_left_out"] = a.leave_out[0] + ": none of its blocks trained or validated on"
     with open(os.path.join(a.out, "card.json"), "w") as f:
         json.dump(card, f, indent=1, sort_keys=True)
         f.write("\n")

@@ -13,10 +13,7 @@ aims by 7 (measured), and the test holds floors one under them, named as floors:
 small vessels (0.8-2.5 mm radius), mostly in 1:2 voxels, said in the README. Without targets, the
 tree from the start must find both outlets in each case (a line ending within four end radii of
 each); the extra lines are counted and reported."""
-import os
 import tempfile
-
-import numpy as np
 
 import mrnav
 import mrnav_anatomy as ma
@@ -25,8 +22,6 @@ import mrnav_testing as mt
 mt.require_data("vmtk-aorta", "aorta-centerline.vtp")
 lines = ma.aorta_lines(mrnav.data_dir())
 mrnav.load_plugin()
-from paraview import simple  # noqa: E402
-from mrnav import pipeline  # noqa: E402
 
 # Regression floors, one under what was measured (7 and 11 of 12): the aims are not met by all.
 CURVATURE_FLOOR, RADIUS_FLOOR = 6, 10
@@ -38,37 +33,23 @@ print("|---|---|---|---|---|---|---|---|---|---|---|")
 for seed in range(1001, 1013):
     scale, voxel, grey = ma.family(seed)
     case = ma.make_anatomy(lines, scale, voxel, grey, seed=seed)
-    image = os.path.join(work, f"anatomy-{seed}.nrrd")
-    case.write(image)
-    reader = simple.MedicalImageReader(FileName=image)
-    vessel = pipeline.segment(reader, case.start)
-    centerline = pipeline.extract_centerline(vessel, case.start, case.targets)
-    resampled = pipeline.resample(centerline)
-    path, errors = mrnav.update(resampled)
+    path, errors, tree = ma.through_the_chain(case, work, f"anatomy-{seed}")
     mt.check(not errors and path.GetNumberOfLines() == len(case.lines), f"seed {seed}: one path per line ({errors})")
     if errors:
         continue
-    # Without targets, the tree from the start: each generating line's outlet is found when a line
-    # ends within four of its end radii (the automatic ends step in from the tips), the rest extra.
-    extraction = pipeline.extract_centerline(vessel, case.start)
-    tree = simple.servermanager.Fetch(extraction)
-    ends = np.array([mt.points(tree)[ids[-1]] for ids in mt.line_ids(tree)])
-    reach = [np.linalg.norm(ends - target, axis=1).min() / line[1][-1] for target, line in zip(case.targets, case.lines)]
-    found = sum(d <= 4.0 for d in reach)
+    # Without targets, the tree from the start: each generating line's outlet found (ma.outlets).
+    reach, found, count = ma.outlets(case, tree)
     outlets_found += found == len(case.targets)
-    extra += max(0, len(ends) - found)
+    extra += max(0, count - found)
     r = ma.score(case, path)
     mean_voxel = sum(voxel) / 3.0
     print(f"| {seed} | {scale:.2f} | {voxel[0]:.2f} x {voxel[2] / voxel[0]:.0f} | {'grey' if grey else 'label'} | "
           f"{r['axis']:.3f} | {r['axis'] / mean_voxel:.2f} | {r['radius']:.3f} | {100 * r['curvature']:+.0f} % | "
           f"{r['curvature_p95']:.3f} | {found} of {len(case.targets)}, {' '.join(f'{d:.1f}' for d in reach)} | "
-          f"{len(ends)} |")
+          f"{count} |")
     mt.check(r["axis"] <= 0.5 and r["axis"] <= 0.5 * mean_voxel, f"seed {seed}: axis within 0.5 mm and half a voxel")
     radius_met += abs(r["radius"] - 1.0) <= 0.1
     met += abs(r["curvature"]) <= 0.15 and r["curvature_p95"] <= 0.05
-    for proxy in (resampled, centerline, extraction, vessel, reader):
-        simple.Delete(proxy)
-    os.remove(image)
 print(f"curvature aims met by {met} of 12, the radius aim by {radius_met}; every outlet found in {outlets_found} "
       f"of 12, {extra} extra lines")
 mt.check(outlets_found == 12, f"every outlet found without targets in each of the 12 (the aim; {outlets_found})")

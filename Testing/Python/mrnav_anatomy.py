@@ -17,9 +17,17 @@ is drawn from that smooth line, so its curvature is known in closed form at ever
     family(seed)                                  # the seeded draw of scale, voxel and contrast
     score(case, path)                             # the path's errors against the truth
 
+    lines = tof_lines(data_dir)                   # the TOF-MRA label's extracted tree, ~70 lines
+    scale, voxel, grey, tree = tree_family(seed, lines)   # a seeded connected sub-tree and its draw
+    case = make_anatomy(tree, scale, voxel, grey, seed=seed)
+    outlets(case, found_tree)                     # the tree found without targets against the outlets
+
 Seeds 1-12 chose the Automatic smoothing's constants; seeds 1001 and up are for tests and the
-README's figures only (Testing/README.md).
+README's figures only. The sub-trees were tried on seeds 1-8; 2001 and up are reserved
+(Testing/README.md).
 """
+import os
+
 import numpy as np
 from scipy import interpolate, ndimage
 from scipy.spatial import cKDTree
@@ -100,14 +108,17 @@ class Anatomy:
                 np.minimum(box, here, out=box)
         return distance
 
-    def image(self):
-        """(values z-y-x, origin, spacing, direction): a grey angiogram (float) or a label (0/1)."""
+    def grid(self):
+        """(origin, sizes x-y-z): the oblique grid around the lumen, four voxels beyond its widest."""
         largest = max(line[1].max() for line in self.lines)
         margin = largest + 4.0 * self.voxel.max()
         local = np.concatenate([line[0] for line in self.lines]) @ self.direction
         low, high = local.min(axis=0) - margin, local.max(axis=0) + margin
-        sizes = np.ceil((high - low) / self.voxel).astype(int) + 1
-        origin = self.direction @ low
+        return self.direction @ low, np.ceil((high - low) / self.voxel).astype(int) + 1
+
+    def image(self):
+        """(values z-y-x, origin, spacing, direction): a grey angiogram (float) or a label (0/1)."""
+        origin, sizes = self.grid()
         distance = self._distance_to_wall(origin, sizes)
         if not self.grey:
             return (distance < 0).astype(np.uint8), origin, self.voxel, self.direction
@@ -159,6 +170,28 @@ def aorta_lines(data_dir):
     return polydata_lines(reader.GetOutput())
 
 
+TOF_LABEL = ("lausanne-tof-mra", "sub-000_segmentation.nii.gz")
+_tof_lines = {}
+
+
+def tof_lines(data_dir):
+    """The Lausanne TOF-MRA label's tree as MRNav extracts it (Medical Image Reader, Vessel
+    Segmentation, Centerline Extraction without targets: every outlet from an automatic source, the
+    lines sharing their trunks point for point), with its radii; extracted once per process."""
+    path = os.path.join(data_dir, *TOF_LABEL)
+    if path not in _tof_lines:
+        import mrnav
+        mrnav.load_plugin()
+        from paraview import simple
+        reader = simple.MedicalImageReader(FileName=path)
+        vessel = simple.VesselSegmentation(Input=reader)
+        extraction = simple.CenterlineExtraction(Input=vessel)
+        _tof_lines[path] = polydata_lines(simple.servermanager.Fetch(extraction))
+        for proxy in (extraction, vessel, reader):
+            simple.Delete(proxy)
+    return _tof_lines[path]
+
+
 def family(seed):
     """The seeded draw: a scale of the anatomy log-uniform in 0.2-3 (VMTK's aorta: radii 0.8 to
     22 mm), voxels of 0.3-1.0 mm, isotropic or 1:2, kept to at least 1.2 voxels across the
@@ -168,11 +201,136 @@ def family(seed):
     anisotropy = float(random.choice([1.0, 2.0]))
     voxel = float(random.uniform(0.3, 1.0))
     narrowest = 3.9 * scale  # the smoothed aorta lines' narrowest radius, mm at scale 1
+    return scale, _fitted_voxel(voxel, anisotropy, narrowest), bool(random.integers(2))
+
+
+def _fitted_voxel(voxel, anisotropy, narrowest):
+    """The voxel sizes (x, y, z), made smaller (not below 0.3 mm, then isotropic) until the
+    narrowest radius is 1.2 voxels across."""
     if voxel * anisotropy > narrowest / 1.2:
         voxel = max(0.3, narrowest / 1.2 / anisotropy)
         if voxel * anisotropy > narrowest / 1.2:
             anisotropy, voxel = 1.0, max(0.3, narrowest / 1.2)
-    return scale, (voxel, voxel, voxel * anisotropy), bool(random.integers(2))
+    return (voxel, voxel, voxel * anisotropy)
+
+
+# The TOF tree's sub-trees (mm at scale 1 unless said): a ball of 25-40 mm around a point of the
+# tree; radii of at least 0.3 mm (a running median of seven points, the label's staircase aside);
+# every branch at least five of its radii long, and the trunk to the first fork too; 2-6 outlets.
+TREE_BALL = (25.0, 40.0)
+TREE_MINIMUM_RADIUS = 0.3
+TREE_BRANCH_RADII = 5.0
+TREE_OUTLETS = (2, 6)
+TREE_SCALE = (0.5, 3.0)   # log-uniform; below 0.5 too little of the tree is 1.2 voxels across
+MAXIMUM_VOXELS = 3e7      # a draw whose grid is larger is drawn again
+
+
+def _tree(lines):
+    """The union of lines from one source that share their trunks point for point (as the
+    Centerline Extraction writes them) as one rooted tree: per unique point its position, radius,
+    the radius's running median (seven points along the first line through it) and its parent
+    (-1 at the source)."""
+    index, points, radii, median, parent = {}, [], [], [], []
+    for p, r in lines:
+        p, r = np.asarray(p, float), np.asarray(r, float)
+        padded = np.pad(r, 3, mode="edge")
+        running = np.median(np.lib.stride_tricks.sliding_window_view(padded, 7), axis=1)
+        previous = -1
+        for x, radius, m in zip(p, r, running):
+            i = index.setdefault(tuple(x), len(points))
+            if i == len(points):
+                points.append(x), radii.append(radius), median.append(m), parent.append(previous)
+            previous = i
+    return np.array(points), np.array(radii), np.array(median), np.array(parent)
+
+
+def sub_tree(lines, random, minimum_radius=TREE_MINIMUM_RADIUS):
+    """A connected sub-tree of a tree of lines (each from one source to an outlet, sharing their
+    trunks), drawn from `random`: the part inside a ball of radius drawn in TREE_BALL around a
+    point drawn along the tree, where the radius is at least `minimum_radius`, re-rooted where the
+    drawn point's line enters the ball; branches shorter than TREE_BRANCH_RADII of their radii
+    cut off, and as many of the outlets left as a count drawn in 2-6: [(points, radii)] from the
+    new root to each outlet, the longest first, or None when fewer than two outlets are left or
+    the trunk to the first fork is shorter than a branch may be."""
+    points, radii, median, parent = _tree(lines)
+    thick = np.flatnonzero(median >= minimum_radius)
+    centre = int(random.choice(thick))  # the points are about evenly spaced: a draw along the tree
+    keep = (np.linalg.norm(points - points[centre], axis=1) <= random.uniform(*TREE_BALL)) & (median >= minimum_radius)
+    top = centre
+    while parent[top] >= 0 and keep[parent[top]]:
+        top = parent[top]
+    children = [[] for _ in points]
+    for i, p in enumerate(parent):
+        if p >= 0 and keep[i] and keep[p]:
+            children[p].append(i)
+    step = np.linalg.norm(points - points[np.maximum(parent, 0)], axis=1)
+
+    def branches():
+        """(nodes from the fork's child to the leaf) for every leaf, and the trunk to the first fork."""
+        leaves, stack = [], [top]
+        while stack:
+            node = stack.pop()
+            stack += children[node]
+            if not children[node]:
+                leaves.append(node)
+        found = []
+        for leaf in leaves:
+            nodes = [leaf]
+            while nodes[-1] != top and len(children[parent[nodes[-1]]]) == 1:
+                nodes.append(parent[nodes[-1]])
+            found.append(nodes)
+        return found
+
+    while True:
+        found = branches()
+        if len(found) < 2:
+            return None
+        short = [nodes for nodes in found if step[nodes].sum() < TREE_BRANCH_RADII * np.median(median[nodes])]
+        if not short:
+            break
+        for node in min(short, key=lambda nodes: step[nodes].sum()):
+            keep[node] = False
+        children = [[c for c in cs if keep[c]] for cs in children]
+    trunk = [top]
+    while len(children[trunk[-1]]) == 1:
+        trunk.append(children[trunk[-1]][0])
+    if step[trunk[1:]].sum() < TREE_BRANCH_RADII * np.median(median[trunk]):
+        return None
+    leaves = [nodes[0] for nodes in found]
+    count = min(len(leaves), int(random.integers(TREE_OUTLETS[0], TREE_OUTLETS[1] + 1)))
+    result = []
+    for leaf in random.choice(leaves, size=count, replace=False):
+        nodes = [leaf]
+        while nodes[-1] != top:
+            nodes.append(parent[nodes[-1]])
+        nodes = nodes[::-1]
+        result.append((points[nodes], radii[nodes]))
+    return sorted(result, key=lambda line: -np.linalg.norm(np.diff(line[0], axis=0), axis=1).sum())
+
+
+def tree_family(seed, lines):
+    """The seeded draw of a sub-tree case: a scale log-uniform in TREE_SCALE, voxels of 0.3-1.0 mm
+    isotropic or 1:2, grey or label (as family), the sub-tree (sub_tree) of radii at least
+    max(0.3 mm, 1.2 x 0.3 mm / scale), so that the finest voxel fits 1.2 times across them, the
+    voxel made smaller until 1.2 fit across its narrowest smoothed radius; a sub-tree whose
+    narrowest smoothed radius is under 1.2 of the finest voxels, or a grid over MAXIMUM_VOXELS, is
+    drawn again, all of it: (scale, voxel sizes, grey, sub-tree lines)."""
+    random = np.random.default_rng(seed)
+    for _ in range(1000):
+        scale = float(np.exp(random.uniform(*np.log(TREE_SCALE))))
+        anisotropy = float(random.choice([1.0, 2.0]))
+        voxel = float(random.uniform(0.3, 1.0))
+        grey = bool(random.integers(2))
+        tree = sub_tree(lines, random, max(TREE_MINIMUM_RADIUS, 1.2 * 0.3 / scale))
+        if tree is None:
+            continue
+        narrowest = make_anatomy(tree, scale, (voxel,) * 3, grey, seed=seed).radius_range[0]
+        if narrowest < 1.2 * 0.3:  # the smoothed radius dips below the running median's floor
+            continue
+        sizes = _fitted_voxel(voxel, anisotropy, narrowest)
+        if np.prod(make_anatomy(tree, scale, sizes, grey, seed=seed).grid()[1], dtype=float) <= MAXIMUM_VOXELS:
+            return scale, sizes, grey, tree
+    raise RuntimeError(f"seed {seed}: no sub-tree of these lines qualifies in 1000 draws")
 
 
 def score(case, path):
@@ -205,3 +363,39 @@ def score(case, path):
     return dict(axis=float(np.mean(distance)), radius=float(np.median(ratio)),
                 curvature=float(np.median(ours) / np.median(truth) - 1.0),
                 curvature_p95=float(np.percentile(np.abs(ours - truth), 95)))
+
+
+def outlets(case, tree):
+    """The tree found without targets (vtkPolyData of lines) against the case's outlets: per true
+    line the nearest end of a found line in its end radii, the number found (an end within four of
+    them: the automatic ends step in from the tips) and the number of found lines."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    points = vtk_to_numpy(tree.GetPoints().GetData())
+    ends = np.array([points[tree.GetCell(c).GetPointId(tree.GetCell(c).GetNumberOfPoints() - 1)]
+                     for c in range(tree.GetNumberOfCells())])
+    reach = [np.linalg.norm(ends - target, axis=1).min() / line[1][-1]
+             for target, line in zip(case.targets, case.lines)]
+    return reach, sum(d <= 4.0 for d in reach), len(ends)
+
+
+def through_the_chain(case, folder, name):
+    """The case written to `folder` and through the study's chain with every default but the start
+    and the targets (Vessel Segmentation, Centerline Extraction, Centerline PCHIP Resample), and
+    the tree the extraction finds from the start without targets: (path, errors, tree), the image
+    file and the proxies removed again."""
+    import mrnav
+    from mrnav import pipeline
+    from paraview import simple
+    image = os.path.join(folder, f"{name}.nrrd")
+    case.write(image)
+    reader = simple.MedicalImageReader(FileName=image)
+    vessel = pipeline.segment(reader, case.start)
+    centerline = pipeline.extract_centerline(vessel, case.start, case.targets)
+    resampled = pipeline.resample(centerline)
+    path, errors = mrnav.update(resampled)
+    extraction = pipeline.extract_centerline(vessel, case.start)
+    tree = None if errors else simple.servermanager.Fetch(extraction)
+    for proxy in (extraction, resampled, centerline, vessel, reader):
+        simple.Delete(proxy)
+    os.remove(image)
+    return path, errors, tree

@@ -1,0 +1,75 @@
+"""Real anatomy, seeded, from a real tree: the Lausanne TOF-MRA label's tree as MRNav extracts it
+(mrnav_anatomy.tof_lines), cut per seed to a connected sub-tree (a ball of 25-40 mm around a point
+of the tree, re-rooted where that point's line enters it, 2-6 outlets, radii of 0.3 mm and up,
+branches at least five radii long) and turned into an angiogram as the aorta families are
+(mrnav_anatomy.tree_family: the whole sub-tree scaled by 0.5-3, voxels of 0.3-1.0 mm isotropic or
+1:2 with at least 1.2 across the narrowest radius, a random orientation, grey with bias and Rician
+noise, or a binary label), each through the study's own chain with every default but the start and
+the targets, and scored against the generating lines.
+
+Seeds 2001-2008 only: the sub-tree's constants were tried on seeds 1-8 (Testing/README.md). The
+aims are the real-anatomy issue's: axis mean within 0.5 mm and half a voxel, median radius within
+10 %, median curvature within 15 % and its 95th percentile error within 0.05 /mm; without targets,
+the tree from the start finds every outlet (a line ending within four end radii of each).
+Measured on 2001-2008: the axis aim met by all 8 (asserted for each); the radius aim by 6 (2003
+and 2005 miss, +19 % and +21 %), the curvature aims by 5 (every median within 15 %; the 95th
+percentile misses in 2001, 2003 and 2005, 0.065-0.19 /mm) and every outlet found in 5 (2003,
+2005 and 2006 end 4.4-8 end radii short of one or two). The misses are grey cases: 2003 and 2005
+have their narrowest radius at 1.2 voxels and a contrast-to-noise ratio under 1 (the
+segmentation's warning; 2008's too, which meets every aim), and their trees without targets have
+20 and 60 lines for 2 and 4 outlets; 2001 (its 95th percentile) and 2006 (one outlet) are at
+scales over 2. Those three aims are held by floors one under the measured counts (FLOORS), named as
+floors; the extra lines are reported, not asserted."""
+import sys
+import tempfile
+
+import numpy as np
+
+import mrnav
+import mrnav_anatomy as ma
+import mrnav_testing as mt
+
+mt.require_data(*ma.TOF_LABEL)
+lines = ma.tof_lines(mrnav.data_dir())
+
+RESERVED = range(2001, 2009)
+# Seeds on the command line (e.g. the tuning seeds 1-8) print the table only.
+seeds = [int(a) for a in sys.argv[1:]] or list(RESERVED)
+# Regression floors, one under what was measured on 2001-2008 (6, 5 and 5 of 8): not aims.
+FLOORS = dict(radius=5, curvature=4, outlets=4)
+work = tempfile.mkdtemp()
+met = dict(axis=0, radius=0, curvature=0, outlets=0)
+extra = 0
+print(f"the TOF-MRA tree: {len(lines)} lines")
+print("| seed | scale | voxel (mm) | kind | lines | radii (mm) | voxels | axis (mm) | axis (voxels) | radius | "
+      "curvature median | p95 error (1/mm) | outlets found, nearest end (radii) | lines without targets |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+for seed in seeds:
+    scale, voxel, grey, tree = ma.tree_family(seed, lines)
+    case = ma.make_anatomy(tree, scale, voxel, grey, seed=seed)
+    path, errors, tree = ma.through_the_chain(case, work, f"tree-{seed}")
+    mt.check(not errors and path.GetNumberOfLines() == len(case.lines), f"seed {seed}: one path per line ({errors})")
+    if errors or path.GetNumberOfLines() != len(case.lines):
+        continue
+    reach, found, ends = ma.outlets(case, tree)
+    extra += max(0, ends - found)
+    r = ma.score(case, path)
+    mean_voxel = sum(voxel) / 3.0
+    low, high = case.radius_range
+    print(f"| {seed} | {scale:.2f} | {voxel[0]:.2f} x {voxel[2] / voxel[0]:.0f} | {'grey' if grey else 'label'} | "
+          f"{len(case.lines)} | {low:.2f}-{high:.2f} | {np.prod(case.grid()[1], dtype=float):.1e} | "
+          f"{r['axis']:.3f} | {r['axis'] / mean_voxel:.2f} | {r['radius']:.3f} | {100 * r['curvature']:+.0f} % | "
+          f"{r['curvature_p95']:.3f} | {found} of {len(case.targets)}, {' '.join(f'{d:.1f}' for d in reach)} | "
+          f"{ends} |", flush=True)
+    met["axis"] += r["axis"] <= 0.5 and r["axis"] <= 0.5 * mean_voxel
+    met["radius"] += abs(r["radius"] - 1.0) <= 0.1
+    met["curvature"] += abs(r["curvature"]) <= 0.15 and r["curvature_p95"] <= 0.05
+    met["outlets"] += found == len(case.targets)
+n = len(seeds)
+print(f"of {n}: axis aim met by {met['axis']}, radius {met['radius']}, curvature {met['curvature']}, every outlet "
+      f"found in {met['outlets']}; {extra} extra lines without targets")
+if seeds == list(RESERVED):
+    mt.check(met["axis"] == n, f"the axis aim (0.5 mm and half a voxel) met by each of the {n} ({met['axis']})")
+    for aim, floor in FLOORS.items():
+        mt.check(met[aim] >= floor, f"the {aim} aim met by at least {floor} of {n} (a floor; {met[aim]})")
+mt.finish()
