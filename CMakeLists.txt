@@ -49,7 +49,7 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKImageFeature ITKThresholding ITKConnectedComponents ITKLabelMap ITKImageStatistics
   ITKIOImageBase ITKIOMeta ITKIONIFTI ITKIONRRD ITKIOGDCM ITKFastMarching ITKDistanceMap ITKSmoothing)
 
-# AddressSanitizer + UndefinedBehaviorSanitizer on MRNav's own code (README: Sanitizers).
+# AddressSanitizer + UndefinedBehaviorSanitizer on MRNav's own code (docs/developing.md: Sanitizers).
 option(MRNAV_SANITIZE "Build MRNav with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if (MRNAV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

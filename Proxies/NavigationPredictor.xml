@@ -8,7 +8,7 @@
         For each input line (CenterlinePCHIP's or CenterlineBranches' output, with its lumen
         radius and Curvature), the features of the path under the conditions set here (the MRbot
         Navigation Simulator's properties) go through gradient-boosted trees trained on the
-        simulator's own runs over seeded path families (README: Navigation Predictor; the model's
+        simulator's own runs over seeded path families (docs/guide.md: Navigation Predictor; the model's
         card.json gives its data, ranges and validation). Cell data per line:
         CleanArrivalProbability, PredictedTimeToTarget (s) and PredictedRMSError (mm) with their
         Ranges (the spread models' factor either side), CleanArrivalContributions (each feature's

@@ -19,6 +19,9 @@ install(FILES
   "${PROJECT_SOURCE_DIR}/Data/phantom-centerline.vtp" "${PROJECT_SOURCE_DIR}/Data/seed-path.vtp"
   DESTINATION "${MRNAV_SAMPLES_DESTINATION}" COMPONENT runtime)
 install(FILES "${PROJECT_SOURCE_DIR}/README.md" DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mrnav" COMPONENT runtime)
+# The guide's docs beside it, so that the README's links hold in the installed copy too.
+file(GLOB mrnav_docs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/docs/*.md")
+install(FILES ${mrnav_docs} DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mrnav/docs" COMPONENT runtime)
 
 # Start-up loading: MRNav.plugins.xml (written by paraview_plugin_build) named by
 # PV_PLUGIN_CONFIG_FILE, for login shells, for systemd user sessions (desktop launchers) and in

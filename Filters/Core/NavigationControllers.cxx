@@ -34,7 +34,7 @@ constexpr double BrakingTurnBound = 4.0;
 // further than to v = u0 (NoiseReach sigma / R)^2, the reach capped at the corridor. Measured on
 // the controller suite's seeds 1-18 (steady flow, curved paths, Tp 0.2 s, 0.3 mm of noise): 58
 // of 90 runs clean without it, 76 with a reach of 4 sigma, 83 with 6; but over all 3888 runs of
-// those seeds 6 sigma gave 91.8 % clean against 93.1 % with 4 (README: The Predictive controller).
+// those seeds 6 sigma gave 91.8 % clean against 93.1 % with 4 (docs/results.md: the controller suite).
 constexpr double NoiseReach = 4.0;
 
 // The range [low, high] of push f along the unit tangent t (N) for which f t - W (the push plus
@@ -295,7 +295,7 @@ public:
     // than at once: a correction within one period would pass the tracker's noise straight to the
     // gradients. Three periods (as before) were slower than the errors grow at Tp 0.2-0.3 s: on
     // the controller suite's seeds 1-18, 88.7 % of the runs clean against 90.1 % now, at steady
-    // flow, curved and Tp 0.2 s 227 against 232 of 270 (README: The Predictive controller).
+    // flow, curved and Tp 0.2 s 227 against 232 of 270 (docs/results.md: the controller suite).
     Vector3 offset = this->Now.X - here.Point;
     offset -= offset.dot(here.Tangent) * here.Tangent;
     const double returnTime = 1.5 * this->Interval;

@@ -8,7 +8,7 @@ filter, one window at a time (mrnav_real_vessels.navigate); a window the filter 
 refused for a path feature outside the training (the conditions are inside), and is left out (the
 study simulates it). Reports the area under the ROC curve of the clean-arrival probability and the
 median relative error of the time to target against the simulations; the checks are floors below
-what is measured (README: Navigation Predictor), so that a model that has lost what it learned
+what is measured (docs/results.md: Navigation Predictor), so that a model that has lost what it learned
 fails here."""
 import mrnav_real_vessels
 import mrnav_testing as mt

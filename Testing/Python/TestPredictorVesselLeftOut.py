@@ -10,7 +10,7 @@ out. Printed beside each: the bundled model on that vessel's held-out blocks.
 
     pvpython TestPredictorVesselLeftOut.py MRNavTrainingSet MPIEXEC
 
-The checks are floors below what was measured (README: Navigation Predictor), not the aims.
+The checks are floors below what was measured (docs/results.md: Navigation Predictor), not the aims.
 """
 import atexit
 import json

@@ -14,7 +14,7 @@ SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 NUMBER = ("IntVectorProperty", "DoubleVectorProperty")
 DOMAINS = ("DoubleRangeDomain", "IntRangeDomain", "EnumerationDomain", "BooleanDomain")
 POSITIONS = {"SourcePoint", "SeedPoint", "TargetPoints"}
-# The properties a user needs only to change the model or the numerics (README: Properties).
+# The properties a user needs only to change the model or the numerics (docs/guide.md: the panels' conventions).
 EXPERT = {
     "VesselSegmentation": "Alpha Beta Gamma NumberOfSigmaSteps ScaleVesselness EdgeFraction MaximumGrowth "
                           "FillHoles SurfaceSmoothingIterations",

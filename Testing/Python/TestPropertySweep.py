@@ -34,7 +34,7 @@ DATA = os.path.join(SOURCE, "Data")
 NUMBER = ("IntVectorProperty", "DoubleVectorProperty")
 POSITIONS = {"SourcePoint", "SeedPoint", "TargetPoints"}
 # The Navigability Map's answer when no gradient moves the sphere (no magnetisation, or a flow no
-# gradient overcomes): +inf by its documentation (README: Navigability Map), never NaN or -inf.
+# gradient overcomes): +inf by its documentation (docs/guide.md: the Navigability Map), never NaN or -inf.
 NO_GRADIENT_SUFFICES = {"RequiredMaxGradient", "PointRequiredMaxGradient"}
 work = tempfile.mkdtemp(prefix="mrnav-sweep-")
 

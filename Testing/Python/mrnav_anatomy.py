@@ -23,7 +23,7 @@ is drawn from that smooth line, so its curvature is known in closed form at ever
     outlets(case, found_tree)                     # the tree found without targets against the outlets
 
 Seeds 1-12 chose the Automatic smoothing's constants; seeds 1001 and up are for tests and the
-README's figures only. The sub-trees were tried on seeds 1-8; 2001 and up are reserved
+figures in docs/results.md only. The sub-trees were tried on seeds 1-8; 2001 and up are reserved
 (Testing/README.md).
 """
 import os

@@ -41,8 +41,8 @@ def plugin_path():
     if installed:
         raise FileNotFoundError(f"MRNav.so is not at {installed.PLUGIN}, where the mrnav package "
                                 "put it: reinstall the package, or set MRNAV_PLUGIN.")
-    raise FileNotFoundError("MRNav.so was not found: build the project (README: the test "
-                            "command) or set MRNAV_PLUGIN or PV_PLUGIN_PATH.")
+    raise FileNotFoundError("MRNav.so was not found: build the project (the README's test "
+                            "command, scripts/test.sh) or set MRNAV_PLUGIN or PV_PLUGIN_PATH.")
 
 
 def load_plugin():
