@@ -94,6 +94,17 @@ constexpr double ClaimFactor = 1.5;
 // bulge of the wall, however far it reaches, is not.
 constexpr double BranchAspect = 2.0;
 
+// The squared physical distance (mm^2) between two voxels of a grid of this spacing.
+double Distance2(const Index& a, const Index& b, const FloatImage::SpacingType& spacing)
+{
+  double d2 = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    d2 += std::pow((a[c] - b[c]) * spacing[c], 2);
+  }
+  return d2;
+}
+
 // Marks the lumen within ClaimFactor inscribed spheres of each point of `stretch` (at least a
 // voxel), painting a sphere only where the last painted one is a quarter radius behind.
 void Claim(const FloatImage* distance, const std::vector<Index>& stretch, std::vector<unsigned char>& claimed)
@@ -106,17 +117,9 @@ void Claim(const FloatImage* distance, const std::vector<Index>& stretch, std::v
   for (const Index& centre : stretch)
   {
     const double radius = std::max(ClaimFactor * distance->GetPixel(centre), voxel);
-    if (painted)
+    if (painted && std::sqrt(Distance2(centre, *painted, spacing)) < 0.25 * std::min(radius, paintedRadius))
     {
-      double gap = 0.0;
-      for (int c = 0; c < 3; ++c)
-      {
-        gap += std::pow((centre[c] - (*painted)[c]) * spacing[c], 2);
-      }
-      if (std::sqrt(gap) < 0.25 * std::min(radius, paintedRadius))
-      {
-        continue;
-      }
+      continue;
     }
     painted = &centre;
     paintedRadius = radius;
@@ -134,12 +137,7 @@ void Claim(const FloatImage* distance, const std::vector<Index>& stretch, std::v
       {
         for (at[0] = lo[0]; at[0] <= hi[0]; ++at[0])
         {
-          double r2 = 0.0;
-          for (int c = 0; c < 3; ++c)
-          {
-            r2 += std::pow((at[c] - centre[c]) * spacing[c], 2);
-          }
-          if (r2 <= radius * radius)
+          if (Distance2(at, centre, spacing) <= radius * radius)
           {
             claimed[distance->ComputeOffset(at)] = 1;
           }
@@ -190,12 +188,7 @@ OutletSearch Outlets(const FloatImage* time, const FloatImage* distance, const O
     for (std::size_t i = 0; i < stretch.size(); ++i)
     {
       depth.push_back(distance->GetPixel(stretch[i]));
-      double step = 0.0;
-      for (int c = 0; i > 0 && c < 3; ++c)
-      {
-        step += std::pow((stretch[i][c] - stretch[i - 1][c]) * spacing[c], 2);
-      }
-      length += std::sqrt(step);
+      length += i > 0 ? std::sqrt(Distance2(stretch[i], stretch[i - 1], spacing)) : 0.0;
     }
     const double widest = 2.0 * *std::max_element(depth.begin(), depth.end());
     std::nth_element(depth.begin(), depth.begin() + depth.size() / 2, depth.end());
@@ -260,7 +253,8 @@ std::vector<Index> Descend(const FloatImage* time, const Index& target)
 
 // Automatic endpoints are the lumen's extreme voxels, on the wall of a vessel's tip, where the
 // inscribed sphere shrinks to a voxel: step in from such an end to the first voxel whose
-// distance to the wall is half the line's median (user-given points are kept as they are).
+// distance to the wall is half the median of the line (at the end, of its own branch; user-given
+// points are kept as they are).
 void TrimAutomaticEnds(
   std::vector<Index>& path, const FloatImage* distance, bool start, bool end, std::size_t branchVoxels)
 {
@@ -279,8 +273,7 @@ void TrimAutomaticEnds(
     return 0.5f * part[part.size() / 2];
   };
   const float enough = halfMedian(d);
-  const std::size_t branch =
-    branchVoxels == 0 ? d.size() : std::min(std::max<std::size_t>(branchVoxels, 1), d.size());
+  const std::size_t branch = branchVoxels == 0 ? d.size() : std::min(branchVoxels, d.size());
   const float enoughAtEnd = halfMedian(std::vector<float>(d.end() - branch, d.end()));
   std::size_t first = 0, last = path.size() - 1;
   while (start && first < last && d[first] < enough)
