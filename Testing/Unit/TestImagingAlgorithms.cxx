@@ -229,6 +229,25 @@ TEST(ImagingAlgorithms, EveryOutletOfATreeAndNoBulge)
   EXPECT_TRUE(mrnav::Outlets(time, distance, few).Truncated);
 }
 
+// A short wide vessel (10 mm long, 8 mm across) is still its own line: the aspect rule is for
+// branches off a line.
+TEST(ImagingAlgorithms, AStubbyVesselWithoutTargetsIsOneLine)
+{
+  auto label = Grid<MaskImage>();
+  for (itk::ImageRegionIteratorWithIndex<MaskImage> it(label, label->GetLargestPossibleRegion());
+       !it.IsAtEnd(); ++it)
+  {
+    MaskImage::PointType p;
+    label->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+    it.Set(AxisDistance(p) < 4.0 && p[0] > 1.0 && p[0] < 11.0);
+  }
+  auto map = DistanceMap(label);
+  const FloatImage* distance = map->GetOutput();
+  const double start[3] = { 1.5, 6.0, 6.0 };
+  const auto time = mrnav::March(Speed(distance), mrnav::Snap(distance, start, "source point"));
+  EXPECT_EQ(mrnav::Outlets(time, distance, {}).Ends.size(), 1u);
+}
+
 TEST(ImagingAlgorithms, BadPathsAreRefused)
 {
   auto label = Label(Radius);

@@ -192,7 +192,8 @@ OutletSearch Outlets(const FloatImage* time, const FloatImage* distance, const O
     }
     const double widest = 2.0 * *std::max_element(depth.begin(), depth.end());
     std::nth_element(depth.begin(), depth.begin() + depth.size() / 2, depth.end());
-    if (length >= options.MinimumBranchLength && length >= BranchAspect * widest &&
+    const bool offALine = !found.Ends.empty() || found.Rejected > 0; // the first is the line itself
+    if (length >= options.MinimumBranchLength && (!offALine || length >= BranchAspect * widest) &&
       depth[depth.size() / 2] >= options.MinimumBranchRadius)
     {
       found.Ends.push_back(end);

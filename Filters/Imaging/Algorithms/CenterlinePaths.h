@@ -52,7 +52,9 @@ struct OutletSearch
 /// voxel outside the lumen the lines so far claim — each line point's inscribed sphere enlarged
 /// by ClaimFactor, so the wall and the bulges beside a line are its own. An end is kept when its
 /// descent runs at least MinimumBranchLength outside the claimed lumen with a median distance to
-/// the wall of at least MinimumBranchRadius; a kept or a passed-over branch is claimed alike.
+/// the wall of at least MinimumBranchRadius, and, off a line already found, is twice as long as it
+/// is wide (BranchAspect: a bulge of the wall is not a branch); a kept or a passed-over branch is
+/// claimed alike.
 OutletSearch Outlets(const FloatImage* time, const FloatImage* distance, const OutletOptions& options);
 
 /// Steepest descent on the arrival time from `target` to the source (time 0), over 26
