@@ -13,20 +13,19 @@
  * geodesic path. Without targets every outlet of the tree reached from the source is a target, as
  * VMTK's network extraction finds them (mrnav::Outlets): the farthest end first (line 0, the
  * longest), then each end whose branch runs at least MinimumBranchLength beyond the lumen the
- * lines before it claim, with a median radius of at least MinimumBranchRadius; field data
- * OutletsPassedOver counts the ends too short or too narrow. Automatic ends are moved in from the
- * vessel's tip to where the lumen is half the line's median radius (the farthest voxels lie on
- * the tips' walls). Each point is then centred: it climbs the trilinear D
- * across the vessel (within the plane normal to the path) by at most a voxel. Point array
- * MaximumInscribedSphereRadius (mm): D there less half the largest voxel spacing, because D reaches the first
- * background voxel's centre and the lumen's surface lies up to half a voxel nearer. Cell array Length (mm).
- * The output feeds CenterlinePCHIP. Only the label's bounding box (with one voxel of background
- * around it) is used, so a vessel that fills a small part of a large image costs that part. In
- * parallel (one piece per process, as pvbatch and pvserver under MPI ask) each process takes its
- * piece of the label, the bounding box is reduced over the processes, and process 0 gathers just
- * that box — the label at one byte per voxel, and the LumenLevel when there is one — and outputs
- * the lines, the others nothing (a minimal path is global). The Vessel Segmentation upstream thus
- * stays spread over the processes.
+ * lines before it claim, twice as long as it is wide, with a median radius of at least
+ * MinimumBranchRadius; field data OutletsPassedOver counts the ends passed over. Automatic ends
+ * are moved in from the vessel's tip to where the lumen is half the median radius of the line (at
+ * an outlet, of its own branch; the farthest voxels lie on the tips' walls). Each point is then centred: it
+ * climbs the trilinear D across the vessel (within the plane normal to the path) by at most a voxel. Point
+ * array MaximumInscribedSphereRadius (mm): D there less half the largest voxel spacing, because D reaches the
+ * first background voxel's centre and the lumen's surface lies up to half a voxel nearer. Cell array Length
+ * (mm). The output feeds CenterlinePCHIP. Only the label's bounding box (with one voxel of background around
+ * it) is used, so a vessel that fills a small part of a large image costs that part. In parallel (one piece
+ * per process, as pvbatch and pvserver under MPI ask) each process takes its piece of the label, the bounding
+ * box is reduced over the processes, and process 0 gathers just that box — the label at one byte per voxel,
+ * and the LumenLevel when there is one — and outputs the lines, the others nothing (a minimal path is
+ * global). The Vessel Segmentation upstream thus stays spread over the processes.
  */
 #ifndef vtkMRNavCenterlineExtraction_h
 #define vtkMRNavCenterlineExtraction_h

@@ -20,11 +20,9 @@ import subprocess
 import sys
 import tempfile
 
-import mrnav_real_vessels
+import mrnav_real_vessels  # puts Testing/Predictor on the path
 import mrnav_testing as mt
-
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Predictor"))
-import train_predictor  # noqa: E402
+import train_predictor
 
 generator, mpiexec = sys.argv[1:3]
 work = tempfile.mkdtemp(prefix="mrnav-vessel-left-out-")

@@ -23,6 +23,10 @@ import numpy as np
 import mrnav
 import mrnav_testing as mt
 
+# The predictor's training script holds the AUC its validation reports: one definition for both.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Predictor"))
+from train_predictor import auc  # noqa: E402
+
 BLOCK_MM = 30.0
 STEP_MM = 0.1
 
@@ -92,14 +96,6 @@ def windows_of(chosen, vessel, length, narrowest):
             if radius[start:start + steps].min() > narrowest:
                 found.append((points[start:start + steps], radius[start:start + steps]))
     return found
-
-
-def auc(clean, probability):
-    """The chance that a clean run scores above an unclean one (ties one half)."""
-    positives, negatives = probability[clean], probability[~clean]
-    if not len(positives) or not len(negatives):
-        return float("nan")
-    return float(np.mean([(p > negatives).mean() + 0.5 * (p == negatives).mean() for p in positives]))
 
 
 def navigate(chosen, vessels=tuple(CONDITIONS), model_directory=""):

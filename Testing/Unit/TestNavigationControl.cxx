@@ -287,27 +287,47 @@ TEST(Requirements, StillBloodWithGravityAcrossThePathNeedsTheLevitationGradient)
 {
   const StraightLine line(2.0);
   const NavigationPath path = line.Path();
-  NavigationOptions o = SeedScenario(0.1);
-  o.Controller = ControllerMode::Predictive;
-  o.Gravity = Vector3(0.0, -9.81, 0.0);
   const PeriodicFlow still(0.0);
-  const NavigabilityRequirements needs = AssessRequirements(path, still, o);
-  const double levitation = (o.Sphere.Density - o.BloodDensity) * 9.81 / o.Sphere.Magnetization;
-  EXPECT_NEAR(needs.RequiredMaxGradient / levitation, 1.0, 0.01);
-  EXPECT_NEAR(needs.LargestSphereRadius, 2.0e-3 - o.SafetyMargin, 1e-12);
-  ASSERT_EQ(needs.PointRequiredMaxGradient.size(), path.NumberOfPoints());
-  for (double g : needs.PointRequiredMaxGradient) // every point needs the levitation, to the 5 % scale
+  // Spheres of 0.2-0.5 mm (permendur, and a steel of mu0 M = 1.6 T), gravity along -y and -z.
+  struct Sphere
   {
-    EXPECT_LE(g, needs.RequiredMaxGradient);
-    EXPECT_GT(g, needs.RequiredMaxGradient / 1.05 - 1e-12);
-  }
-  EXPECT_EQ(needs.RequiredFlowFraction, 1.0); // 40 mT/m is enough already
-  for (double factor : { 1.05, 0.95 })
+    double Radius, Density, Magnetization;
+  };
+  for (const Sphere sphere : { Sphere{ 0.2e-3, 8120.0, 1.9496e6 }, Sphere{ 0.3e-3, 8120.0, 1.9496e6 },
+         Sphere{ 0.5e-3, 7810.0, 1.6 / (4e-7 * 3.14159265358979323846) } })
   {
-    o.MaxGradient = Vector3::Constant(factor * levitation);
-    const NavigationResult run = SimulateNavigation(path, still, o);
-    const bool clean = run.Reached && run.WallContacts == 0;
-    EXPECT_EQ(clean, factor > 1.0) << factor << ": " << run.Explanation;
+    for (const Vector3& gravity : { Vector3(0.0, -9.81, 0.0), Vector3(0.0, 0.0, -9.81) })
+    {
+      NavigationOptions o = SeedScenario(0.1);
+      o.Controller = ControllerMode::Predictive;
+      o.Sphere.Radius = sphere.Radius;
+      o.Sphere.Density = sphere.Density;
+      o.Sphere.Magnetization = sphere.Magnetization;
+      o.Gravity = gravity;
+      const NavigabilityRequirements needs = AssessRequirements(path, still, o);
+      const double levitation = (o.Sphere.Density - o.BloodDensity) * 9.81 / o.Sphere.Magnetization;
+      std::cout << "still blood, sphere " << sphere.Radius * 1e3 << " mm, gravity " << gravity.transpose()
+                << ": required " << needs.RequiredMaxGradient * 1e3 << " mT/m, levitation "
+                << levitation * 1e3 << " mT/m\n";
+      EXPECT_NEAR(needs.RequiredMaxGradient / levitation, 1.0, 0.01);
+      EXPECT_NEAR(needs.LargestSphereRadius, 2.0e-3 - o.SafetyMargin, 1e-12);
+      ASSERT_EQ(needs.PointRequiredMaxGradient.size(), path.NumberOfPoints());
+      for (double g : needs.PointRequiredMaxGradient) // every point needs the levitation, to the 5 % scale
+      {
+        EXPECT_LE(g, needs.RequiredMaxGradient);
+        EXPECT_GT(g, needs.RequiredMaxGradient / 1.05 - 1e-12);
+      }
+      // No cut of a flow helps against gravity: navigable at the full (still) flow when 40 mT/m
+      // holds the weight, at no fraction when it does not (the steel's 52 mT/m).
+      EXPECT_EQ(needs.RequiredFlowFraction, levitation <= o.MaxGradient.minCoeff() ? 1.0 : 0.0);
+      for (double factor : { 1.05, 0.95 })
+      {
+        o.MaxGradient = Vector3::Constant(factor * levitation);
+        const NavigationResult run = SimulateNavigation(path, still, o);
+        const bool clean = run.Reached && run.WallContacts == 0;
+        EXPECT_EQ(clean, factor > 1.0) << sphere.Radius << " m, " << factor << ": " << run.Explanation;
+      }
+    }
   }
 }
 
@@ -321,52 +341,60 @@ TEST(Requirements, StillBloodWithGravityAcrossThePathNeedsTheLevitationGradient)
 // corrections across it), so it needs the balance / 0.8.
 TEST(Requirements, AStraightTubeInSteadyFlowNeedsTheDragBalanceAtThePlannedSpeed)
 {
-  const double R = 2.0e-3, Q = 1.0e-6; // m, m3/s (1 ml/s)
-  const StraightLine line(R * 1e3);
-  const NavigationPath path = line.Path();
-  const PeriodicFlow steady(Q * 1e6);
   struct Case
   {
     ControllerMode Controller;
     DragModel Drag;
     bool Wall;
   };
-  for (const Case c : { Case{ ControllerMode::SeedPID, DragModel::SchillerNaumann, false },
-         Case{ ControllerMode::SeedPID, DragModel::Stokes, true },
-         Case{ ControllerMode::Predictive, DragModel::SchillerNaumann, false } })
+  // Lumens of 1-3 mm and flows of 0.3-3 ml/s: particle Reynolds numbers from about 1 to 300.
+  for (const double R : { 1.0e-3, 2.0e-3, 3.0e-3 })
   {
-    NavigationOptions o;
-    o.Controller = c.Controller;
-    o.Drag = c.Drag;
-    o.WallEffect = c.Wall;
-    o.Gravity = Vector3::Zero();
-    const NavigabilityRequirements needs = AssessRequirements(path, steady, o);
-    double v = o.V0;
-    if (c.Controller == ControllerMode::Predictive)
+    const StraightLine line(R * 1e3);
+    const NavigationPath path = line.Path();
+    for (const double Q : { 0.3e-6, 1.0e-6, 3.0e-6 }) // m3/s
     {
-      o.MaxGradient = Vector3::Constant(needs.RequiredMaxGradient);
-      const auto map = AssessNavigability(path, steady, o);
-      v = std::min_element(map.begin(), map.end(),
-        [](const NavigabilityPoint& a, const NavigabilityPoint& b) {
-          return a.SetpointSpeed < b.SetpointSpeed;
-        })->SetpointSpeed;
+      const PeriodicFlow steady(Q * 1e6);
+      for (const Case c : { Case{ ControllerMode::SeedPID, DragModel::SchillerNaumann, false },
+             Case{ ControllerMode::SeedPID, DragModel::Stokes, true },
+             Case{ ControllerMode::Predictive, DragModel::SchillerNaumann, false } })
+      {
+        NavigationOptions o;
+        o.Controller = c.Controller;
+        o.Drag = c.Drag;
+        o.WallEffect = c.Wall;
+        o.Gravity = Vector3::Zero();
+        const NavigabilityRequirements needs = AssessRequirements(path, steady, o);
+        double v = o.V0;
+        if (c.Controller == ControllerMode::Predictive)
+        {
+          o.MaxGradient = Vector3::Constant(needs.RequiredMaxGradient);
+          const auto map = AssessNavigability(path, steady, o);
+          v = std::min_element(map.begin(), map.end(),
+            [](const NavigabilityPoint& a, const NavigabilityPoint& b) {
+              return a.SetpointSpeed < b.SetpointSpeed;
+            })->SetpointSpeed;
+        }
+        const double a = o.Sphere.Radius, mu = o.BloodViscosity, pi = 3.14159265358979323846;
+        const double w = 2.0 * Q / (pi * R * R) - v;
+        const double reynolds = o.BloodDensity * w * 2.0 * a / mu;
+        const double k = a / R;
+        const double law = c.Drag == DragModel::Stokes ? 1.0 : 1.0 + 0.15 * std::pow(reynolds, 0.687);
+        const double wall = c.Wall ? std::pow((1.0 - 0.475 * k) / (1.0 - k), 4) : 1.0;
+        const double force = 6.0 * pi * mu * a * w * law * wall;
+        const double moment = 4.0 / 3.0 * pi * a * a * a * o.Sphere.Magnetization;
+        const double budget = c.Controller == ControllerMode::Predictive ? 0.8 : 1.0;
+        const double closedForm = force / moment / budget;
+        std::cout << "straight tube R " << R * 1e3 << " mm, " << Q * 1e6 << " ml/s, "
+                  << (c.Controller == ControllerMode::Predictive ? "Predictive" : "SeedPID") << ", drag "
+                  << (c.Drag == DragModel::Stokes ? "Stokes" : "Schiller-Naumann")
+                  << (c.Wall ? " with the wall" : "") << ": Re " << reynolds << ", planned " << v * 1e3
+                  << " mm/s, required " << needs.RequiredMaxGradient * 1e3 << " mT/m, closed form "
+                  << closedForm * 1e3 << " mT/m\n";
+        EXPECT_GT(v, 0.0);
+        EXPECT_NEAR(needs.RequiredMaxGradient / closedForm, 1.0, 0.02) << R << " m, " << Q << " m3/s";
+      }
     }
-    const double a = o.Sphere.Radius, mu = o.BloodViscosity, pi = 3.14159265358979323846;
-    const double w = 2.0 * Q / (pi * R * R) - v;
-    const double reynolds = o.BloodDensity * w * 2.0 * a / mu;
-    const double k = a / R;
-    const double law = c.Drag == DragModel::Stokes ? 1.0 : 1.0 + 0.15 * std::pow(reynolds, 0.687);
-    const double wall = c.Wall ? std::pow((1.0 - 0.475 * k) / (1.0 - k), 4) : 1.0;
-    const double force = 6.0 * pi * mu * a * w * law * wall;
-    const double moment = 4.0 / 3.0 * pi * a * a * a * o.Sphere.Magnetization;
-    const double budget = c.Controller == ControllerMode::Predictive ? 0.8 : 1.0;
-    const double closedForm = force / moment / budget;
-    std::cout << "straight tube, " << (c.Controller == ControllerMode::Predictive ? "Predictive" : "SeedPID")
-              << ", drag " << (c.Drag == DragModel::Stokes ? "Stokes" : "Schiller-Naumann")
-              << (c.Wall ? " with the wall" : "") << ": planned " << v * 1e3 << " mm/s, required "
-              << needs.RequiredMaxGradient * 1e3 << " mT/m, closed form " << closedForm * 1e3 << " mT/m\n";
-    EXPECT_GT(v, 0.0);
-    EXPECT_NEAR(needs.RequiredMaxGradient / closedForm, 1.0, 0.02);
   }
 }
 
