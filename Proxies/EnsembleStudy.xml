@@ -3,7 +3,7 @@
     <SourceProxy name="EnsembleStudy" class="vtkMRNavEnsembleStudy" label="Ensemble Study"
       base_proxygroup="mrnav_internal" base_proxyname="NavigationModel">
       <Documentation
-        long_help="Navigates the path under a grid (or a random sample) of scenarios and tabulates one row per run; runs are split over MPI processes."
+        long_help="Navigates the path under a grid (or a random sample) of scenarios, or each scenario over a procedure's uncertainty, and tabulates one row per run; runs are split over MPI processes."
         short_help="Many navigations of one path, one table row each.">
         The scenario axes: Flows (Steady, Normal, Tachycardia, or the Flow input's table),
         Heart Rates (bpm; 0 is the preset's own: 70, tachycardia 130), Tracking Periods (s),
@@ -14,9 +14,19 @@
         HeartRate, TrackingPeriod, NoiseSeed, SphereRadius, MaxGradient, Reached, EndReason,
         TimeToTarget (s), RMSError and MaxError (mm), WallContacts, CorridorViolations,
         PeakGradient (mT/m), PeakSlewRate (T/m/s), PeakDbDt and WorstMarginNormal (T/s),
-        CompliantNormal. Under MPI (pvbatch, pvserver) each process runs every N-th scenario and
+        CompliantNormal, Nominal (the combination a run is a draw of), MeanFlowRate (ml/s),
+        MagnetizationScale, LumenRadiusOffset (mm), ReleasePhase. Sampling Mode Uncertainty runs
+        every combination Number Of Samples times over what a procedure does not control (the
+        mean flow, heart rate and magnetisation within their fractions, the lumen radius within
+        Lumen Radius Uncertainty, the release phase over the cycle, a new tracking-noise sequence
+        each draw; draw j the same for every combination), and the Summary output gives each
+        combination's Runs, Clean (reached, no time step in contact with the wall), WallContact,
+        NotReached, CleanProbability and its Wilson 95 % interval CleanIntervalLow and
+        CleanIntervalHigh. Under MPI (pvbatch, pvserver) each process runs every N-th scenario and
         the table is gathered: it is the same for any number of processes.
       </Documentation>
+      <OutputPort name="Runs" index="0"/>
+      <OutputPort name="Summary" index="1"/>
       <IntVectorProperty name="Flows" label="Flows" command="AddFlow" clean_command="RemoveAllFlows"
         repeat_command="1" number_of_elements_per_command="1" number_of_elements="3" default_values="0 1 2">
         <EnumerationDomain name="enum">
@@ -57,16 +67,55 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Grid"/>
           <Entry value="1" text="Random"/>
+          <Entry value="2" text="Uncertainty"/>
         </EnumerationDomain>
-        <Documentation>Grid: every combination of the axes. Random: Number Of Samples distinct combinations, drawn with Random Seed.</Documentation>
+        <Documentation>Grid: every combination of the axes. Random: Number Of Samples distinct combinations, drawn with Random Seed. Uncertainty: every combination, each Number Of Samples times over the procedure's uncertainty (drawn with Random Seed); the Summary output gives each one's clean-arrival probability.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfSamples" label="Number Of Samples" command="SetNumberOfSamples" number_of_elements="1" default_values="20">
         <IntRangeDomain name="range" min="1"/>
-        <Documentation>Combinations drawn in the Random mode.</Documentation>
+        <Documentation>Combinations drawn in the Random mode; draws per combination in the Uncertainty mode.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SamplingMode" value="0" inverse="1"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="RandomSeed" panel_visibility="advanced" label="Random Seed" command="SetRandomSeed" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Seed of the Random mode's draw (the same seed gives the same scenarios).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MeanFlowUncertainty" label="Mean Flow Uncertainty" command="SetMeanFlowUncertainty" number_of_elements="1" default_values="0.15">
+        <DoubleRangeDomain name="range" min="0" max="0.99"/>
+        <Documentation>Uncertainty mode: the mean flow rate drawn within +- this fraction of Mean Flow Rate (a patient's flow between visits; 0.15).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SamplingMode" value="2"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="HeartRateUncertainty" label="Heart Rate Uncertainty" command="SetHeartRateUncertainty" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="0.99"/>
+        <Documentation>Uncertainty mode: the pulsatile presets' heart rate drawn within +- this fraction (0.10).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SamplingMode" value="2"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MagnetizationUncertainty" label="Magnetization Uncertainty" command="SetMagnetizationUncertainty" number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0" max="0.99"/>
+        <Documentation>Uncertainty mode: the sphere's magnetisation drawn within +- this fraction (a sphere's tolerance; 0.05).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SamplingMode" value="2"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LumenRadiusUncertainty" label="Lumen Radius Uncertainty" command="SetLumenRadiusUncertainty" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>(mm) Uncertainty mode: the lumen radius along the whole path drawn within +- this (half a voxel of the image the path came from is usual; 0 keeps it exact). A draw that leaves the sphere no room ends DoesNotFit, not clean.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SamplingMode" value="2"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ReleasePhaseUncertainty" label="Release Phase Uncertainty" command="SetReleasePhaseUncertainty" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Uncertainty mode: the release phase drawn over the whole cardiac cycle (the heart's phase when the catheter lets go is not controlled); off keeps Release Phase.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SamplingMode" value="2"/>
+        </Hints>
       </IntVectorProperty>
       <PropertyGroup label="Scenarios">
         <Property name="Flows"/>
@@ -78,6 +127,13 @@
         <Property name="SamplingMode"/>
         <Property name="NumberOfSamples"/>
         <Property name="RandomSeed"/>
+      </PropertyGroup>
+      <PropertyGroup label="Uncertainty">
+        <Property name="MeanFlowUncertainty"/>
+        <Property name="HeartRateUncertainty"/>
+        <Property name="MagnetizationUncertainty"/>
+        <Property name="LumenRadiusUncertainty"/>
+        <Property name="ReleasePhaseUncertainty"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="MRNav"/>

@@ -1,6 +1,7 @@
 #include "EnsembleStudy.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -68,6 +69,87 @@ std::vector<Scenario> RandomScenarios(const ScenarioAxes& axes, std::size_t coun
   return drawn;
 }
 
+std::vector<Scenario> UncertaintyEnsemble(const std::vector<Scenario>& nominal,
+  const ProcedureUncertainty& uncertainty, std::size_t draws, unsigned seed)
+{
+  const std::pair<const char*, double> fractions[] = { { "MeanFlowUncertainty", uncertainty.MeanFlow },
+    { "HeartRateUncertainty", uncertainty.HeartRate },
+    { "MagnetizationUncertainty", uncertainty.Magnetization } };
+  for (const auto& [name, value] : fractions)
+  {
+    if (!(value >= 0.0 && value < 1.0))
+    {
+      throw std::invalid_argument(std::string(name) + " is " + std::to_string(value) +
+        ": give a fraction from 0 up to (not including) 1; at 1 or more a draw's value would be zero or "
+        "negative.");
+    }
+  }
+  if (!(uncertainty.LumenRadius >= 0.0 && std::isfinite(uncertainty.LumenRadius)))
+  {
+    throw std::invalid_argument("LumenRadiusUncertainty must be finite and >= 0 mm (half a voxel is usual).");
+  }
+  if (draws < 1)
+  {
+    throw std::invalid_argument("an uncertainty ensemble needs at least one draw per scenario.");
+  }
+  if (nominal.size() * draws > MaximumEnsembleRuns)
+  {
+    throw std::invalid_argument("the ensemble asks for " + std::to_string(nominal.size() * draws) +
+      " runs, more than the budget of " + std::to_string(MaximumEnsembleRuns) +
+      ": give fewer draws per scenario or fewer scenarios.");
+  }
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), phase(0.0, 1.0);
+  struct Draw
+  {
+    double Flow, Rate, Magnetization, Radius, Phase;
+    unsigned Noise;
+  };
+  std::vector<Draw> drawn(draws);
+  for (std::size_t j = 0; j < draws; ++j) // drawn in a fixed order: the same seed, the same draws
+  {
+    Draw& d = drawn[j];
+    d.Flow = 1.0 + uncertainty.MeanFlow * unit(random);
+    d.Rate = 1.0 + uncertainty.HeartRate * unit(random);
+    d.Magnetization = 1.0 + uncertainty.Magnetization * unit(random);
+    d.Radius = uncertainty.LumenRadius * unit(random);
+    d.Phase = uncertainty.ReleasePhase ? phase(random) : -1.0;
+    d.Noise = static_cast<unsigned>(random() >> 33) + 1;
+  }
+  std::vector<Scenario> ensemble;
+  ensemble.reserve(nominal.size() * draws);
+  for (std::size_t i = 0; i < nominal.size(); ++i)
+  {
+    for (const Draw& d : drawn)
+    {
+      Scenario s = nominal[i];
+      s.Nominal = i;
+      s.MeanFlowScale *= d.Flow;
+      s.HeartRate = s.Flow == FlowPreset::Steady || s.Flow == FlowPreset::Table
+        ? s.HeartRate
+        : EffectiveHeartRate(s.Flow, s.HeartRate) * d.Rate;
+      s.MagnetizationScale *= d.Magnetization;
+      s.RadiusOffset += d.Radius;
+      s.ReleasePhase = d.Phase >= 0.0 ? d.Phase : s.ReleasePhase;
+      s.NoiseSeed = d.Noise;
+      ensemble.push_back(s);
+    }
+  }
+  return ensemble;
+}
+
+Proportion WilsonInterval(std::size_t successes, std::size_t runs, double z)
+{
+  if (runs == 0 || successes > runs)
+  {
+    throw std::invalid_argument("a proportion needs at least one run and no more successes than runs.");
+  }
+  const double n = static_cast<double>(runs), p = static_cast<double>(successes) / n, z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  return { p, std::max(0.0, centre - half), std::min(1.0, centre + half) };
+}
+
 std::array<double, ScenarioOutcome::Count> ScenarioOutcome::Values() const
 {
   return { this->Reached ? 1.0 : 0.0, static_cast<double>(this->Reason), this->TimeToTarget, this->RMSError,
@@ -98,6 +180,11 @@ NavigationOptions ScenarioOptions(const NavigationOptions& base, const Scenario&
   NavigationOptions options = base;
   options.TrackingPeriod = scenario.TrackingPeriod;
   options.NoiseSeed = scenario.NoiseSeed;
+  options.Sphere.Magnetization *= scenario.MagnetizationScale;
+  if (scenario.ReleasePhase >= 0.0)
+  {
+    options.ReleasePhase = scenario.ReleasePhase;
+  }
   if (scenario.SphereRadius > 0.0)
   {
     options.Sphere.Radius = scenario.SphereRadius;
@@ -116,12 +203,13 @@ PeriodicFlow ScenarioFlow(
   {
     return flowTable;
   }
+  const double mean = meanFlowRate * scenario.MeanFlowScale;
   if (scenario.Flow == FlowPreset::Steady)
   {
-    return PeriodicFlow(meanFlowRate);
+    return PeriodicFlow(mean);
   }
   const double heartRate = EffectiveHeartRate(scenario.Flow, scenario.HeartRate);
-  return PeriodicFlow(MakeFlowWaveform(scenario.Flow, heartRate, meanFlowRate, flowDuration, 0.005),
+  return PeriodicFlow(MakeFlowWaveform(scenario.Flow, heartRate, mean, flowDuration, 0.005),
     PresetPeriod(scenario.Flow, heartRate, flowDuration));
 }
 
@@ -130,9 +218,15 @@ ScenarioOutcome RunScenario(const NavigationPath& path, const Scenario& scenario
 {
   NavigationOptions options = ScenarioOptions(base, scenario);
   options.OutputEvery = 1 << 30; // the summary needs no samples
-  const NavigationResult result =
-    SimulateNavigation(path, ScenarioFlow(scenario, flowTable, meanFlowRate, flowDuration), options);
   ScenarioOutcome outcome;
+  const NavigationPath lumen = scenario.RadiusOffset != 0.0 ? path.Widened(scenario.RadiusOffset) : path;
+  if (options.Sphere.Radius >= lumen.MinimumRadius())
+  {
+    outcome.Reason = EndReason::DoesNotFit;
+    return outcome;
+  }
+  const NavigationResult result =
+    SimulateNavigation(lumen, ScenarioFlow(scenario, flowTable, meanFlowRate, flowDuration), options);
   outcome.Reached = result.Reached;
   outcome.Reason = result.Reason;
   outcome.TimeToTarget = result.TimeToTarget;

@@ -64,6 +64,16 @@ double NavigationPath::MinimumRadius() const
   return *std::min_element(this->Radius.begin(), this->Radius.end());
 }
 
+NavigationPath NavigationPath::Widened(double offset) const
+{
+  NavigationPath widened = *this;
+  for (double& r : widened.Radius)
+  {
+    r = std::max(r + offset, 1e-9); // a closed lumen still has a radius: the sphere never fits
+  }
+  return widened;
+}
+
 Vector3 NavigationPath::TangentAt(std::size_t i) const
 {
   const std::size_t k = std::min(i, this->Edges.size() - 1);

@@ -57,6 +57,9 @@ public:
   /// The offset of x from the axis at its nearest location l: across the tangent inside the
   /// path; from the end point itself beyond its ends, where the lumen closes in a half sphere.
   Vector3 AxisOffset(const Location& l, const Vector3& x) const;
+  /// The same path with every lumen radius changed by `offset` (m), kept above zero: the lumen's
+  /// uncertainty in an ensemble.
+  NavigationPath Widened(double offset) const;
 
 private:
   /// Squared distance from x to segment k, and the segment parameter t in [0, 1] of the foot.

@@ -18,6 +18,8 @@ const char* EndReasonName(EndReason reason)
       return "MaxTime";
     case EndReason::Stalled:
       return "Stalled";
+    case EndReason::DoesNotFit:
+      return "DoesNotFit";
     default:
       return "CannotLevitate";
   }

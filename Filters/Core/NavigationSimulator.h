@@ -20,7 +20,8 @@ enum class EndReason
   Reached = 0,
   MaxTime = 1,
   Stalled = 2,
-  CannotLevitate = 3
+  CannotLevitate = 3,
+  DoesNotFit = 4 ///< an ensemble's narrower lumen leaves the sphere no room: not navigated
 };
 const char* EndReasonName(EndReason reason);
 

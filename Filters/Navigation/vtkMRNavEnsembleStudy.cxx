@@ -10,12 +10,14 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <set>
 #include <string>
@@ -44,7 +46,7 @@ void Clear(vtkObject* self, std::vector<T>& axis)
 
 vtkMRNavEnsembleStudy::vtkMRNavEnsembleStudy()
 {
-  this->SetNumberOfOutputPorts(1);
+  this->SetNumberOfOutputPorts(2); // the runs, and the Uncertainty mode's summary
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
@@ -138,7 +140,9 @@ int vtkMRNavEnsembleStudy::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkTable* output = vtkTable::GetData(outputVector, 0);
+  vtkTable* summary = vtkTable::GetData(outputVector, 1);
   output->Initialize();
+  summary->Initialize();
   const int processes = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
   const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
 
@@ -146,7 +150,7 @@ int vtkMRNavEnsembleStudy::RequestData(
   mrnav::NavigationOptions base;
   std::unique_ptr<mrnav::NavigationPath> path;
   std::unique_ptr<mrnav::PeriodicFlow> flowTable;
-  std::vector<mrnav::Scenario> scenarios;
+  std::vector<mrnav::Scenario> scenarios, nominal;
   try
   {
     this->FillNavigationOptions(base);
@@ -182,14 +186,28 @@ int vtkMRNavEnsembleStudy::RequestData(
     {
       axes.MaxGradients.push_back(std::max(g, 0.0) * 1e-3);
     }
-    if (this->SamplingMode == RANDOM && this->NumberOfSamples < 1)
+    if (this->SamplingMode != GRID && this->NumberOfSamples < 1)
     {
       throw std::invalid_argument("NumberOfSamples must be at least 1.");
     }
-    scenarios = this->SamplingMode == RANDOM
-      ? mrnav::RandomScenarios(
-          axes, static_cast<std::size_t>(this->NumberOfSamples), static_cast<unsigned>(this->RandomSeed))
-      : mrnav::ScenarioGrid(axes);
+    const auto samples = static_cast<std::size_t>(this->NumberOfSamples);
+    const auto seed = static_cast<unsigned>(this->RandomSeed);
+    if (this->SamplingMode == UNCERTAINTY)
+    {
+      mrnav::ProcedureUncertainty uncertainty;
+      uncertainty.MeanFlow = this->MeanFlowUncertainty;
+      uncertainty.HeartRate = this->HeartRateUncertainty;
+      uncertainty.Magnetization = this->MagnetizationUncertainty;
+      uncertainty.LumenRadius = this->LumenRadiusUncertainty * 1e-3;
+      uncertainty.ReleasePhase = this->ReleasePhaseUncertainty;
+      nominal = mrnav::ScenarioGrid(axes);
+      scenarios = mrnav::UncertaintyEnsemble(nominal, uncertainty, samples, seed);
+    }
+    else
+    {
+      scenarios = this->SamplingMode == RANDOM ? mrnav::RandomScenarios(axes, samples, seed)
+                                               : mrnav::ScenarioGrid(axes);
+    }
     // Everything a run could refuse, refused here, before any process runs anything: the
     // options, and each pulsatile flow (its heart rate, and the samples MaxTime asks for).
     std::set<std::pair<int, double>> flows;
@@ -294,6 +312,13 @@ int vtkMRNavEnsembleStudy::RequestData(
   auto peakDbDt = column("PeakDbDt", vtkSmartPointer<vtkDoubleArray>::New());
   auto margin = column("WorstMarginNormal", vtkSmartPointer<vtkDoubleArray>::New());
   auto compliant = column("CompliantNormal", vtkSmartPointer<vtkIntArray>::New());
+  auto ofNominal = column("Nominal", vtkSmartPointer<vtkIntArray>::New());
+  auto meanFlow = column("MeanFlowRate", vtkSmartPointer<vtkDoubleArray>::New());
+  auto magnetization = column("MagnetizationScale", vtkSmartPointer<vtkDoubleArray>::New());
+  auto radiusOffset = column("LumenRadiusOffset", vtkSmartPointer<vtkDoubleArray>::New());
+  auto releasePhase = column("ReleasePhase", vtkSmartPointer<vtkDoubleArray>::New());
+  std::vector<std::array<std::size_t, 4>> classes(
+    nominal.size(), { 0, 0, 0, 0 }); // runs, clean, contact, not reached
   for (std::size_t i = 0; i < n; ++i)
   {
     const mrnav::Scenario& s = scenarios[i];
@@ -318,6 +343,49 @@ int vtkMRNavEnsembleStudy::RequestData(
     peakDbDt->InsertNextValue(o.PeakDbDt);
     margin->InsertNextValue(o.WorstMarginNormal);
     compliant->InsertNextValue(o.CompliantNormal ? 1 : 0);
+    ofNominal->InsertNextValue(static_cast<int>(nominal.empty() ? i : s.Nominal));
+    meanFlow->InsertNextValue(
+      s.Flow == mrnav::FlowPreset::Table ? flowTable->Mean() : this->MeanFlowRate * s.MeanFlowScale);
+    magnetization->InsertNextValue(s.MagnetizationScale);
+    radiusOffset->InsertNextValue(s.RadiusOffset * 1e3);
+    releasePhase->InsertNextValue(used.ReleasePhase);
+    if (!nominal.empty())
+    {
+      auto& c = classes[s.Nominal];
+      ++c[0];
+      ++c[!o.Reached ? 3 : o.WallContacts > 0.0 ? 2 : 1];
+    }
+  }
+  for (std::size_t i = 0; i < nominal.size(); ++i) // the Uncertainty mode's probabilities
+  {
+    const mrnav::Scenario& s = nominal[i];
+    const mrnav::Proportion clean = mrnav::WilsonInterval(classes[i][1], classes[i][0]);
+    const std::pair<const char*, double> values[] = { { "Scenario", static_cast<double>(i) },
+      { "HeartRate", mrnav::EffectiveHeartRate(s.Flow, s.HeartRate) }, { "TrackingPeriod", s.TrackingPeriod },
+      { "SphereRadius", mrnav::ScenarioOptions(base, s).Sphere.Radius * 1e3 },
+      { "MaxGradient", mrnav::ScenarioOptions(base, s).MaxGradient.maxCoeff() * 1e3 },
+      { "Runs", static_cast<double>(classes[i][0]) }, { "Clean", static_cast<double>(classes[i][1]) },
+      { "WallContact", static_cast<double>(classes[i][2]) },
+      { "NotReached", static_cast<double>(classes[i][3]) }, { "CleanProbability", clean.Estimate },
+      { "CleanIntervalLow", clean.Low }, { "CleanIntervalHigh", clean.High } };
+    if (i == 0)
+    {
+      vtkNew<vtkStringArray> flows;
+      flows->SetName("Flow");
+      summary->AddColumn(flows);
+      for (const auto& [name, value] : values)
+      {
+        vtkNew<vtkDoubleArray> array;
+        array->SetName(name);
+        summary->AddColumn(array);
+      }
+    }
+    vtkStringArray::SafeDownCast(summary->GetColumnByName("Flow"))
+      ->InsertNextValue(FlowNames[static_cast<int>(s.Flow)]);
+    for (const auto& [name, value] : values)
+    {
+      vtkDoubleArray::SafeDownCast(summary->GetColumnByName(name))->InsertNextValue(value);
+    }
   }
   mrnav::AddFieldValue(output->GetFieldData(), "Runs", static_cast<double>(n));
   mrnav::AddFieldValue(output->GetFieldData(), "Processes", processes);
@@ -330,5 +398,13 @@ void vtkMRNavEnsembleStudy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Axes: " << this->Flows.size() << " flows, " << this->HeartRates.size() << " heart rates, "
      << this->TrackingPeriods.size() << " tracking periods, " << this->NoiseSeeds.size() << " seeds, "
      << this->SphereRadii.size() << " radii, " << this->MaxGradients.size() << " gradients\n"
-     << indent << "SamplingMode: " << (this->SamplingMode == GRID ? "Grid" : "Random") << "\n";
+     << indent << "SamplingMode: "
+     << (this->SamplingMode == GRID        ? "Grid"
+            : this->SamplingMode == RANDOM ? "Random"
+                                           : "Uncertainty")
+     << "\n"
+     << indent << "Uncertainty: mean flow +-" << this->MeanFlowUncertainty << ", heart rate +-"
+     << this->HeartRateUncertainty << ", magnetization +-" << this->MagnetizationUncertainty
+     << ", lumen radius +-" << this->LumenRadiusUncertainty << " mm, release phase "
+     << (this->ReleasePhaseUncertainty ? "over the cycle" : "fixed") << "\n";
 }

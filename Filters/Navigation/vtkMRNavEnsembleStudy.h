@@ -9,6 +9,13 @@
  * properties (this class is one). Each run is the simulator's navigation plus the dB/dt analysis
  * of its exact gradient waveform (IEC normal mode at 0.5 m).
  *
+ * Sampling Uncertainty runs every combination NumberOfSamples times over what a procedure does
+ * not control (mrnav::ProcedureUncertainty: the mean flow, heart rate and magnetisation within
+ * +- their fractions, the lumen radius within +- LumenRadiusUncertainty mm, the release phase
+ * over the cycle, a new noise sequence each draw), and its second output, Summary, gives each
+ * combination's clean-arrival probability (reached, no time step in contact with the wall) with
+ * its Wilson 95 % interval.
+ *
  * In parallel (pvbatch or pvserver under MPI) every process reads the whole path, runs every
  * size-th scenario, and the rows are summed across processes; the table is the same for any
  * number of processes, and process 0 outputs it (the others an empty table, so that ParaView's
@@ -50,16 +57,35 @@ public:
   enum Sampling
   {
     GRID = 0,
-    RANDOM = 1
+    RANDOM = 1,
+    UNCERTAINTY = 2
   };
   ///@{
   /// Grid: every combination. Random: NumberOfSamples distinct combinations drawn with RandomSeed.
-  vtkSetClampMacro(SamplingMode, int, GRID, RANDOM);
+  /// Uncertainty: every combination, NumberOfSamples draws of the uncertainty each (RandomSeed).
+  vtkSetClampMacro(SamplingMode, int, GRID, UNCERTAINTY);
   vtkGetMacro(SamplingMode, int);
   vtkSetMacro(NumberOfSamples, int);
   vtkGetMacro(NumberOfSamples, int);
   vtkSetMacro(RandomSeed, int);
   vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /// The Uncertainty mode's ranges, half-widths about the nominal: fractions of the mean flow
+  /// (0.15), heart rate (0.10) and magnetisation (0.05), each in [0, 1); the lumen radius in mm
+  /// (0: exact); whether the release phase is drawn over the whole cycle (on).
+  vtkSetMacro(MeanFlowUncertainty, double);
+  vtkGetMacro(MeanFlowUncertainty, double);
+  vtkSetMacro(HeartRateUncertainty, double);
+  vtkGetMacro(HeartRateUncertainty, double);
+  vtkSetMacro(MagnetizationUncertainty, double);
+  vtkGetMacro(MagnetizationUncertainty, double);
+  vtkSetMacro(LumenRadiusUncertainty, double);
+  vtkGetMacro(LumenRadiusUncertainty, double);
+  vtkSetMacro(ReleasePhaseUncertainty, bool);
+  vtkGetMacro(ReleasePhaseUncertainty, bool);
+  vtkBooleanMacro(ReleasePhaseUncertainty, bool);
   ///@}
 
   ///@{
@@ -82,6 +108,9 @@ protected:
   std::vector<int> NoiseSeeds{ 1 };
   std::vector<double> SphereRadii{ 0.0 }, MaxGradients{ 0.0 };
   int SamplingMode = GRID, NumberOfSamples = 20, RandomSeed = 1;
+  double MeanFlowUncertainty = 0.15, HeartRateUncertainty = 0.10, MagnetizationUncertainty = 0.05;
+  double LumenRadiusUncertainty = 0.0;
+  bool ReleasePhaseUncertainty = true;
   vtkMultiProcessController* Controller = nullptr;
 
 private:

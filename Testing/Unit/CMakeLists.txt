@@ -8,6 +8,7 @@ target_link_libraries(MRNavControllerSuite PUBLIC MRNavCore)
 add_executable(MRNavCoreTests
   TestCenterlineBranches.cxx
   TestCenterlineResampler.cxx
+  TestEnsembleUncertainty.cxx
   TestFlowWaveform.cxx
   TestGradientSafety.cxx
   TestNavigationControl.cxx

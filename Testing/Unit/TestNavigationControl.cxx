@@ -1,6 +1,7 @@
 // The closed-loop navigation (SeedPID) on a curved vessel, its convergence in the time step,
 // and its refusal of bad input.
 #include "CenterlineResampler.h"
+#include "EnsembleStudy.h"
 #include "GradientSafety.h"
 #include "NavigationSimulator.h"
 
@@ -327,6 +328,54 @@ TEST(Requirements, StillBloodWithGravityAcrossThePathNeedsTheLevitationGradient)
         const bool clean = run.Reached && run.WallContacts == 0;
         EXPECT_EQ(clean, factor > 1.0) << sphere.Radius << " m, " << factor << ": " << run.Explanation;
       }
+    }
+  }
+}
+
+// The same closed form as a probability over a procedure's uncertainty (40 draws, magnetisation
+// +-5 %, the rest of ProcedureUncertainty's defaults): a draw holds the sphere when G exceeds
+// (rho_s - rho) g / (M m), so the clean share is 1 at 1.10 times the nominal levitation gradient,
+// 0 at 0.90, and at 1.00 exactly the share of the draws whose magnetisation scale m exceeds 1
+// (those within 1 % of it, where the simulator's 5 % planning scale decides, left out).
+TEST(Requirements, TheLevitationClosedFormHoldsAsAProbabilityOverTheUncertainty)
+{
+  const StraightLine line(2.0);
+  const NavigationPath path = line.Path();
+  const PeriodicFlow still(0.0);
+  NavigationOptions o = SeedScenario(0.1);
+  o.Controller = ControllerMode::Predictive;
+  o.Gravity = Vector3(0.0, -9.81, 0.0);
+  const double levitation = (o.Sphere.Density - o.BloodDensity) * 9.81 / o.Sphere.Magnetization;
+  Scenario nominal;
+  nominal.Flow = FlowPreset::Table;
+  nominal.TrackingPeriod = 0.1;
+  const std::vector<Scenario> draws = UncertaintyEnsemble({ nominal }, ProcedureUncertainty{}, 40, 7);
+  ASSERT_EQ(draws.size(), 40u);
+  for (double factor : { 1.10, 0.90, 1.00 })
+  {
+    nominal.MaxGradient = factor * levitation;
+    std::size_t clean = 0, expected = 0, compared = 0;
+    for (Scenario s : draws)
+    {
+      s.MaxGradient = nominal.MaxGradient;
+      const ScenarioOutcome outcome = RunScenario(path, s, o, still, 0.0, 10.0);
+      const bool holds = factor * s.MagnetizationScale > 1.0;
+      if (std::abs(factor * s.MagnetizationScale - 1.0) < 0.01)
+      {
+        continue;
+      }
+      ++compared;
+      clean += outcome.Reached && outcome.WallContacts == 0.0;
+      expected += holds;
+    }
+    const Proportion p = WilsonInterval(clean, compared);
+    std::cout << "levitation x " << factor << ": clean " << clean << " of " << compared << " (closed form "
+              << expected << "), interval " << p.Low << "-" << p.High << "\n";
+    EXPECT_EQ(clean, expected);
+    if (factor != 1.00)
+    {
+      EXPECT_EQ(compared, draws.size());
+      EXPECT_EQ(clean, factor > 1.0 ? draws.size() : 0u);
     }
   }
 }
