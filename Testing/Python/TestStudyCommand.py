@@ -24,7 +24,7 @@ output = os.path.join(work, "out")
 run = study("--output", output)
 # On failure show the start of stderr (VTK's message), not only the backtrace that ends it.
 mt.check(run.returncode in (0, 1), f"the study completes (got {run.returncode}): {run.stderr[:1500]} ... {run.stderr[-500:]}")
-mt.check("[10/10]" in run.stdout, "progress is shown")
+mt.check("[11/11]" in run.stdout, "progress is shown")
 expected = [".mrnav-output.json", "atlas.png", "centerline-geometry.csv", "curvature.png", "figures", "path.vtp", "study.json",
             "study.pvsm", "view.png"]
 mt.check(sorted(os.listdir(output)) == expected if os.path.isdir(output) else False, f"files {expected}")
@@ -99,7 +99,7 @@ mt.check(not clinical["navigable"] and "need more than the maximum gradient" in 
 mt.check("it would take" in clinical["reasons"][0], "the reason says what it would take")
 # The phantom's verdict, asserted: navigable and safe on no profile, exit 1. On the insert the map
 # finds both lines navigable (about 190 and 245 of its 443 mT/m), and runs touch the wall in a
-# systole (the verdict issue's case): every reason is a run's, none the map's.
+# systole (the verdict issue's case): every reason is a scenario's clean-arrival probability, none the map's.
 insert = verdict["profiles"]["HighGradientInsert"]
 mt.check(verdict["navigable_and_safe_on"] == [] and run.returncode == 1 and
          all(line["navigability"]["HighGradientInsert"]["Navigable"] for line in result["lines"]) and
@@ -156,6 +156,21 @@ if run.returncode in (0, 1):
     ends = sorted(mt.points(planned)[ids[-1]][0] for ids in mt.line_ids(planned))
     mt.check(len(outlets["lines"]) == 2 and outlets["inputs"]["targets_mm"] == [] and ends[0] < -20 and ends[1] > 5,
              f"with only --image and --start, both outlets are planned ({ends})")
+
+# The verdict as a probability: the phantom at 0.99 and 1.01 of its mean flow gives the same
+# answer per scanner profile and the same exit status (the draws are common to both).
+for scale in ("0.99", "1.01"):
+    scaled_output = os.path.join(work, f"scaled-{scale}")
+    scaled = study("--flow-scale", scale, "--output", scaled_output)
+    with open(os.path.join(scaled_output, "study.json")) as stream:
+        scaled_study = json.load(stream)
+    mt.check_verdict(scaled_study, scaled.returncode)
+    answers = {p: a["navigable"] for p, a in scaled_study["verdict"]["profiles"].items()}
+    mt.check(answers == {p: a["navigable"] for p, a in verdict["profiles"].items()} and scaled.returncode == 1 and
+             scaled_study["inputs"]["mean_flow_rate_ml_per_s"] == float(scale),
+             f"--flow-scale {scale}: the same verdict per profile ({answers}), exit 1")
+    print(f"--flow-scale {scale}: " + "; ".join(f"{p} {a['navigable']} (lines {a['lines_navigable']})"
+                                                  for p, a in scaled_study["verdict"]["profiles"].items()))
 
 # The seed's vessel without gravity: navigable and safe, exit 0.
 seed_output = os.path.join(work, "seed")
@@ -241,7 +256,15 @@ for arguments, fragment in ((["--image", os.path.join(work, "missing.nii.gz"), "
                             (inlet + [outlet, "--threshold", "-0.5"], "must be a vesselness value > 0"),
                             (inlet + [outlet, "--maximum-growth", "-1"], "must be a length in mm >= 0"),
                             (inlet + [outlet, "--smoothing-method", "Laplacian", "--smoothing-iterations", "1000000000"],
-                             "more than 10000 passes")):
+                             "more than 10000 passes"),
+                            (inlet + [outlet, "--probability-level", "1"], "strictly between 0 and 1"),
+                            (inlet + [outlet, "--flow-scale", "-0.5"], "must be greater than 0"),
+                            (inlet + [outlet, "--runs", "20000"], "more than the budget"),
+                            (study_file("range.json", dict(good, uncertainty={"mean_flow": -0.1})),
+                             "from 0 up to (not including) 1"),
+                            (study_file("flow.json", dict(good, uncertainty={"mean_flow": 1.2})), "zero or negative"),
+                            (study_file("noise.json", dict(good, uncertainty={"tracking_noise_mm": -1})), ">= 0"),
+                            (study_file("key.json", dict(good, uncertainty={"flow": 0.1})), "unknown key 'flow'")):
     bad_output = arguments[-1] if "--output" in arguments else os.path.join(work, "bad")
     run = study(*arguments) if "--output" in arguments else study(*arguments, "--output", bad_output)
     message = run.stderr.strip().splitlines()

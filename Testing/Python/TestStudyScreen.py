@@ -39,7 +39,7 @@ def key(record):
 
 
 run, output, study = run_study("phantom")
-mt.check("[11/11]" in run.stdout and "screening: the Navigation Predictor on all 24 scenarios" in run.stdout,
+mt.check("[12/12]" in run.stdout and "screening: the Navigation Predictor on all 24 scenarios" in run.stdout,
          "progress shows the screening step")
 screening = study["screening"]
 records = screening["scenarios"]

@@ -215,28 +215,45 @@ def require_ranks(simple, ranks):
 
 def check_verdict(study, returncode):
     """A study.json's verdict against its own lines and scenarios, recounted here per scanner
-    profile: one reason per line that does not fit, cannot levitate or is not navigable, per run
-    that does not arrive or touches the wall, and per run outside the IEC mode; and the exit status
-    that says it (0 when some profile is navigable and safe). With --screen, also one reason per
-    scenario predicted not to arrive cleanly and not simulated."""
+    profile and line: not navigable when the map rules the line out or a scenario's clean-arrival
+    interval lies below one half (with --screen: or a scenario is predicted not clean and not
+    simulated), navigable when every scenario's lower bound reaches the probability level, else
+    uncertain; one reason per line the map rules out, per scenario below one half and per run
+    outside the IEC mode, one undecided entry per scenario in between; each probability within its
+    interval and its runs adding up; and the exit status that says it (0 when some profile is
+    navigable and safe)."""
     lines, scenarios, verdict = study["lines"], study["scenarios"], study["verdict"]
     screened = (study.get("screening") or {}).get("scenarios", [])
     good = []
     for profile, answer in verdict["profiles"].items():
-        mode = answer["iec_mode"]
+        mode, level = answer["iec_mode"], answer["probability_level"]
         runs = [r for r in scenarios if r["ScannerProfile"] == profile]
-        maps = [line["navigability"][profile] for line in lines]
-        unnavigable = sum((not m["Fits"]) + (not m["CanLevitate"] or not m["Navigable"]) for m in maps)
-        unnavigable += sum(1 for r in runs if not r["Reached"] or r["WallContacts"])
-        unnavigable += sum(1 for r in screened if r["ScannerProfile"] == profile and not r["Simulated"] and
-                           r["Screen"].startswith("predicted not clean"))
+        check(all(r["clean"] + r["wall_contact"] + r["not_reached"] == r["runs"] and
+                  r["clean_interval"][0] <= r["clean_probability"] <= r["clean_interval"][1] for r in runs),
+              f"{profile}: each scenario's runs add up and its probability lies within its interval")
+        reasons = undecided = 0
+        per_line = []
+        for index, line in enumerate(lines):
+            m = line["navigability"][profile]
+            ruled_out = (not m["Fits"]) + (not m["CanLevitate"] or not m["Navigable"])
+            mine = [r for r in runs if r["Line"] == index]
+            below = sum(r["clean_interval"][1] < 0.5 for r in mine)
+            predicted = sum(1 for r in screened if r["ScannerProfile"] == profile and r["Line"] == index and
+                            not r["Simulated"] and r["Screen"].startswith("predicted not clean"))
+            between = sum(r["clean_interval"][1] >= 0.5 and r["clean_interval"][0] < level for r in mine)
+            reasons += ruled_out + below + predicted
+            undecided += between
+            per_line.append(False if ruled_out or below or predicted else "uncertain" if between else True)
         unsafe = sum(1 for r in runs if r[f"Compliant{mode}"] != "yes")
-        check(answer["navigable"] == (unnavigable == 0) and answer["safe"] == (unsafe == 0),
-              f"{profile}: navigable iff every line fits and is navigable and every run arrives without touching "
-              f"the wall; safe iff every run keeps within IEC {mode} mode")
-        check(len(answer["reasons"]) == unnavigable + unsafe,
-              f"{profile}: one reason per failure ({len(answer['reasons'])})")
-        if answer["navigable"] and answer["safe"]:
+        expected = False if False in per_line else True if all(a is True for a in per_line) else "uncertain"
+        check(answer["lines_navigable"] == per_line and answer["navigable"] == expected and
+              answer["safe"] == (unsafe == 0),
+              f"{profile}: each line's and the profile's navigable from the map and the intervals ({per_line}); "
+              f"safe iff every run keeps within IEC {mode} mode")
+        check(len(answer["reasons"]) == reasons + unsafe and len(answer["undecided"]) == undecided,
+              f"{profile}: one reason per failure, one undecided entry per scenario in between "
+              f"({len(answer['reasons'])}, {len(answer['undecided'])})")
+        if answer["navigable"] is True and answer["safe"]:
             good.append(profile)
     check(verdict["navigable_and_safe_on"] == good, f"navigable and safe on {good}")
     check(returncode == (0 if good else 1), "the exit status is the verdict")

@@ -37,6 +37,9 @@ class StudyConfig:
     spline_tolerance: float = 0.0            # mm; 0: from the voxel size, else cross-validation
     smoothing_iterations: int = 0            # Laplacian passes
     shown_flow: str = "Normal"               # the flow the 3-D view animates (when asked for)
+    runs: int = 40                           # per scenario over the procedure's uncertainty (mrnav.verdict)
+    probability_level: float = 0.9          # the clean-arrival probability a navigable line must show
+    ensemble_seed: int = 1                   # the seed of the uncertainty's draws
 
     def with_options(self, **changes):
         """A copy with the given fields changed (None keeps the default)."""

@@ -52,7 +52,7 @@ import subprocess
 import sys
 
 import mrnav
-from mrnav import pipeline
+from mrnav import pipeline, verdict
 from mrnav.output import Output, OutputRefused
 from mrnav.version import VERSION
 
@@ -65,7 +65,8 @@ SCREEN_BAND, SCREEN_TOP = (0.1, 0.9), 2  # --screen: the borderline probabilitie
 # The options that are the study's settings (mrnav.pipeline.StudyConfig, where their defaults are).
 CONFIG_OPTIONS = ("flows", "tracking_periods", "sphere_radius", "gravity", "safety_mode", "scanner_profiles",
                   "scales", "threshold", "grow_to_edge", "maximum_growth",
-                  "step_length", "curvature_method", "smoothing_method", "spline_tolerance", "smoothing_iterations")
+                  "step_length", "curvature_method", "smoothing_method", "spline_tolerance", "smoothing_iterations",
+                  "runs", "probability_level", "ensemble_seed")
 
 
 class StudyError(Exception):
@@ -151,6 +152,17 @@ def parse_arguments(argv):
     parser.add_argument("--screen-top", type=int, metavar="N",
                         help="--screen: the N scenarios most likely to arrive cleanly are simulated too (default: "
                              f"{SCREEN_TOP})")
+    probability = parser.add_argument_group("the verdict as a probability (mrnav.verdict)")
+    probability.add_argument("--runs", type=int, metavar="N",
+                             help=f"runs of each scenario over the procedure's uncertainty (default {d.runs}; "
+                                  "35 clean of 35 is the least that shows 0.9)")
+    probability.add_argument("--probability-level", type=float, metavar="P",
+                             help=f"a line is navigable when the lower bound of its clean-arrival probability's "
+                                  f"95 %% interval is at least P in every scenario (default {d.probability_level:g})")
+    probability.add_argument("--flow-scale", type=float, metavar="F",
+                             help="every preset's mean flow times F, for sensitivity studies (default 1)")
+    probability.add_argument("--ensemble-seed", type=int, metavar="S",
+                             help=f"the seed of the uncertainty's draws (default {d.ensemble_seed})")
     parser.add_argument("--safety-mode", choices=SAFETY_MODES,
                         help=f"IEC 60601-2-33 mode the gradient ramps are planned in (default {d.safety_mode})")
     segmentation = parser.add_argument_group("the Vessel Segmentation (an image)")
@@ -176,6 +188,7 @@ def parse_arguments(argv):
     parser.add_argument("--smoothing-iterations", type=int,
                         help=f"Laplacian: passes of the path (default {d.smoothing_iterations}; needs "
                              "--smoothing-method Laplacian)")
+    parser.set_defaults(uncertainty=None)  # a study file's "uncertainty" object; no option of its own
     options = parser.parse_args(argv)
     if not (options.study or options.image or options.centerline):
         options.study = mrnav.sample_path("phantom-study.json")
@@ -194,6 +207,8 @@ def fill_defaults(options):
         if getattr(options, key) is None:
             value = getattr(defaults, key)
             setattr(options, key, list(value) if isinstance(value, tuple) else value)
+    options.flow_scale = 1.0 if options.flow_scale is None else options.flow_scale
+    options.uncertainty = {**verdict.UNCERTAINTY, **(getattr(options, "uncertainty", None) or {})}
     return options
 
 
@@ -220,7 +235,9 @@ def threshold(text):
 
 def study_config(options):
     """The checked options as the pipeline's StudyConfig."""
-    return pipeline.current().with_options(**{key: getattr(options, key) for key in CONFIG_OPTIONS})
+    defaults = pipeline.current()
+    return defaults.with_options(mean_flow_rate=defaults.mean_flow_rate * options.flow_scale,
+                                 **{key: getattr(options, key) for key in CONFIG_OPTIONS})
 
 
 def _number(value, what):
@@ -259,6 +276,12 @@ def _count(value, what):
     return value
 
 
+def _object(value, what):
+    if not isinstance(value, dict):
+        raise StudyError(f"{what} must be an object of named values, not {value!r}.")
+    return value
+
+
 # What a study file may hold: its key, the option it fills, and how its value is read.
 STUDY_KEYS = {
     "image": ("image", _text), "centerline": ("centerline", _text), "start": ("start", _point),
@@ -274,6 +297,9 @@ STUDY_KEYS = {
     "scales": ("scales", lambda v, w: [] if v == "auto" else _list(v, w, _number)),
     "threshold": ("threshold", lambda v, w: 0.0 if v == "otsu" else _number(v, w)),
     "grow_to_edge": ("grow_to_edge", _flag), "maximum_growth": ("maximum_growth", _number),
+    "runs": ("runs", _count), "probability_level": ("probability_level", _number),
+    "flow_scale": ("flow_scale", _number), "ensemble_seed": ("ensemble_seed", _count),
+    "uncertainty": ("uncertainty", _object),
 }
 
 
@@ -437,6 +463,16 @@ def check_inputs(options):
     if _count(options.screen_top, "--screen-top") > 1000:
         raise StudyError(f"--screen-top {options.screen_top} is more than 1000 scenarios; drop --screen to "
                          "simulate every one.")
+    if not (_number(options.flow_scale, "--flow-scale") > 0):
+        raise StudyError(f"--flow-scale {options.flow_scale:g} must be greater than 0: it multiplies every mean flow, "
+                         "and a flow of zero or less has no direction to plan against.")
+    _number(options.probability_level, "--probability-level")
+    _count(options.runs, "--runs")
+    _count(options.ensemble_seed, "--ensemble-seed")
+    try:
+        verdict.check_uncertainty(options.uncertainty, study_config(options))
+    except ValueError as error:
+        raise StudyError(str(error))
     for what, given, choices in (("flow preset", _list(options.flows, "--flows", _text), pipeline.FLOWS),
                                  ("safety mode", [options.safety_mode], SAFETY_MODES),
                                  ("scanner profile", _list(options.scanner_profiles, "--scanner-profiles", _text),
@@ -500,10 +536,12 @@ def plan_path(options, steps):
                                               FileName=[os.path.abspath(options.centerline)])
         update(centerline, f"cannot read {options.centerline}")
         surface = None
+        options.voxel_mm = 0.0  # a centerline's lumen has no voxel to be uncertain by
     else:
         progress(1, steps, f"reading {options.image}")
         reader = simple.MedicalImageReader(registrationName="Image", FileName=os.path.abspath(options.image))
         image = update(reader, f"cannot read the image {options.image}")
+        options.voxel_mm = sum(image.GetSpacing()) / 3.0
         extent = reader.GetDataInformation().GetExtent()  # the whole image's, on every server process
         check_point_in_image(image, extent, options.start, "start point")
         for k, target in enumerate(options.target):
@@ -769,49 +807,6 @@ def plot_screening(folder, screened):
     pyplot.close(figure)
 
 
-def verdict(lines, scenarios, safety_mode, profile, screened=()):
-    """On one scanner profile. Navigable: every line's sphere fits and can be pushed everywhere, and
-    every scenario reaches its target without touching the wall (the screened scenarios that were
-    not simulated: as the Navigation Predictor says). Safe: every simulated scenario's gradients
-    keep within the IEC mode asked for (normal mode when the ramps are not planned)."""
-    unnavigable, unsafe, notes = [], [], []
-    for index, line in enumerate(lines):
-        nav = line["navigability"][profile]
-        if not nav["Fits"]:
-            unnavigable.append(f"line {index}: the sphere does not fit through the corridor everywhere")
-        if not nav["CanLevitate"]:
-            unnavigable.append(f"line {index}: the gradients cannot hold the sphere against gravity")
-        elif not nav["Navigable"]:
-            fraction = nav["RequiredFlowFraction"]
-            flow = (f"or the flow cut to {100 * fraction:.0f} % upstream" if fraction > 0 else
-                    "and no cut of the flow suffices")
-            unnavigable.append(f"line {index}: {nav['NonNavigableLength']:.1f} mm need more than the maximum "
-                               f"gradient (worst margin {nav['WorstMargin']:.1f} mT/m at {nav['WorstAbscissa']:.1f} mm); "
-                               f"it would take {nav['RequiredMaxGradient']:.0f} mT/m per axis, {flow}")
-    mode = "FirstLevel" if safety_mode == "FirstLevel" else "Normal"
-    for s in (s for s in scenarios if s["ScannerProfile"] == profile):
-        where = f"line {s['Line']}, {s['Flow']} flow, Tp {s['TrackingPeriod']:g} s"
-        if not s["Reached"]:
-            unnavigable.append(f"{where}: the sphere did not reach the target ({s['EndReason']})")
-        elif s["WallContacts"]:
-            unnavigable.append(f"{where}: reached, but the sphere touched the wall ({s['WallContacts']} time "
-                               "steps in contact)")
-        if s[f"Compliant{mode}"] != "yes":
-            unsafe.append(f"{where}: dB/dt exceeds the IEC {mode} limit "
-                          f"(margin {s[f'WorstMargin{mode}']:.1f} T/s)")
-    predicted = [r for r in screened if r["ScannerProfile"] == profile and not r["Simulated"]]
-    for r in predicted:
-        if r["Screen"].startswith("predicted not clean"):
-            unnavigable.append(f"line {r['Line']}, {r['Flow']} flow, Tp {r['TrackingPeriod']:g} s: predicted not "
-                               f"to arrive cleanly (probability {r['CleanArrivalProbability']:.2f}, limited most by "
-                               f"{r['LimitedMostBy']}; not simulated)")
-    if predicted:
-        notes.append(f"{len(predicted)} scenario(s) answered by the Navigation Predictor alone: not simulated, "
-                     "their dB/dt not checked")
-    return {"navigable": not unnavigable, "safe": not unsafe, "iec_mode": mode, "reasons": unnavigable + unsafe,
-            "notes": notes}
-
-
 def plot_requirements(folder, index, line, profiles):
     """required-gradient.png: the per-axis gradient the line needs along its length, beside each
     profile's limit and the simulator's confirmed requirement."""
@@ -951,7 +946,7 @@ def run(options, folder):
     from paraview import servermanager
     from mrnav import figures
 
-    steps = 11 if options.screen else 10
+    steps = 12 if options.screen else 11
     profiles = options.scanner_profiles
     path, data, surface, radius_name = plan_path(options, steps)
     progress(5, steps, "writing path.vtp, centerline-geometry.csv and curvature.png")
@@ -999,6 +994,21 @@ def run(options, folder):
                                          waveforms, options.safety_mode, path_index=index)
             scenarios += [dict(zip(["Line", "ScannerProfile"] + figures.SUMMARY_COLUMNS, [index, profile] + row))
                           for row in rows]
+    step += 1
+    progress(step, steps, f"the verdict as a probability: each of the {len(scenarios)} scenarios {options.runs} times "
+                          "over the procedure's uncertainty")
+    lumen = options.uncertainty["lumen_radius_voxels"] * options.voxel_mm
+    for index in range(len(lines)):
+        for profile in profiles:
+            mine = [s for s in scenarios if (s["Line"], s["ScannerProfile"]) == (index, profile)]
+            if not mine:
+                continue
+            flows = [f for f in pipeline.FLOWS if any(s["Flow"] == f for s in mine)]
+            periods = sorted({s["TrackingPeriod"] for s in mine})
+            drawn = verdict.ensemble(path, index, profile, study_config(options), flows, periods,
+                                     options.uncertainty, lumen)
+            for s in mine:
+                s.update(drawn[(s["Flow"], s["TrackingPeriod"])])
     if options.screen:
         compare_screen(screened, scenarios)
         plot_screening(folder, screened)
@@ -1009,11 +1019,14 @@ def run(options, folder):
     show_state(folder, path, surface, options, len(lines))
 
     progress(step + 2, steps, "writing study.json")
-    answers = {p: verdict(lines, scenarios, options.safety_mode, p, screened) for p in profiles}
-    good = [p for p in profiles if answers[p]["navigable"] and answers[p]["safe"]]
+    answers = {p: verdict.verdict(lines, scenarios, options.safety_mode, p, options.probability_level, screened)
+               for p in profiles}
+    good = [p for p in profiles if answers[p]["navigable"] is True and answers[p]["safe"]]
     outcome = {"navigable_and_safe_on": good, "profiles": answers,
-               "exit_status": "0 when navigable and safe on at least one profile, else 1",
-               "reasons": [f"{p}: {r}" for p in profiles for r in answers[p]["reasons"]]}
+               "uncertain_on": [p for p in profiles if answers[p]["navigable"] == "uncertain"],
+               "exit_status": "0 when navigable (at the probability level) and safe on at least one profile, else 1",
+               "reasons": [f"{p}: {r}" for p in profiles for r in answers[p]["reasons"]],
+               "undecided": [f"{p}: {r}" for p in profiles for r in answers[p]["undecided"]]}
     study = {
         "inputs": {"image": options.image and os.path.abspath(options.image),
                    "centerline": options.centerline and os.path.abspath(options.centerline),
@@ -1027,6 +1040,10 @@ def run(options, folder):
                    "smoothing_iterations": options.smoothing_iterations, "radius_array": radius_name,
                    "scales": list(options.scales) or "auto", "threshold": options.threshold or "otsu",
                    "grow_to_edge": options.grow_to_edge, "maximum_growth_mm": options.maximum_growth,
+                   "runs": options.runs, "probability_level": options.probability_level,
+                   "flow_scale": options.flow_scale, "mean_flow_rate_ml_per_s": study_config(options).mean_flow_rate,
+                   "ensemble_seed": options.ensemble_seed, "uncertainty": options.uncertainty,
+                   "lumen_radius_uncertainty_mm": lumen,
                    "segmentation_used": getattr(options, "segmentation_used", None)},
         "software": {"mrnav": VERSION, "paraview": servermanager.vtkSMProxyManager.GetParaViewSourceVersion(),
                      "plugin": mrnav.plugin_path(),
@@ -1075,10 +1092,13 @@ def main(argv=None):
         return FAILED
     print(f"Study written to {output}")
     for profile, answer in outcome["profiles"].items():
-        print(f"{profile}: navigable {'yes' if answer['navigable'] else 'no'}; safe ({answer['iec_mode']} mode): "
-              f"{'yes' if answer['safe'] else 'no'}")
+        navigable = {True: "yes", False: "no"}.get(answer["navigable"], "uncertain")
+        print(f"{profile}: navigable {navigable} (clean-arrival probability at least {answer['probability_level']:g}, "
+              f"95 % confidence); safe ({answer['iec_mode']} mode): {'yes' if answer['safe'] else 'no'}")
         for reason in answer["reasons"] + answer["notes"]:
             print(f"  - {reason}")
+        for case in answer["undecided"]:
+            print(f"  ? {case}")
     return NAVIGABLE_AND_SAFE if outcome["navigable_and_safe_on"] else NOT_NAVIGABLE_OR_UNSAFE
 
 

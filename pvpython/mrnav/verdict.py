@@ -1,0 +1,186 @@
+"""The study's verdict: each scenario (line x flow x Tp x scanner profile) as a probability.
+
+One run of a system this sensitive is not a verdict: a systole's timing, the patient's flow and
+heart rate, the sphere's tolerance and the lumen's half voxel each move it. So every scenario
+that is simulated is also run `runs` times over what a procedure does not control (the Ensemble
+Study's Uncertainty mode: mean flow, heart rate and magnetisation within their fractions, the
+lumen radius within half a voxel, the release phase over the cycle, a new tracking-noise
+sequence each run), and its clean-arrival probability (reached, no time step in contact with the
+wall) comes with its Wilson 95 % interval. A line is navigable on a profile when the interval's
+lower bound is at least the probability level of every one of its scenarios, not navigable when
+an upper bound is below one half (or the Navigability Map says it cannot be done), and
+"uncertain" in between, with what it would take to decide.
+"""
+import math
+
+Z95 = 1.959963984540054  # the two-sided 95 % normal quantile of the Wilson interval
+NOT_NAVIGABLE_BELOW = 0.5  # an upper bound below this: more likely lost than not
+ENSEMBLE_BUDGET = 100000  # runs per line and profile: the Ensemble Study's MaximumEnsembleRuns
+
+
+def wilson_low(clean, runs, z=Z95):
+    """The lower bound of the Wilson score interval (the Ensemble Study's own, WilsonInterval)."""
+    p, z2 = clean / runs, z * z
+    centre = (p + z2 / (2 * runs)) / (1 + z2 / runs)
+    return max(0.0, centre - z / (1 + z2 / runs) * math.sqrt(p * (1 - p) / runs + z2 / (4 * runs * runs)))
+
+
+def runs_to_decide(probability, level, most=100000):
+    """How many runs would lift the lower bound to `level` if the clean share stayed `probability`;
+    None when it cannot (a share at or below the level never passes it)."""
+    if probability <= level:
+        return None
+    runs = 1
+    while runs <= most and wilson_low(probability * runs, runs) < level:
+        runs *= 2
+    low, high = runs // 2, runs
+    while high - low > 1:
+        middle = (low + high) // 2
+        (low, high) = (middle, high) if wilson_low(probability * middle, middle) < level else (low, middle)
+    return high if high <= most else None
+
+
+def ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_radius):
+    """Line `index` on `profile` under every flow x Tp given, `config.runs` times each over the
+    procedure's uncertainty: {(flow, tp): {runs, clean, wall_contact, not_reached,
+    clean_probability, clean_interval}}. The runs are split over the server's MPI processes."""
+    import mrnav
+    from paraview import simple
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    proxy = simple.EnsembleStudy(
+        Path=path, PathIndex=index, Flows=list(flows), TrackingPeriods=list(periods), MeanFlowRate=config.mean_flow_rate,
+        MaxTime=config.waveform_duration, SphereRadius=config.sphere_radius, Gravity=list(config.gravity),
+        SafetyMode=config.safety_mode, ScannerProfile=profile, TrackingNoise=uncertainty["tracking_noise_mm"],
+        SamplingMode="Uncertainty", NumberOfSamples=config.runs, RandomSeed=config.ensemble_seed,
+        MeanFlowUncertainty=uncertainty["mean_flow"], HeartRateUncertainty=uncertainty["heart_rate"],
+        MagnetizationUncertainty=uncertainty["magnetization"], LumenRadiusUncertainty=lumen_radius,
+        ReleasePhaseUncertainty=int(uncertainty["release_phase"]))
+    mrnav.update_or_raise(proxy, f"the uncertainty ensemble of line {index} on {profile}")
+    summary = simple.servermanager.Fetch(proxy, idx=1)
+    simple.Delete(proxy)
+    column = {name: vtk_to_numpy(summary.GetColumnByName(name)) for name in
+              ("TrackingPeriod", "Runs", "Clean", "WallContact", "NotReached", "CleanProbability", "CleanIntervalLow",
+               "CleanIntervalHigh")}
+    names = summary.GetColumnByName("Flow")
+    result = {}
+    for row in range(summary.GetNumberOfRows()):
+        c = {name: float(values[row]) for name, values in column.items()}
+        result[(names.GetValue(row), c["TrackingPeriod"])] = {
+            "runs": int(c["Runs"]), "clean": int(c["Clean"]), "wall_contact": int(c["WallContact"]),
+            "not_reached": int(c["NotReached"]), "clean_probability": c["CleanProbability"],
+            "clean_interval": [c["CleanIntervalLow"], c["CleanIntervalHigh"]]}
+    return result
+
+
+def _where(s):
+    return f"line {s['Line']}, {s['Flow']} flow, Tp {s['TrackingPeriod']:g} s"
+
+
+def _map_reasons(index, nav):
+    """What the Navigability Map rules out, whatever the simulations say."""
+    reasons = []
+    if not nav["Fits"]:
+        reasons.append(f"line {index}: the sphere does not fit through the corridor everywhere")
+    if not nav["CanLevitate"]:
+        reasons.append(f"line {index}: the gradients cannot hold the sphere against gravity")
+    elif not nav["Navigable"]:
+        fraction = nav["RequiredFlowFraction"]
+        flow = (f"or the flow cut to {100 * fraction:.0f} % upstream" if fraction > 0 else
+                "and no cut of the flow suffices")
+        reasons.append(f"line {index}: {nav['NonNavigableLength']:.1f} mm need more than the maximum "
+                       f"gradient (worst margin {nav['WorstMargin']:.1f} mT/m at {nav['WorstAbscissa']:.1f} mm); "
+                       f"it would take {nav['RequiredMaxGradient']:.0f} mT/m per axis, {flow}")
+    return reasons
+
+
+def _combined(answers):
+    """True when every answer is, False when any is, else "uncertain"."""
+    return False if False in answers else True if all(a is True for a in answers) else "uncertain"
+
+
+def verdict(lines, scenarios, safety_mode, profile, level, screened=()):
+    """On one scanner profile: per line `navigable` (True, False or "uncertain") from the map and its
+    scenarios' clean-arrival intervals (the screened scenarios that were not simulated: as the
+    Navigation Predictor says), the profile's own the same over its lines; safe when every
+    simulated scenario's nominal run keeps within the IEC mode asked for (normal mode when the ramps
+    are not planned). `reasons` say why a line is not navigable or a run not safe; `undecided`
+    what it would take to decide an uncertain scenario."""
+    unnavigable, unsafe, undecided, notes, per_line = [], [], [], [], []
+    mode = "FirstLevel" if safety_mode == "FirstLevel" else "Normal"
+    for index, line in enumerate(lines):
+        hard = _map_reasons(index, line["navigability"][profile])
+        answers = [False] if hard else []
+        unnavigable += hard
+        for s in (s for s in scenarios if s["ScannerProfile"] == profile and s["Line"] == index):
+            p, (low, high), runs = s["clean_probability"], s["clean_interval"], s["runs"]
+            told = (f"{_where(s)}: clean in {s['clean']} of {runs} runs over the procedure's uncertainty "
+                    f"(p = {p:.2f}, 95 % interval {low:.2f}-{high:.2f}; {s['wall_contact']} touched the wall, "
+                    f"{s['not_reached']} did not arrive)")
+            if high < NOT_NAVIGABLE_BELOW:
+                answers.append(False)
+                unnavigable.append(told)
+            elif low >= level:
+                answers.append(True)
+            else:
+                answers.append("uncertain")
+                more = runs_to_decide(p, level)
+                undecided.append(told + (f": about {more} runs would decide it if the share holds" if more else
+                                         f": its share is not above {level:g}, so more runs will not make it "
+                                         "navigable; a stronger gradient or a slower plan might"))
+        for r in (r for r in screened if r["ScannerProfile"] == profile and r["Line"] == index and not r["Simulated"]):
+            if r["Screen"].startswith("predicted not clean"):
+                answers.append(False)
+                unnavigable.append(f"line {index}, {r['Flow']} flow, Tp {r['TrackingPeriod']:g} s: predicted not "
+                                   f"to arrive cleanly (probability {r['CleanArrivalProbability']:.2f}, limited most "
+                                   f"by {r['LimitedMostBy']}; not simulated)")
+        per_line.append(_combined(answers))
+    for s in (s for s in scenarios if s["ScannerProfile"] == profile):
+        if s[f"Compliant{mode}"] != "yes":
+            unsafe.append(f"{_where(s)}: dB/dt exceeds the IEC {mode} limit (margin {s[f'WorstMargin{mode}']:.1f} T/s)")
+    predicted = [r for r in screened if r["ScannerProfile"] == profile and not r["Simulated"]]
+    if predicted:
+        notes.append(f"{len(predicted)} scenario(s) answered by the Navigation Predictor alone: not simulated, "
+                     "their dB/dt not checked")
+    return {"navigable": _combined(per_line), "lines_navigable": per_line, "safe": not unsafe, "iec_mode": mode,
+            "probability_level": level, "reasons": unnavigable + unsafe, "undecided": undecided, "notes": notes}
+
+
+UNCERTAINTY = {  # the procedure's uncertainty the ensemble draws from (study file: "uncertainty")
+    "mean_flow": 0.15,          # fraction of the mean flow, +-
+    "heart_rate": 0.10,         # fraction of the heart rate, +-
+    "magnetization": 0.05,      # fraction of the sphere's magnetisation, +-
+    "lumen_radius_voxels": 0.5,  # +- this many of the image's mean voxel (0 for a centerline: no voxel)
+    "release_phase": True,      # the release phase over the whole cardiac cycle
+    "tracking_noise_mm": 0.2,   # standard deviation per axis of the tracked position
+}
+
+
+def check_uncertainty(uncertainty, config):
+    """One sentence for a range that is negative or would make a flow, rate or magnetisation zero,
+    a level outside (0, 1), too few runs, or an ensemble beyond the Ensemble Study's budget, as
+    ValueError (the study says it as its StudyError)."""
+    unknown = sorted(set(uncertainty) - set(UNCERTAINTY))
+    if unknown:
+        raise ValueError(f"the uncertainty has the unknown key {unknown[0]!r}; the keys are {', '.join(UNCERTAINTY)}.")
+    for key in ("mean_flow", "heart_rate", "magnetization"):
+        value = uncertainty[key]
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value < 1:
+            raise ValueError(f"the uncertainty {key} is {value!r}: give a fraction from 0 up to (not including) 1; "
+                             "at 1 or more a run's value would be zero or negative.")
+    for key in ("lumen_radius_voxels", "tracking_noise_mm"):
+        value = uncertainty[key]
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value < math.inf:
+            raise ValueError(f"the uncertainty {key} is {value!r}: give a finite number >= 0.")
+    if not isinstance(uncertainty["release_phase"], bool):
+        raise ValueError(f"the uncertainty release_phase is {uncertainty['release_phase']!r}: give true or false.")
+    if not 0 < config.probability_level < 1:
+        raise ValueError(f"--probability-level {config.probability_level:g} must be a probability strictly between "
+                         "0 and 1 (0.9: a clean arrival in at least nine procedures of ten).")
+    if not 1 <= config.runs:
+        raise ValueError(f"--runs {config.runs} must be at least 1 run per scenario (35 clean of 35 is the least "
+                         "that shows 0.9).")
+    total = config.runs * len(config.flows) * len(config.tracking_periods)
+    if total > ENSEMBLE_BUDGET:
+        raise ValueError(f"--runs {config.runs} asks for {total} runs per line and profile, more than the budget "
+                         f"of {ENSEMBLE_BUDGET}; give fewer runs, flows or tracking periods.")
+
