@@ -36,7 +36,9 @@ it (or, with --force, the earlier study's own files replaced), anything else is 
 mrnav/output.py). Each line is answered per scanner profile (--scanner-profiles: Clinical, 40 mT/m;
 HighGradientInsert, 443 mT/m), with what it would take: the per-axis gradient (the Navigability
 Map's estimate, confirmed by simulating the hardest scenario at it and bisecting up to the
-strongest profile), the largest sphere, and the share of the flow an occlusion must leave. Exit
+strongest profile), the largest sphere, and the share of the flow an occlusion must leave. Each simulated scenario is also run over the procedure's uncertainty (mrnav.verdict), and a line
+is navigable when its clean-arrival probability's 95 % interval is at least --probability-level
+(0.9) in every scenario. Exit
 status: 0 navigable and safe on at least one profile, 1 on none (the reasons are in study.json
 and on stdout), 2 bad input (one sentence on stderr), 3 the study itself failed (its error on
 stderr).
