@@ -117,6 +117,10 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SamplingMode" value="2"/>
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" panel_visibility="advanced" label="Number Of Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Threads that run the scenarios side by side; 0: every core on one process, one per process under MPI (the processes share the cores). The table is the same for any number.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Scenarios">
         <Property name="Flows"/>
         <Property name="HeartRates"/>

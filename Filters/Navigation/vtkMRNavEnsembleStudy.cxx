@@ -18,9 +18,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <string>
+#include <thread>
 
 vtkStandardNewMacro(vtkMRNavEnsembleStudy);
 vtkCxxSetObjectMacro(vtkMRNavEnsembleStudy, Controller, vtkMultiProcessController);
@@ -102,6 +105,16 @@ void vtkMRNavEnsembleStudy::AddMaxGradient(double g)
 void vtkMRNavEnsembleStudy::RemoveAllMaxGradients()
 {
   Clear(this, this->MaxGradients);
+}
+
+int vtkMRNavEnsembleStudy::ThreadsToUse(int processes) const
+{
+  if (this->NumberOfThreads > 0)
+  {
+    return this->NumberOfThreads;
+  }
+  // One process: every core. Under MPI the processes already share the cores out.
+  return processes > 1 ? 1 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
 double vtkMRNavEnsembleStudy::FlowDuration() const
@@ -232,36 +245,58 @@ int vtkMRNavEnsembleStudy::RequestData(
   const std::size_t n = scenarios.size();
   std::vector<double> mine(n * width, 0.0), all(n * width, 0.0);
   std::string failure; // this process's first failed run, with its scenario
-  std::size_t done = 0;
+  std::mutex failing;
   const std::size_t share = (n + processes - 1 - rank) / processes;
-  for (std::size_t i = rank; i < n; i += processes)
+  std::atomic<std::size_t> next{ 0 }, done{ 0 };
+  // Each thread takes this process's next scenario: the runs are independent and deterministic,
+  // so the rows do not depend on which thread ran them. Only the calling thread reports progress.
+  auto work = [&](bool reports)
   {
-    if (this->GetAbortExecute()) // ParaView's abort: skip the rest, but reach the reduction
+    for (std::size_t k = next++; k < share; k = next++)
     {
-      mine[i * width + width - 1] = 1.0;
-      if (failure.empty())
+      const std::size_t i = rank + k * processes;
+      std::string failed;
+      if (this->GetAbortExecute()) // ParaView's abort: skip the rest, but reach the reduction
       {
-        failure = "aborted after " + std::to_string(done) + " of this process's " + std::to_string(share) +
+        failed = "aborted after " + std::to_string(done) + " of this process's " + std::to_string(share) +
           " scenarios; the table is empty";
       }
-      continue;
-    }
-    try
-    {
-      const auto values =
-        mrnav::RunScenario(*path, scenarios[i], base, *flowTable, this->MeanFlowRate, this->FlowDuration())
-          .Values();
-      std::copy(values.begin(), values.end(), mine.begin() + i * width);
-    }
-    catch (const std::exception& e)
-    {
-      mine[i * width + width - 1] = 1.0;
-      if (failure.empty())
+      else
       {
-        failure = "scenario " + std::to_string(i) + " failed: " + e.what();
+        try
+        {
+          const auto values = mrnav::RunScenario(
+            *path, scenarios[i], base, *flowTable, this->MeanFlowRate, this->FlowDuration())
+                                .Values();
+          std::copy(values.begin(), values.end(), mine.begin() + i * width);
+        }
+        catch (const std::exception& e)
+        {
+          failed = "scenario " + std::to_string(i) + " failed: " + e.what();
+        }
+      }
+      if (!failed.empty())
+      {
+        mine[i * width + width - 1] = 1.0;
+        const std::lock_guard<std::mutex> lock(failing);
+        failure = failure.empty() ? failed : failure;
+      }
+      ++done;
+      if (reports)
+      {
+        this->UpdateProgress(static_cast<double>(done) / std::max<std::size_t>(share, 1));
       }
     }
-    this->UpdateProgress(static_cast<double>(++done) / std::max<std::size_t>(share, 1));
+  };
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < this->ThreadsToUse(processes); ++t)
+  {
+    helpers.emplace_back(work, false);
+  }
+  work(true);
+  for (std::thread& helper : helpers)
+  {
+    helper.join();
   }
   if (processes > 1)
   {

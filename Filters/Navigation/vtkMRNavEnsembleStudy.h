@@ -16,6 +16,7 @@
  * combination's clean-arrival probability (reached, no time step in contact with the wall) with
  * its Wilson 95 % interval.
  *
+ * On one process the runs are spread over NumberOfThreads threads (every core by default).
  * In parallel (pvbatch or pvserver under MPI) every process reads the whole path, runs every
  * size-th scenario, and the rows are summed across processes; the table is the same for any
  * number of processes, and process 0 outputs it (the others an empty table, so that ParaView's
@@ -89,6 +90,13 @@ public:
   ///@}
 
   ///@{
+  /// Threads that run this process's scenarios side by side; 0 (the default): every core on a
+  /// single process, one per process under MPI. The table is the same for any number.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
   /// The processes to split the runs over (default: the global controller; none: this process).
   void SetController(vtkMultiProcessController* controller);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
@@ -102,6 +110,7 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   double FlowDuration() const;
+  int ThreadsToUse(int processes) const;
 
   std::vector<int> Flows{ 0, 1, 2 };
   std::vector<double> HeartRates{ 0.0 }, TrackingPeriods{ 0.1, 0.2 };
@@ -111,6 +120,7 @@ protected:
   double MeanFlowUncertainty = 0.15, HeartRateUncertainty = 0.10, MagnetizationUncertainty = 0.05;
   double LumenRadiusUncertainty = 0.0;
   bool ReleasePhaseUncertainty = true;
+  int NumberOfThreads = 0;
   vtkMultiProcessController* Controller = nullptr;
 
 private:

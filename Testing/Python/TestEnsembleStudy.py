@@ -3,7 +3,11 @@ times 2 noise seeds and 2 maximum gradients (24 runs). Five rows across the thre
 both periods equal what the MRbot Navigation Simulator and the DbDt Calculator give for that scenario alone;
 the grid is in its documented order; the Random mode draws distinct rows of the grid,
 reproducibly; an empty axis, a heart rate out of range, the Flow input asked for but absent, and
-a negative tracking period each give one error, before any run, and an empty table. Writes
+a negative tracking period each give one error, before any run, and an empty table; one thread
+gives the table every core gives; the Uncertainty mode's Summary counts its runs' classes with
+the Wilson interval around the share, its draws within their ranges and common to the
+combinations, a lumen narrowed past the sphere ends DoesNotFit, and a negative range is one
+error. Writes
 Temporary/ensemble-1.csv for the two-process test."""
 import mrnav
 import mrnav_ensemble as ensemble_setup
@@ -64,5 +68,40 @@ for settings, fragment in ((dict(TrackingPeriods=[]), "TrackingPeriods is empty"
     table_bad, errors = mrnav.update(simple.EnsembleStudy(Path=path, **settings))
     mt.check(table_bad.GetNumberOfRows() == 0 and len(errors) == 1 and fragment in errors[0],
              f"{settings}: one error with '{fragment}' and an empty table ({errors})")
+# The runs spread over threads (the default: every core) give the table one thread gives.
+single = simple.servermanager.Fetch(simple.EnsembleStudy(Path=path, NumberOfThreads=1, **ensemble_setup.SETTINGS))
+mt.check(ensemble_setup.rows(single) == rows, "one thread gives the same table as every core")
+
+# The Uncertainty mode: each combination NumberOfSamples times; Summary counts the runs' classes,
+# with the Wilson interval around the share; a lumen narrowed past the sphere is not navigated.
+uncertain = simple.EnsembleStudy(Path=path, Flows=[0, 1], TrackingPeriods=[0.1], SamplingMode="Uncertainty",
+                                 NumberOfSamples=6, LumenRadiusUncertainty=0.3, Gravity=[0, 0, 0], TrackingNoise=0.2)
+runs_table = simple.servermanager.Fetch(uncertain)
+summary = simple.servermanager.Fetch(uncertain, idx=1)
+value = lambda t, name, i: t.GetColumnByName(name).GetValue(i)
+mt.check(runs_table.GetNumberOfRows() == 12 and summary.GetNumberOfRows() == 2, "2 combinations x 6 draws, 2 summary rows")
+for k in range(2):
+    mine = [i for i in range(12) if value(runs_table, "Nominal", i) == k]
+    clean = sum(value(runs_table, "Reached", i) == 1 and value(runs_table, "WallContacts", i) == 0 for i in mine)
+    p, low, high = (value(summary, n, k) for n in ("CleanProbability", "CleanIntervalLow", "CleanIntervalHigh"))
+    mt.check(len(mine) == 6 and value(summary, "Runs", k) == 6 and value(summary, "Clean", k) == clean and
+             abs(p - clean / 6) < 1e-12 and low <= p <= high and
+             value(summary, "Clean", k) + value(summary, "WallContact", k) + value(summary, "NotReached", k) == 6,
+             f"combination {k}: Summary counts its six runs ({clean} clean, interval {low:.3f}-{high:.3f})")
+offsets = [value(runs_table, "LumenRadiusOffset", i) for i in range(12)]
+flows = [value(runs_table, "MeanFlowRate", i) for i in range(12)]
+mt.check(all(abs(o) <= 0.3 for o in offsets) and all(0.85 <= f <= 1.15 for f in flows) and
+         offsets[:6] == offsets[6:], "the draws within their ranges, the same for both combinations")
+narrow = simple.servermanager.Fetch(simple.EnsembleStudy(Path=path, Flows=[0], TrackingPeriods=[0.1],
+                                                         SamplingMode="Uncertainty", NumberOfSamples=8,
+                                                         LumenRadiusUncertainty=50, Gravity=[0, 0, 0]))
+reasons = [value(narrow, "EndReason", i) for i in range(8)]
+mt.check("DoesNotFit" in reasons and all(value(narrow, "Reached", i) == 0 for i, r in enumerate(reasons)
+                                         if r == "DoesNotFit"),
+         f"a lumen narrowed past the sphere ends DoesNotFit, not clean ({reasons})")
+bad, errors = mrnav.update(simple.EnsembleStudy(Path=path, SamplingMode="Uncertainty", MeanFlowUncertainty=0.99,
+                                                HeartRateUncertainty=-0.1))
+mt.check(bad.GetNumberOfRows() == 0 and len(errors) == 1 and "HeartRateUncertainty" in errors[0],
+         f"a negative range: one error and an empty table ({errors})")
 ensemble_setup.write(table, "ensemble-1.csv")
 mt.finish()
