@@ -110,6 +110,13 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SamplingMode" value="2"/>
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="FirstSample" panel_visibility="advanced" label="First Sample" command="SetFirstSample" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Uncertainty mode: the draws start at this one of Random Seed's sequence (0: the first), so that an ensemble is extended by running its new draws alone; draws first to first + Number Of Samples - 1.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SamplingMode" value="2"/>
+        </Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="ReleasePhaseUncertainty" label="Release Phase Uncertainty" command="SetReleasePhaseUncertainty" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Uncertainty mode: the release phase drawn over the whole cardiac cycle (the heart's phase when the catheter lets go is not controlled); off keeps Release Phase.</Documentation>
@@ -138,6 +145,7 @@
         <Property name="MagnetizationUncertainty"/>
         <Property name="LumenRadiusUncertainty"/>
         <Property name="ReleasePhaseUncertainty"/>
+        <Property name="FirstSample"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="MRNav"/>

@@ -70,7 +70,7 @@ std::vector<Scenario> RandomScenarios(const ScenarioAxes& axes, std::size_t coun
 }
 
 std::vector<Scenario> UncertaintyEnsemble(const std::vector<Scenario>& nominal,
-  const ProcedureUncertainty& uncertainty, std::size_t draws, unsigned seed)
+  const ProcedureUncertainty& uncertainty, std::size_t draws, unsigned seed, std::size_t first)
 {
   const std::pair<const char*, double> fractions[] = { { "MeanFlowUncertainty", uncertainty.MeanFlow },
     { "HeartRateUncertainty", uncertainty.HeartRate },
@@ -105,10 +105,14 @@ std::vector<Scenario> UncertaintyEnsemble(const std::vector<Scenario>& nominal,
     double Flow, Rate, Magnetization, Radius, Phase;
     unsigned Noise;
   };
-  std::vector<Draw> drawn(draws);
-  for (std::size_t j = 0; j < draws; ++j) // drawn in a fixed order: the same seed, the same draws
+  if (first > MaximumEnsembleRuns)
   {
-    Draw& d = drawn[j];
+    throw std::invalid_argument("the ensemble's first draw " + std::to_string(first) +
+      " is beyond the budget of " + std::to_string(MaximumEnsembleRuns) + " runs.");
+  }
+  std::vector<Draw> drawn(first + draws);
+  for (Draw& d : drawn) // drawn in a fixed order: the same seed, the same draws
+  {
     d.Flow = 1.0 + uncertainty.MeanFlow * unit(random);
     d.Rate = 1.0 + uncertainty.HeartRate * unit(random);
     d.Magnetization = 1.0 + uncertainty.Magnetization * unit(random);
@@ -120,8 +124,9 @@ std::vector<Scenario> UncertaintyEnsemble(const std::vector<Scenario>& nominal,
   ensemble.reserve(nominal.size() * draws);
   for (std::size_t i = 0; i < nominal.size(); ++i)
   {
-    for (const Draw& d : drawn)
+    for (std::size_t j = first; j < drawn.size(); ++j)
     {
+      const Draw& d = drawn[j];
       Scenario s = nominal[i];
       s.Nominal = i;
       s.MeanFlowScale *= d.Flow;

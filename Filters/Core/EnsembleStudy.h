@@ -75,12 +75,14 @@ constexpr std::size_t MaximumEnsembleRuns = 100000;
 
 /// Each of `nominal` repeated `draws` times over `uncertainty`, drawn with `seed` (draw j is the
 /// same for every nominal scenario: common random numbers, so that scenarios compare without the
-/// draws' own scatter); the draws of scenario i follow each other, Nominal = i. Throws
+/// draws' own scatter); the draws of scenario i follow each other, Nominal = i. `first` skips the
+/// seed's first draws: these are draws first..first+draws-1 of the same sequence, so that an
+/// ensemble is extended by running only its new draws. Throws
 /// std::invalid_argument for a range that is negative, not finite, or (as a fraction) 1 or more,
 /// which would make a flow, a heart rate or a magnetisation zero or negative, for draws < 1, and
 /// for more than MaximumEnsembleRuns runs.
 std::vector<Scenario> UncertaintyEnsemble(const std::vector<Scenario>& nominal,
-  const ProcedureUncertainty& uncertainty, std::size_t draws, unsigned seed);
+  const ProcedureUncertainty& uncertainty, std::size_t draws, unsigned seed, std::size_t first = 0);
 
 /// A proportion with its Wilson score interval (Wilson 1927), which keeps inside [0, 1] and stays
 /// honest at 0 and n successes, where the normal approximation's interval has no width.

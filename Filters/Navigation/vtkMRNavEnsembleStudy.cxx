@@ -214,7 +214,8 @@ int vtkMRNavEnsembleStudy::RequestData(
       uncertainty.LumenRadius = this->LumenRadiusUncertainty * 1e-3;
       uncertainty.ReleasePhase = this->ReleasePhaseUncertainty;
       nominal = mrnav::ScenarioGrid(axes);
-      scenarios = mrnav::UncertaintyEnsemble(nominal, uncertainty, samples, seed);
+      scenarios = mrnav::UncertaintyEnsemble(
+        nominal, uncertainty, samples, seed, static_cast<std::size_t>(this->FirstSample));
     }
     else
     {

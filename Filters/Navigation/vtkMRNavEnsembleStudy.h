@@ -75,7 +75,8 @@ public:
   ///@{
   /// The Uncertainty mode's ranges, half-widths about the nominal: fractions of the mean flow
   /// (0.15), heart rate (0.10) and magnetisation (0.05), each in [0, 1); the lumen radius in mm
-  /// (0: exact); whether the release phase is drawn over the whole cycle (on).
+  /// (0: exact); whether the release phase is drawn over the whole cycle (on). FirstSample skips
+  /// the seed's first draws, so that an ensemble is extended by its new draws alone.
   vtkSetMacro(MeanFlowUncertainty, double);
   vtkGetMacro(MeanFlowUncertainty, double);
   vtkSetMacro(HeartRateUncertainty, double);
@@ -84,6 +85,8 @@ public:
   vtkGetMacro(MagnetizationUncertainty, double);
   vtkSetMacro(LumenRadiusUncertainty, double);
   vtkGetMacro(LumenRadiusUncertainty, double);
+  vtkSetClampMacro(FirstSample, int, 0, VTK_INT_MAX);
+  vtkGetMacro(FirstSample, int);
   vtkSetMacro(ReleasePhaseUncertainty, bool);
   vtkGetMacro(ReleasePhaseUncertainty, bool);
   vtkBooleanMacro(ReleasePhaseUncertainty, bool);
@@ -120,7 +123,7 @@ protected:
   double MeanFlowUncertainty = 0.15, HeartRateUncertainty = 0.10, MagnetizationUncertainty = 0.05;
   double LumenRadiusUncertainty = 0.0;
   bool ReleasePhaseUncertainty = true;
-  int NumberOfThreads = 0;
+  int NumberOfThreads = 0, FirstSample = 0;
   vtkMultiProcessController* Controller = nullptr;
 
 private:

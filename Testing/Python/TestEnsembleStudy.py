@@ -5,13 +5,14 @@ the grid is in its documented order; the Random mode draws distinct rows of the 
 reproducibly; an empty axis, a heart rate out of range, the Flow input asked for but absent, and
 a negative tracking period each give one error, before any run, and an empty table; one thread
 gives the table every core gives; the Uncertainty mode's Summary counts its runs' classes with
-the Wilson interval around the share, its draws within their ranges and common to the
+the Wilson interval around the share (the study's, mrnav.verdict.wilson, to 1e-12), its draws within their ranges and common to the
 combinations, a lumen narrowed past the sphere ends DoesNotFit, and a negative range is one
 error. Writes
 Temporary/ensemble-1.csv for the two-process test."""
 import mrnav
 import mrnav_ensemble as ensemble_setup
 import mrnav_testing as mt
+from mrnav import verdict
 
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
@@ -86,6 +87,7 @@ for k in range(2):
     p, low, high = (value(summary, n, k) for n in ("CleanProbability", "CleanIntervalLow", "CleanIntervalHigh"))
     mt.check(len(mine) == 6 and value(summary, "Runs", k) == 6 and value(summary, "Clean", k) == clean and
              abs(p - clean / 6) < 1e-12 and low <= p <= high and
+             max(abs(a - b) for a, b in zip(verdict.wilson(clean, 6), (low, high))) < 1e-12 and
              value(summary, "Clean", k) + value(summary, "WallContact", k) + value(summary, "NotReached", k) == 6,
              f"combination {k}: Summary counts its six runs ({clean} clean, interval {low:.3f}-{high:.3f})")
 offsets = [value(runs_table, "LumenRadiusOffset", i) for i in range(12)]

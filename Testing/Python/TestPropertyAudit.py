@@ -26,7 +26,7 @@ EXPERT = {
     "NavigationModel": "SafetyDistance GradientUpdatePeriod PropulsionDutyCycle TrackingLatency ReleasePhase "
                        "PredictionHorizon Kr Kp Ki Kd TimeStep StallTime",
     "MRbotNavigationSimulator": "NoiseSeed OutputEvery",
-    "EnsembleStudy": "NoiseSeeds RandomSeed NumberOfThreads",
+    "EnsembleStudy": "NoiseSeeds RandomSeed NumberOfThreads FirstSample",
     "CenterlinePCHIP": "SplineTolerance SmoothingIterations SmoothingFactor",
     "CenterlineExtraction": "CostPower",
     "CenterlineBranches": "SharedTolerance",

@@ -81,6 +81,15 @@ TEST(UncertaintyEnsemble, DrawsWithinTheRangesTheSameForEveryScenarioAndReproduc
   EXPECT_EQ(again[17].MeanFlowScale, drawn[17].MeanFlowScale);
   EXPECT_EQ(again[17].NoiseSeed, drawn[17].NoiseSeed);
   EXPECT_NE(other[17].MeanFlowScale, drawn[17].MeanFlowScale);
+  // Extended: draws 30-49 alone are the last 20 of the 50.
+  const std::vector<Scenario> later = UncertaintyEnsemble({ steady, normal }, u, 20, 3, 30);
+  ASSERT_EQ(later.size(), 40u);
+  for (std::size_t j = 0; j < 20; ++j)
+  {
+    EXPECT_EQ(later[j].MeanFlowScale, drawn[30 + j].MeanFlowScale);
+    EXPECT_EQ(later[20 + j].NoiseSeed, drawn[80 + j].NoiseSeed);
+    EXPECT_EQ(later[20 + j].Nominal, 1u);
+  }
   ProcedureUncertainty none{ 0.0, 0.0, 0.0, 0.0, false };
   for (const Scenario& s : UncertaintyEnsemble({ normal }, none, 5, 1))
   {

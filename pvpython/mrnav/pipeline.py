@@ -38,6 +38,7 @@ class StudyConfig:
     smoothing_iterations: int = 0            # Laplacian passes
     shown_flow: str = "Normal"               # the flow the 3-D view animates (when asked for)
     runs: int = 40                           # per scenario over the procedure's uncertainty (mrnav.verdict)
+    most_runs: int = 320                     # ... doubled while its interval straddles its answer, up to this
     probability_level: float = 0.9          # the clean-arrival probability a navigable line must show
     ensemble_seed: int = 1                   # the seed of the uncertainty's draws
 

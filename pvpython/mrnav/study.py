@@ -68,7 +68,7 @@ SCREEN_BAND, SCREEN_TOP = (0.1, 0.9), 2  # --screen: the borderline probabilitie
 CONFIG_OPTIONS = ("flows", "tracking_periods", "sphere_radius", "gravity", "safety_mode", "scanner_profiles",
                   "scales", "threshold", "grow_to_edge", "maximum_growth",
                   "step_length", "curvature_method", "smoothing_method", "spline_tolerance", "smoothing_iterations",
-                  "runs", "probability_level", "ensemble_seed")
+                  "runs", "most_runs", "probability_level", "ensemble_seed")
 
 
 class StudyError(Exception):
@@ -158,6 +158,9 @@ def parse_arguments(argv):
     probability.add_argument("--runs", type=int, metavar="N",
                              help=f"runs of each scenario over the procedure's uncertainty (default {d.runs}; "
                                   "35 clean of 35 is the least that shows 0.9)")
+    probability.add_argument("--most-runs", type=int, metavar="N",
+                             help=f"a scenario whose interval straddles its answer is run on, its runs doubled, up "
+                                  f"to N (default {d.most_runs})")
     probability.add_argument("--probability-level", type=float, metavar="P",
                              help=f"a line is navigable when the lower bound of its clean-arrival probability's "
                                   f"95 %% interval is at least P in every scenario (default {d.probability_level:g})")
@@ -299,7 +302,7 @@ STUDY_KEYS = {
     "scales": ("scales", lambda v, w: [] if v == "auto" else _list(v, w, _number)),
     "threshold": ("threshold", lambda v, w: 0.0 if v == "otsu" else _number(v, w)),
     "grow_to_edge": ("grow_to_edge", _flag), "maximum_growth": ("maximum_growth", _number),
-    "runs": ("runs", _count), "probability_level": ("probability_level", _number),
+    "runs": ("runs", _count), "most_runs": ("most_runs", _count), "probability_level": ("probability_level", _number),
     "flow_scale": ("flow_scale", _number), "ensemble_seed": ("ensemble_seed", _count),
     "uncertainty": ("uncertainty", _object),
 }
@@ -470,6 +473,7 @@ def check_inputs(options):
                          "and a flow of zero or less has no direction to plan against.")
     _number(options.probability_level, "--probability-level")
     _count(options.runs, "--runs")
+    _count(options.most_runs, "--most-runs")
     _count(options.ensemble_seed, "--ensemble-seed")
     try:
         verdict.check_uncertainty(options.uncertainty, study_config(options))
@@ -998,7 +1002,7 @@ def run(options, folder):
                           for row in rows]
     step += 1
     progress(step, steps, f"the verdict as a probability: each of the {len(scenarios)} scenarios {options.runs} times "
-                          "over the procedure's uncertainty")
+                          f"over the procedure's uncertainty (up to {options.most_runs} until decided)")
     lumen = options.uncertainty["lumen_radius_voxels"] * options.voxel_mm
     for index in range(len(lines)):
         for profile in profiles:
@@ -1011,6 +1015,7 @@ def run(options, folder):
                                      options.uncertainty, lumen)
             for s in mine:
                 s.update(drawn[(s["Flow"], s["TrackingPeriod"])])
+                verdict.decide(path, s, study_config(options), options.uncertainty, lumen)
     if options.screen:
         compare_screen(screened, scenarios)
         plot_screening(folder, screened)
@@ -1042,7 +1047,8 @@ def run(options, folder):
                    "smoothing_iterations": options.smoothing_iterations, "radius_array": radius_name,
                    "scales": list(options.scales) or "auto", "threshold": options.threshold or "otsu",
                    "grow_to_edge": options.grow_to_edge, "maximum_growth_mm": options.maximum_growth,
-                   "runs": options.runs, "probability_level": options.probability_level,
+                   "runs": options.runs, "most_runs": options.most_runs,
+                   "probability_level": options.probability_level,
                    "flow_scale": options.flow_scale, "mean_flow_rate_ml_per_s": study_config(options).mean_flow_rate,
                    "ensemble_seed": options.ensemble_seed, "uncertainty": options.uncertainty,
                    "lumen_radius_uncertainty_mm": lumen,

@@ -6,7 +6,8 @@ that is simulated is also run `runs` times over what a procedure does not contro
 Study's Uncertainty mode: mean flow, heart rate and magnetisation within their fractions, the
 lumen radius within half a voxel, the release phase over the cycle, a new tracking-noise
 sequence each run), and its clean-arrival probability (reached, no time step in contact with the
-wall) comes with its Wilson 95 % interval. A line is navigable on a profile when the interval's
+wall) comes with its Wilson 95 % interval; a scenario whose interval straddles its answer is run
+on, its draws doubled, until it is decided or has `most_runs`. A line is navigable on a profile when the interval's
 lower bound is at least the probability level of every one of its scenarios, not navigable when
 an upper bound is below one half (or the Navigability Map says it cannot be done), and
 "uncertain" in between, with what it would take to decide.
@@ -18,32 +19,50 @@ NOT_NAVIGABLE_BELOW = 0.5  # an upper bound below this: more likely lost than no
 ENSEMBLE_BUDGET = 100000  # runs per line and profile: the Ensemble Study's MaximumEnsembleRuns
 
 
-def wilson_low(clean, runs, z=Z95):
-    """The lower bound of the Wilson score interval (the Ensemble Study's own, WilsonInterval)."""
+def wilson(clean, runs, z=Z95):
+    """The Wilson score interval (low, high) of `clean` of `runs`: the Ensemble Study's own
+    (WilsonInterval), for counts merged over several of its ensembles."""
     p, z2 = clean / runs, z * z
     centre = (p + z2 / (2 * runs)) / (1 + z2 / runs)
-    return max(0.0, centre - z / (1 + z2 / runs) * math.sqrt(p * (1 - p) / runs + z2 / (4 * runs * runs)))
+    half = z / (1 + z2 / runs) * math.sqrt(p * (1 - p) / runs + z2 / (4 * runs * runs))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def wilson_low(clean, runs, z=Z95):
+    return wilson(clean, runs, z)[0]
+
+
+def decided(record, level):
+    """Whether a scenario's interval settles its answer: below one half, or at least the level."""
+    low, high = record["clean_interval"]
+    return high < NOT_NAVIGABLE_BELOW or low >= level
 
 
 def runs_to_decide(probability, level, most=100000):
-    """How many runs would lift the lower bound to `level` if the clean share stayed `probability`;
-    None when it cannot (a share at or below the level never passes it)."""
-    if probability <= level:
+    """How many runs would decide a scenario if its clean share stayed `probability`: lift the
+    interval's lower bound to `level` (a share above it) or bring its upper bound below one half
+    (a share below one half); None for a share in between, which more runs never decide."""
+    if probability > level:
+        settled = lambda runs: wilson(probability * runs, runs)[0] >= level
+    elif probability < NOT_NAVIGABLE_BELOW:
+        settled = lambda runs: wilson(probability * runs, runs)[1] < NOT_NAVIGABLE_BELOW
+    else:
         return None
     runs = 1
-    while runs <= most and wilson_low(probability * runs, runs) < level:
+    while runs <= most and not settled(runs):
         runs *= 2
     low, high = runs // 2, runs
     while high - low > 1:
         middle = (low + high) // 2
-        (low, high) = (middle, high) if wilson_low(probability * middle, middle) < level else (low, middle)
+        (low, high) = (low, middle) if settled(middle) else (middle, high)
     return high if high <= most else None
 
 
-def ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_radius):
-    """Line `index` on `profile` under every flow x Tp given, `config.runs` times each over the
-    procedure's uncertainty: {(flow, tp): {runs, clean, wall_contact, not_reached,
-    clean_probability, clean_interval}}. The runs are split over the server's MPI processes."""
+def ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_radius, first=0, runs=None):
+    """Line `index` on `profile` under every flow x Tp given, `runs` (config.runs) times each over
+    the procedure's uncertainty, from draw `first` of the seed's sequence: {(flow, tp): {runs,
+    clean, wall_contact, not_reached, clean_probability, clean_interval}}. The runs are spread over
+    the cores, and over the server's MPI processes."""
     import mrnav
     from paraview import simple
     from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -51,7 +70,8 @@ def ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_ra
         Path=path, PathIndex=index, Flows=list(flows), TrackingPeriods=list(periods), MeanFlowRate=config.mean_flow_rate,
         MaxTime=config.waveform_duration, SphereRadius=config.sphere_radius, Gravity=list(config.gravity),
         SafetyMode=config.safety_mode, ScannerProfile=profile, TrackingNoise=uncertainty["tracking_noise_mm"],
-        SamplingMode="Uncertainty", NumberOfSamples=config.runs, RandomSeed=config.ensemble_seed,
+        SamplingMode="Uncertainty", NumberOfSamples=runs or config.runs, FirstSample=first,
+        RandomSeed=config.ensemble_seed,
         MeanFlowUncertainty=uncertainty["mean_flow"], HeartRateUncertainty=uncertainty["heart_rate"],
         MagnetizationUncertainty=uncertainty["magnetization"], LumenRadiusUncertainty=lumen_radius,
         ReleasePhaseUncertainty=int(uncertainty["release_phase"]))
@@ -70,6 +90,20 @@ def ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_ra
             "not_reached": int(c["NotReached"]), "clean_probability": c["CleanProbability"],
             "clean_interval": [c["CleanIntervalLow"], c["CleanIntervalHigh"]]}
     return result
+
+
+def decide(path, record, config, uncertainty, lumen_radius):
+    """A scenario whose interval straddles its answer, run on (its draws doubled each time, the
+    earlier ones kept: the draws are one sequence) until it is decided or has config.most_runs."""
+    while not decided(record, config.probability_level) and record["runs"] < config.most_runs:
+        more = min(record["runs"], config.most_runs - record["runs"])
+        key = (record["Flow"], record["TrackingPeriod"])
+        extra = ensemble(path, record["Line"], record["ScannerProfile"], config, [key[0]], [key[1]], uncertainty,
+                         lumen_radius, first=record["runs"], runs=more)[key]
+        for count in ("runs", "clean", "wall_contact", "not_reached"):
+            record[count] += extra[count]
+        record["clean_probability"] = record["clean"] / record["runs"]
+        record["clean_interval"] = list(wilson(record["clean"], record["runs"]))
 
 
 def _where(s):
@@ -124,9 +158,10 @@ def verdict(lines, scenarios, safety_mode, profile, level, screened=()):
             else:
                 answers.append("uncertain")
                 more = runs_to_decide(p, level)
-                undecided.append(told + (f": about {more} runs would decide it if the share holds" if more else
-                                         f": its share is not above {level:g}, so more runs will not make it "
-                                         "navigable; a stronger gradient or a slower plan might"))
+                undecided.append(told + (
+                    f": about {more} runs in all would decide it, if its share holds" if more else
+                    f": its share lies between one half and {level:g}, which more runs never decide; a stronger "
+                    "gradient or a slower plan might make it navigable"))
         for r in (r for r in screened if r["ScannerProfile"] == profile and r["Line"] == index and not r["Simulated"]):
             if r["Screen"].startswith("predicted not clean"):
                 answers.append(False)
@@ -176,11 +211,11 @@ def check_uncertainty(uncertainty, config):
     if not 0 < config.probability_level < 1:
         raise ValueError(f"--probability-level {config.probability_level:g} must be a probability strictly between "
                          "0 and 1 (0.9: a clean arrival in at least nine procedures of ten).")
-    if not 1 <= config.runs:
+    if not 1 <= config.runs <= config.most_runs:
         raise ValueError(f"--runs {config.runs} must be at least 1 run per scenario (35 clean of 35 is the least "
-                         "that shows 0.9).")
-    total = config.runs * len(config.flows) * len(config.tracking_periods)
+                         f"that shows 0.9) and no more than --most-runs ({config.most_runs}).")
+    total = config.most_runs * len(config.flows) * len(config.tracking_periods)
     if total > ENSEMBLE_BUDGET:
-        raise ValueError(f"--runs {config.runs} asks for {total} runs per line and profile, more than the budget "
-                         f"of {ENSEMBLE_BUDGET}; give fewer runs, flows or tracking periods.")
+        raise ValueError(f"--most-runs {config.most_runs} allows {total} runs per line and profile, more than the "
+                         f"budget of {ENSEMBLE_BUDGET}; give fewer runs, flows or tracking periods.")
 
