@@ -282,6 +282,10 @@ int vtkMRNavEnsembleStudy::RequestData(
         const std::lock_guard<std::mutex> lock(failing);
         failure = failure.empty() ? failed : failure;
       }
+      if (this->GetAbortExecute())
+      {
+        continue; // no progress is reported once stopped
+      }
       ++done;
       if (reports)
       {

@@ -13,7 +13,7 @@ import sys
 import tempfile
 
 from fuzz_seed import fuzz_seed
-from mrnav import study
+from mrnav import options as study
 
 RUNS = int(sys.argv[1]) if len(sys.argv) > 1 else 100000
 # 5.2 to 5.6 % of the mutations were accepted (seeds 1 to 5, 2·10^4 runs each); the floor is about

@@ -6,7 +6,7 @@ import mrnav_testing as mt
 
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
-from mrnav import figures, pipeline, study  # noqa: E402
+from mrnav import figures, options as study_options, pipeline  # noqa: E402
 
 original = pipeline.DEFAULTS
 changed = original.with_options(gravity=(0.0, 0.0, -9.81), sphere_radius=0.25, step_length=0.2,
@@ -34,8 +34,8 @@ for config, what in ((original, "the study's defaults"), (changed, "one place's 
              f"{what}: the toolbar's flow waveform is the defaults' preset and duration")
     mt.check(run.GetDataInformation().GetNumberOfPoints() > 10, f"{what}: the toolbar's navigation ran")
     # mrnav.study's options.
-    options = study.parse_arguments(["--centerline", line])
-    mt.check(study.study_config(options) == config, f"{what}: mrnav.study's options are the defaults")
+    options = study_options.parse_arguments(["--centerline", line])
+    mt.check(study_options.study_config(options) == config, f"{what}: mrnav.study's options are the defaults")
     # The figures' scenarios.
     results, waveforms = figures.run_scenarios(path)
     expected = {(f, tp) for f in config.flows for tp in config.tracking_periods}

@@ -1,0 +1,209 @@
+"""The study's stages on the path, each a ParaView pipeline stage with its checks: the path from the
+image (or a centerline), its geometry per line and per branch, the Navigability Map per scanner
+profile and the simulator's confirmation of what a line would take."""
+import math
+import os
+
+import mrnav
+from mrnav import pipeline
+from mrnav.options import StudyError, study_config
+from mrnav.pictures import plot_curvature
+
+
+def progress(step, total, message):
+    print(f"[{step}/{total}] {message}", flush=True)
+
+
+def update(proxy, what):
+    """Updates a pipeline stage; a VTK error of the filter becomes the study's one sentence."""
+    try:
+        return mrnav.update_or_raise(proxy, what)
+    except mrnav.PipelineError as error:
+        raise StudyError(str(error))
+
+
+def check_point_in_image(image, extent, point, name):
+    """Whether `point` (mm) lies in the image of whole extent `extent` (the image's frame read from
+    `image`, which may be one server process's piece)."""
+    ijk = [0.0, 0.0, 0.0]
+    image.TransformPhysicalPointToContinuousIndex(point, ijk)
+    dims = [extent[2 * c + 1] - extent[2 * c] + 1 for c in range(3)]
+    if not all(extent[2 * c] - 0.5 <= ijk[c] <= extent[2 * c + 1] + 0.5 for c in range(3)):
+        origin = image.GetOrigin()
+        raise StudyError(f"the {name} ({', '.join(f'{v:g}' for v in point)}) mm lies outside the image "
+                         f"(voxel {', '.join(f'{v:.0f}' for v in ijk)} of {dims[0]} x {dims[1]} x {dims[2]}, origin "
+                         f"{', '.join(f'{v:g}' for v in origin)} mm); give it in the image's LPS frame.")
+
+
+def plan_path(options, steps):
+    """The stages up to the resampled path; returns the path proxy, its data, the vessel surface
+    (None from a centerline) and the name of the radius array."""
+    from paraview import simple
+    if options.centerline:
+        progress(1, steps, f"reading {options.centerline}")
+        centerline = simple.XMLPolyDataReader(registrationName="Centerline",
+                                              FileName=[os.path.abspath(options.centerline)])
+        update(centerline, f"cannot read {options.centerline}")
+        surface = None
+        options.voxel_mm = 0.0  # a centerline's lumen has no voxel to be uncertain by
+    else:
+        progress(1, steps, f"reading {options.image}")
+        reader = simple.MedicalImageReader(registrationName="Image", FileName=os.path.abspath(options.image))
+        image = update(reader, f"cannot read the image {options.image}")
+        options.voxel_mm = sum(image.GetSpacing()) / 3.0
+        extent = reader.GetDataInformation().GetExtent()  # the whole image's, on every server process
+        check_point_in_image(image, extent, options.start, "start point")
+        for k, target in enumerate(options.target):
+            check_point_in_image(image, extent, target, f"target {k + 1}")
+        progress(2, steps, "segmenting the vessel that holds the start point")
+        vessel = pipeline.segment(reader, options.start, study_config(options), name="Vessel")
+        field = update(vessel, "the segmentation of the start point's vessel").GetFieldData()
+        used = {n: field.GetArray(n).GetValue(0) for n in ("InputIsLabel", "SigmaMinimumUsed", "SigmaMaximumUsed",
+                                                           "NumberOfSigmaStepsUsed") if field.GetArray(n)}
+        options.segmentation_used = {"image_is_label": bool(used.get("InputIsLabel")),
+                                     "scales_mm": [used.get("SigmaMinimumUsed"), used.get("SigmaMaximumUsed")],
+                                     "scale_steps": int(used.get("NumberOfSigmaStepsUsed", 0))}
+        surface = simple.OutputPort(vessel, 1)
+        progress(3, steps, f"extracting the centerline from the start to {len(options.target)} target(s)"
+                 if options.target else "extracting the centerline from the start to every outlet")
+        centerline = pipeline.extract_centerline(vessel, options.start, options.target, name="Centerline")
+        update(centerline, "no path through the vessel")
+    progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
+    arrays = centerline.PointData.keys()
+    # the filters' own order (mrnavRadiusArray.h): Radius, else MaximumInscribedSphereRadius
+    radius_name = next((n for n in ("Radius", "MaximumInscribedSphereRadius") if n in arrays), "None")
+    path = pipeline.resample(centerline, study_config(options), radius_name, name="Path")
+    data = update(path, "the centerline cannot be resampled")
+    if data.GetNumberOfPoints() == 0:
+        raise StudyError("the centerline holds no usable line; check that it has polylines of two distinct points.")
+    return path, data, surface, radius_name
+
+
+def write_geometry(folder, data, radius_name):
+    """path.vtp, centerline-geometry.csv and curvature.png; returns per-line arrays."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    # Inline binary, not VTK's default appended data: Debian 12's expat security update (2.5.0-1+deb12u2,
+    # reparse deferral) breaks ParaView 5.11's reading of appended XML files (VTK issue 19258).
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(os.path.join(folder, "path.vtp"))
+    writer.SetInputData(data)
+    writer.SetDataModeToBinary()
+    if not writer.Write():
+        raise StudyError(f"could not write {writer.GetFileName()}; check the free space of the output folder.")
+    points = vtk_to_numpy(data.GetPoints().GetData())
+    point_data = data.GetPointData()
+
+    def column(name):
+        array = point_data.GetArray(name) if name else None
+        return vtk_to_numpy(array) if array is not None else None
+
+    abscissa, curvature, torsion, radius = (column(n) for n in ("Abscissa", "Curvature", "Torsion", radius_name))
+    offsets = vtk_to_numpy(data.GetLines().GetOffsetsArray())
+    connectivity = vtk_to_numpy(data.GetLines().GetConnectivityArray())
+    length = vtk_to_numpy(data.GetCellData().GetArray("Length"))
+    tortuosity = vtk_to_numpy(data.GetCellData().GetArray("Tortuosity"))
+    lines, table = [], []
+    for index in range(len(offsets) - 1):
+        ids = connectivity[offsets[index]:offsets[index + 1]]
+        line_radius = radius[ids] if radius is not None else [float("nan")] * len(ids)
+        lines.append({"abscissa": abscissa[ids], "curvature": curvature[ids], "radius": line_radius,
+                      "points": points[ids], "length_mm": float(length[index]),
+                      "tortuosity": float(tortuosity[index])})
+        for j, i in enumerate(ids):
+            table.append((index, abscissa[i], *points[i], line_radius[j], curvature[i], torsion[i]))
+    from mrnav.figures import write_csv
+    write_csv(os.path.join(folder, "centerline-geometry.csv"), ["Line", "Abscissa_mm", "X_mm", "Y_mm", "Z_mm",
+                                                               "Radius_mm", "Curvature_per_mm", "Torsion_per_mm"], table)
+    plot_curvature(os.path.join(folder, "curvature.png"), lines)
+    return lines
+
+
+def branch_geometry(path, radius_name):
+    """The path split at its bifurcations (Centerline Branches): per branch group, the lines
+    through it, whether it is a bifurcation, its length and its curvature and radius."""
+    from paraview import simple
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    import numpy as np
+    branches = simple.CenterlineBranches(registrationName="Branches", Input=path,
+                                         RadiusArrayName=radius_name)
+    data = update(branches, "the branches of the path")
+    cells = data.GetCellData()
+    group, line, blanked, length = (vtk_to_numpy(cells.GetArray(n)) for n in ("GroupIds", "CenterlineIds", "Blanking",
+                                                                           "Length"))
+    curvature = vtk_to_numpy(data.GetPointData().GetArray("Curvature"))
+    radius = data.GetPointData().GetArray(radius_name) if radius_name != "None" else None
+    radius = vtk_to_numpy(radius) if radius is not None else None
+    offsets = vtk_to_numpy(data.GetLines().GetOffsetsArray())
+    result = []
+    for g in np.unique(group):
+        tracts = np.flatnonzero(group == g)
+        first = tracts[line[tracts] == line[tracts].min()][0]  # the group along its first line
+        ids = np.arange(offsets[first], offsets[first + 1])
+        result.append({"group": int(g), "lines": sorted(int(v) for v in set(line[tracts])),
+                       "bifurcation": bool(blanked[first]), "length_mm": float(length[first]),
+                       "median_curvature_per_mm": float(np.median(curvature[ids])),
+                       "max_curvature_per_mm": float(curvature[ids].max()),
+                       "min_radius_mm": float(radius[ids].min()) if radius is not None else None})
+    return result
+
+
+def navigability(path, index, options, profile):
+    """The Navigability Map of a line on a scanner profile: its field data, whether the sphere fits,
+    and the required per-axis gradient along the line (for the figure)."""
+    from paraview import simple
+    from mrnav.figures import _field
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    proxy = simple.NavigabilityMap(registrationName=f"Navigability{index}-{profile}", Path=path, PathIndex=index,
+                                   SphereRadius=options.sphere_radius,
+                                   Gravity=list(options.gravity), ScannerProfile=profile)
+    data = update(proxy, f"the navigability map of line {index}")
+    result = {name: _field(data, name) for name in ("Navigable", "CanLevitate", "WorstMargin", "WorstAbscissa",
+                                                    "NonNavigableLength", "MaxGradient", "MaxSlewRate",
+                                                    "RequiredMaxGradient", "LargestSphereRadius",
+                                                    "RequiredFlowFraction")}
+    fits = data.GetPointData().GetArray("CorridorRadius")
+    result["Fits"] = int(fits is None or fits.GetRange()[0] > 0)
+    along = {name: vtk_to_numpy(data.GetPointData().GetArray(name)).tolist()
+             for name in ("Abscissa", "PointRequiredMaxGradient")}
+    if profile != options.scanner_profiles[0]:
+        simple.Delete(proxy)  # the first profile's maps stay, for the state's atlas view
+    return result, along
+
+
+def confirm_requirement(path, index, options, estimate, ceiling):
+    """The smallest per-axis gradient limit at which the simulator, in the hardest scenario, brings
+    the sphere to the target without touching the wall: from the map's estimate up to `ceiling`
+    (the strongest profile), by bisection on a log scale to 2 %. None when even the ceiling fails."""
+    from paraview import simple
+    from mrnav.figures import _column, _field
+    # The hardest scenario: the flow with the highest peak among those asked for, the longest Tp.
+    config = study_config(options)
+    waveforms = {flow: pipeline.waveform(flow, config) for flow in options.flows}
+    peaks = {flow: _column(simple.servermanager.Fetch(w), "FlowRate").max() for flow, w in waveforms.items()}
+    flow, tp = max(peaks, key=peaks.get), max(options.tracking_periods)
+    waveform = waveforms[flow]
+    runs = []
+
+    def clean(limit):
+        run = pipeline.navigate(path, waveform, config, tp, index, ScannerProfile="Custom", MaxGradient=[limit] * 3)
+        data = simple.servermanager.Fetch(run)
+        ok = bool(_field(data, "Reached")) and int(_field(data, "WallContacts")) == 0
+        simple.Delete(run)
+        runs.append({"max_gradient_mT_per_m": limit, "clean": ok})
+        return ok
+
+    found = None
+    if math.isfinite(estimate) and estimate <= ceiling:
+        if clean(estimate):
+            found = estimate
+        elif clean(ceiling):
+            low, high = estimate, ceiling
+            while high / low > 1.02:
+                middle = math.sqrt(low * high)
+                (low, high) = (low, middle) if clean(middle) else (middle, high)
+            found = high
+    for w in waveforms.values():
+        simple.Delete(w)
+    return {"flow": flow, "tracking_period_s": tp, "required_max_gradient_mT_per_m": found, "runs": runs}
+
