@@ -158,17 +158,18 @@ if run.returncode in (0, 1):
              f"with only --image and --start, both outlets are planned ({ends})")
 
 # The verdict as a probability: the phantom at 0.99 and 1.01 of its mean flow gives the same
-# answer per scanner profile and the same exit status (the draws are common to both).
+# answer per scanner profile and per line and the same exit status (the draws are common to both,
+# and a scenario whose interval straddles its answer is run on until it is decided).
 for scale in ("0.99", "1.01"):
     scaled_output = os.path.join(work, f"scaled-{scale}")
     scaled = study("--flow-scale", scale, "--output", scaled_output)
     with open(os.path.join(scaled_output, "study.json")) as stream:
         scaled_study = json.load(stream)
     mt.check_verdict(scaled_study, scaled.returncode)
-    answers = {p: a["navigable"] for p, a in scaled_study["verdict"]["profiles"].items()}
-    mt.check(answers == {p: a["navigable"] for p, a in verdict["profiles"].items()} and scaled.returncode == 1 and
-             scaled_study["inputs"]["mean_flow_rate_ml_per_s"] == float(scale),
-             f"--flow-scale {scale}: the same verdict per profile ({answers}), exit 1")
+    answers = {p: (a["navigable"], a["lines_navigable"]) for p, a in scaled_study["verdict"]["profiles"].items()}
+    mt.check(answers == {p: (a["navigable"], a["lines_navigable"]) for p, a in verdict["profiles"].items()} and
+             scaled.returncode == 1 and scaled_study["inputs"]["mean_flow_rate_ml_per_s"] == float(scale),
+             f"--flow-scale {scale}: the same verdict per profile and line ({answers}), exit 1")
     print(f"--flow-scale {scale}: " + "; ".join(f"{p} {a['navigable']} (lines {a['lines_navigable']})"
                                                   for p, a in scaled_study["verdict"]["profiles"].items()))
 
