@@ -218,28 +218,19 @@ def _list(value, what, item):
     return [item(v, what) for v in value]
 
 
-def _text(value, what):
-    if not isinstance(value, str) or not value:
-        raise StudyError(f"{what} must be a text, not {value!r}.")
-    return value
+def _typed(ok, description):
+    """A study-file reader that takes a value when `ok(value)`, else says what it must be."""
+    def read(value, what):
+        if not ok(value):
+            raise StudyError(f"{what} must be {description}, not {value!r}.")
+        return value
+    return read
 
 
-def _flag(value, what):
-    if not isinstance(value, bool):
-        raise StudyError(f"{what} must be true or false, not {value!r}.")
-    return value
-
-
-def _count(value, what):
-    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-        raise StudyError(f"{what} must be a whole number >= 0, not {value!r}.")
-    return value
-
-
-def _object(value, what):
-    if not isinstance(value, dict):
-        raise StudyError(f"{what} must be an object of named values, not {value!r}.")
-    return value
+_text = _typed(lambda v: isinstance(v, str) and bool(v), "a text")
+_flag = _typed(lambda v: isinstance(v, bool), "true or false")
+_count = _typed(lambda v: isinstance(v, int) and not isinstance(v, bool) and v >= 0, "a whole number >= 0")
+_object = _typed(lambda v: isinstance(v, dict), "an object of named values")
 
 
 # What a study file may hold: its key, the option it fills, and how its value is read.
