@@ -7,10 +7,10 @@ Study's Uncertainty mode: mean flow, heart rate and magnetisation within their f
 lumen radius within half a voxel, the release phase over the cycle, a new tracking-noise
 sequence each run), and its clean-arrival probability (reached, no time step in contact with the
 wall) comes with its Wilson 95 % interval; a scenario whose interval straddles its answer is run
-on, its draws doubled, until it is decided or has `most_runs`. A line is navigable on a profile when the interval's
-lower bound is at least the probability level of every one of its scenarios, not navigable when
-an upper bound is below one half (or the Navigability Map says it cannot be done), and
-"uncertain" in between, with what it would take to decide.
+on, its draws doubled, until it is decided or has `most_runs`. A line is navigable on a profile
+when the interval's lower bound is at least the probability level in every one of its scenarios,
+not navigable when an upper bound is below one half (or the Navigability Map says it cannot be
+done), and "uncertain" in between, with what it would take to decide.
 """
 import math
 
@@ -28,17 +28,13 @@ def wilson(clean, runs, z=Z95):
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
-def wilson_low(clean, runs, z=Z95):
-    return wilson(clean, runs, z)[0]
-
-
 def decided(record, level):
     """Whether a scenario's interval settles its answer: below one half, or at least the level."""
     low, high = record["clean_interval"]
     return high < NOT_NAVIGABLE_BELOW or low >= level
 
 
-def runs_to_decide(probability, level, most=100000):
+def runs_to_decide(probability, level, most=ENSEMBLE_BUDGET):
     """How many runs would decide a scenario if its clean share stayed `probability`: lift the
     interval's lower bound to `level` (a share above it) or bring its upper bound below one half
     (a share below one half); None for a share in between, which more runs never decide."""
