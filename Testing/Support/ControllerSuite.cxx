@@ -273,15 +273,16 @@ std::vector<SuiteCase> MakeCases(const std::vector<Geometry>& geometries, const 
   return cases;
 }
 
-SuiteRun Run(const SuiteCase& c, SuiteController controller)
+PeriodicFlow CaseFlow(const SuiteCase& c)
 {
-  const SuitePath geometry = MakePath(c.Shape, c.Seed);
-  const NavigationPath path = geometry.Path();
   const double heartRate = EffectiveHeartRate(c.Flow, 0.0); // the preset's own
-  const PeriodicFlow flow = c.Flow == FlowPreset::Steady
-    ? PeriodicFlow(c.MeanFlow)
-    : PeriodicFlow(
-        MakeFlowWaveform(c.Flow, heartRate, c.MeanFlow, PresetPeriod(c.Flow, heartRate, 1.0), 0.005));
+  return c.Flow == FlowPreset::Steady ? PeriodicFlow(c.MeanFlow)
+                                      : PeriodicFlow(MakeFlowWaveform(c.Flow, heartRate, c.MeanFlow,
+                                          PresetPeriod(c.Flow, heartRate, 1.0), 0.005));
+}
+
+NavigationOptions CaseOptions(const SuiteCase& c, SuiteController controller)
+{
   NavigationOptions o; // the seed's sphere and scanner, gravity off as in the seed
   o.Gravity = Vector3::Zero();
   if (c.SupineOnInsert)
@@ -296,6 +297,15 @@ SuiteRun Run(const SuiteCase& c, SuiteController controller)
   o.OutputEvery = 1000;
   o.Controller =
     controller == SuiteController::SeedPID ? ControllerMode::SeedPID : ControllerMode::Predictive;
+  return o;
+}
+
+SuiteRun Run(const SuiteCase& c, SuiteController controller)
+{
+  const SuitePath geometry = MakePath(c.Shape, c.Seed);
+  const NavigationPath path = geometry.Path();
+  const PeriodicFlow flow = CaseFlow(c);
+  const NavigationOptions o = CaseOptions(c, controller);
   NavigationResult r;
   if (controller == SuiteController::Feedforward)
   {

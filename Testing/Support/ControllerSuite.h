@@ -76,6 +76,10 @@ struct SuiteRun
   double PeakGradient = 0.0, PeakDbDt = 0.0;                  ///< T/m, T/s at 0.5 m
 };
 
+/// A case's flow and the simulator's options for it (what Run navigates with).
+PeriodicFlow CaseFlow(const SuiteCase& c);
+NavigationOptions CaseOptions(const SuiteCase& c, SuiteController controller);
+
 SuiteRun Run(const SuiteCase& c, SuiteController controller);
 
 } // namespace mrnav::suite

@@ -1,0 +1,134 @@
+// Does the Navigability Map agree with the simulator? On the controller suite (reserved seeds,
+// the default Predictive controller), each case's map verdict (the per-axis gradient it requires
+// within 90 % of the scanner's limit) against its clean-arrival probability over the procedure's
+// uncertainty (40 draws of ProcedureUncertainty's defaults, the lumen +-0.1 mm, doubled up to 320
+// while the interval straddles its answer, as the study runs it): navigable when the Wilson 95 %
+// lower bound is at least 0.9. Prints the confusion table per
+// family and tracking period, then in all, for the main cases (gravity off, the seed's scanner)
+// and the supine ones on the high-gradient insert, 0.2 mm of tracking noise in both.
+//
+//     BenchmarkVerdict [seed...]   (seeds 1001 1002 unless given)
+#include "ControllerSuite.h"
+#include "EnsembleStudy.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <thread>
+#include <tuple>
+
+int main(int argc, char** argv)
+{
+  using namespace mrnav;
+  using namespace mrnav::suite;
+  std::vector<unsigned> seeds;
+  for (int i = 1; i < argc; ++i)
+  {
+    seeds.push_back(static_cast<unsigned>(std::strtoul(argv[i], nullptr, 10)));
+  }
+  if (seeds.empty())
+  {
+    seeds = { 1001, 1002 };
+  }
+  std::vector<SuiteCase> cases = MakeCases(AllGeometries(), seeds,
+    { FlowPreset::Steady, FlowPreset::Normal, FlowPreset::Tachycardia }, { 0.1, 0.2 }, { 0.2e-3 });
+  const std::size_t main = cases.size();
+  for (SuiteCase c : std::vector<SuiteCase>(cases)) // the supine family on the insert, reported apart
+  {
+    c.SupineOnInsert = true;
+    cases.push_back(c);
+  }
+  constexpr std::size_t draws = 40, mostDraws = 320;
+  constexpr double margin = 0.9, level = 0.9;
+  ProcedureUncertainty uncertainty;
+  uncertainty.LumenRadius = 0.1e-3;
+  struct Answer
+  {
+    bool MapFeasible = false;
+    Proportion Clean;
+  };
+  std::vector<Answer> answers(cases.size());
+  std::atomic<std::size_t> next{ 0 };
+  auto work = [&]()
+  {
+    for (std::size_t k = next++; k < cases.size(); k = next++)
+    {
+      const SuiteCase& c = cases[k];
+      const NavigationPath path = MakePath(c.Shape, c.Seed).Path();
+      const PeriodicFlow flow = CaseFlow(c);
+      const NavigationOptions o = CaseOptions(c, SuiteController::Predictive);
+      answers[k].MapFeasible =
+        AssessRequirements(path, flow, o).RequiredMaxGradient <= margin * o.MaxGradient.minCoeff();
+      Scenario nominal;
+      nominal.Flow = c.Flow;
+      nominal.TrackingPeriod = c.TrackingPeriod;
+      // As the study decides: the draws doubled while the interval straddles its answer.
+      std::size_t clean = 0, runs = 0;
+      for (std::size_t more = draws; more > 0; more = std::min(runs, mostDraws - runs))
+      {
+        for (const Scenario& s : UncertaintyEnsemble({ nominal }, uncertainty, more, c.Seed, runs))
+        {
+          const ScenarioOutcome r = RunScenario(path, s, o, flow, c.MeanFlow, 1.0);
+          clean += r.Reached && r.WallContacts == 0.0;
+        }
+        runs += more;
+        answers[k].Clean = WilsonInterval(clean, runs);
+        if (answers[k].Clean.Low >= level || answers[k].Clean.High < 0.5)
+        {
+          break;
+        }
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned t = 1; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
+  {
+    threads.emplace_back(work);
+  }
+  work();
+  for (std::thread& t : threads)
+  {
+    t.join();
+  }
+  // (supine, family, Tp ms) -> {map feasible and navigable, feasible not navigable, infeasible
+  // navigable, infeasible not navigable, sum of the probabilities}; -1: all of them
+  std::map<std::tuple<int, int, int>, std::array<double, 5>> table;
+  for (std::size_t k = 0; k < cases.size(); ++k)
+  {
+    const bool navigable = answers[k].Clean.Low >= level;
+    const int cell = answers[k].MapFeasible ? (navigable ? 0 : 1) : (navigable ? 2 : 3);
+    const int supine = k >= main;
+    for (const auto key : { std::make_tuple(supine, static_cast<int>(cases[k].Shape),
+                              static_cast<int>(cases[k].TrackingPeriod * 1000 + 0.5)),
+           std::make_tuple(supine, -1, -1) })
+    {
+      table[key][cell] += 1.0;
+      table[key][4] += answers[k].Clean.Estimate;
+    }
+  }
+  std::printf(
+    "%d draws per case (doubled up to %d until decided), map feasible within %.0f %% of the limit, navigable "
+    "at a lower bound >= %.1f\n",
+    static_cast<int>(draws), static_cast<int>(mostDraws), 100 * margin, level);
+  std::printf("%-7s %-15s %4s %6s | %15s %14s %14s %13s | %s\n", "", "family", "Tp", "cases",
+    "map yes sim yes", "map yes sim no", "map no sim yes", "map no sim no", "mean p");
+  for (const auto& [key, t] : table)
+  {
+    const auto [supine, shape, tp] = key;
+    const double n = t[0] + t[1] + t[2] + t[3];
+    std::printf("%-7s %-15s %4s %6.0f | %15.0f %14.0f %14.0f %13.0f | %.3f\n", supine ? "supine" : "main",
+      shape < 0 ? "all" : GeometryName(static_cast<Geometry>(shape)),
+      tp < 0 ? "all" : std::to_string(tp).c_str(), n, t[0], t[1], t[2], t[3], t[4] / n);
+  }
+  for (int supine : { 0, 1 })
+  {
+    const auto& all = table[{ supine, -1, -1 }];
+    std::printf("verdict_map_agreement_%s %.3f\n", supine ? "supine" : "main",
+      (all[0] + all[3]) / (all[0] + all[1] + all[2] + all[3]));
+  }
+  return 0;
+}
