@@ -325,7 +325,13 @@ public:
       std::rotate(this->Plan.begin(), this->Plan.begin() + 1, this->Plan.end());
       this->Plan.back() = this->Plan[this->Horizon > 1 ? this->Horizon - 2 : 0];
     }
-    this->Optimise(t, reference);
+    for (int step = 0; step < this->Model.Options().PlanIterations; ++step)
+    {
+      if (this->Optimise(t, reference) < 1e-6) // T/m: the plan has converged
+      {
+        break;
+      }
+    }
     const Vector3 command = this->Plan.front();
 
     // Predict where this command takes the sphere by the next update, remembering the way.
@@ -509,8 +515,9 @@ private:
     return s;
   }
 
-  // One Gauss-Newton step of the box-constrained least squares on the plan.
-  void Optimise(double t, const std::vector<NavigationPath::Location>& reference)
+  // One Gauss-Newton step of the box-constrained least squares on the plan; returns how far it
+  // moved the plan (T/m, the largest change of any command).
+  double Optimise(double t, const std::vector<NavigationPath::Location>& reference)
   {
     const int H = this->Horizon, n = 3 * H, samples = H * SamplesPerPeriod;
     const Vector3& limit = this->Model.Options().MaxGradient;
@@ -549,10 +556,14 @@ private:
         break;
       }
     }
+    double moved = 0.0;
     for (int p = 0; p < H; ++p)
     {
-      this->Plan[p] = this->Clamp(this->Plan[p] + step.segment<3>(3 * p));
+      const Vector3 next = this->Clamp(this->Plan[p] + step.segment<3>(3 * p));
+      moved = std::max(moved, (next - this->Plan[p]).cwiseAbs().maxCoeff());
+      this->Plan[p] = next;
     }
+    return moved;
   }
 
   const NavigationPath& Path;

@@ -166,6 +166,7 @@ std::string UntrainedOptions(const NavigationOptions& o)
     { "GradientUpdatePeriod", same(o.GradientUpdatePeriod, d.GradientUpdatePeriod) },
     { "PropulsionDutyCycle", same(o.PropulsionDutyCycle, d.PropulsionDutyCycle) },
     { "PredictionHorizon", same(o.PredictionHorizon, d.PredictionHorizon) },
+    { "PlanIterations", o.PlanIterations == d.PlanIterations },
     { "DragModel", o.Drag == d.Drag },
     { "FlowProfile", o.Profile == d.Profile },
     { "FlowDirection", same(o.FlowDirection, d.FlowDirection) },

@@ -122,7 +122,11 @@ struct NavigationOptions
   double R0 = 1.0;           ///< s: (Rs - R_GC) / R0 is a speed
   double RGC = 0.3e-3;       ///< m: radius of the guide catheter releasing the sphere
   ControllerMode Controller = ControllerMode::Predictive;
-  double PredictionHorizon = 0.2;             ///< s, Predictive: whole update periods, at least one
+  double PredictionHorizon = 0.2; ///< s, Predictive: whole update periods, at least one
+  /// Predictive: Gauss-Newton steps on the plan per update, until it moves by under a
+  /// micro-tesla per metre (1: the default's one warm-started step; the controller benchmark's
+  /// oracle iterates to convergence).
+  int PlanIterations = 1;
   Vector3 ConstantGradient = Vector3::Zero(); ///< T/m, OpenLoop
   double Kr = 0.7, Kp = 2.0, Ki = 1.0, Kd = 0.01;
   double TimeStep = 1e-4;       ///< s

@@ -5,6 +5,8 @@ add_executable(BenchmarkNavigation BenchmarkNavigation.cxx)
 target_link_libraries(BenchmarkNavigation PRIVATE MRNavCore)
 add_executable(BenchmarkControllers BenchmarkControllers.cxx)
 target_link_libraries(BenchmarkControllers PRIVATE MRNavControllerSuite)
+add_executable(BenchmarkOracle BenchmarkOracle.cxx)
+target_link_libraries(BenchmarkOracle PRIVATE MRNavControllerSuite)
 add_executable(BenchmarkVerdict BenchmarkVerdict.cxx)
 target_link_libraries(BenchmarkVerdict PRIVATE MRNavControllerSuite)
 add_executable(BenchmarkPredictor BenchmarkPredictor.cxx)
@@ -23,7 +25,7 @@ target_include_directories(BenchmarkVesselness PRIVATE ../Support)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_custom_target(benchmark
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.py" "${CMAKE_BINARY_DIR}"
-  DEPENDS BenchmarkCenterlinePCHIP BenchmarkNavigation BenchmarkControllers BenchmarkVerdict BenchmarkPredictor BenchmarkDbDt
+  DEPENDS BenchmarkCenterlinePCHIP BenchmarkNavigation BenchmarkControllers BenchmarkOracle BenchmarkVerdict BenchmarkPredictor BenchmarkDbDt
     BenchmarkImaging
     BenchmarkSpreadSegmentation BenchmarkVesselness
   USES_TERMINAL)

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -95,6 +96,8 @@ const char* ControllerName(SuiteController c)
       return "Predictive";
     case SuiteController::SeedPID:
       return "SeedPID";
+    case SuiteController::Oracle:
+      return "Oracle";
     default:
       return "Feedforward";
   }
@@ -297,6 +300,13 @@ NavigationOptions CaseOptions(const SuiteCase& c, SuiteController controller)
   o.OutputEvery = 1000;
   o.Controller =
     controller == SuiteController::SeedPID ? ControllerMode::SeedPID : ControllerMode::Predictive;
+  if (controller == SuiteController::Oracle)
+  {
+    o.TrackingPeriod = o.GradientUpdatePeriod;
+    o.TrackingNoise = 0.0;
+    o.TrackingLatency = 0.0;
+    o.PlanIterations = 20;
+  }
   return o;
 }
 

@@ -62,7 +62,11 @@ enum class SuiteController
 {
   Predictive,
   SeedPID,
-  Feedforward ///< the baseline: hold the set-point velocity plus a pull to the axis against the flow
+  Feedforward, ///< the baseline: hold the set-point velocity plus a pull to the axis against the flow
+  /// A bound, not a controller: the Predictive plan with the sphere tracked at every update
+  /// without latency or noise and Gauss-Newton iterated to convergence (up to 20 steps per
+  /// update), at the default horizon (a whole cardiac cycle ahead did worse: BenchmarkOracle).
+  Oracle
 };
 const char* ControllerName(SuiteController c);
 
