@@ -4,9 +4,9 @@
 // main cases and the supine ones on the high-gradient insert. The oracle does not depend on the
 // tracking period or its noise, so it runs once per geometry, seed and flow; the default runs the
 // suite's grid (Tp 0.05-0.3 s, noise 0, 0.1 and 0.3 mm). Where the oracle fails too, the case is
-// beyond what the plan allows. With a horizon of a whole cardiac cycle the oracle held fewer cases
-// than the default (1092 against 1255 of 1296 on seeds 1001-1003): the plan's cost over a long
-// horizon trades the axis now for the path later, which one update period cannot undo.
+// beyond what the plan allows. With a horizon of a whole cardiac cycle the oracle held fewer runs
+// than the default (1212 against 1255 of 1296 on seeds 1001-1003): the plan's cost over a long
+// horizon trades the axis now for the path later.
 //
 //     BenchmarkOracle [seed...]   (seeds 1001 1002 1003 unless given)
 #include "ControllerSuite.h"
