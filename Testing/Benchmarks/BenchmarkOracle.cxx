@@ -13,26 +13,15 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
-#include <thread>
 #include <tuple>
 
 int main(int argc, char** argv)
 {
   using namespace mrnav;
   using namespace mrnav::suite;
-  std::vector<unsigned> seeds;
-  for (int i = 1; i < argc; ++i)
-  {
-    seeds.push_back(static_cast<unsigned>(std::strtoul(argv[i], nullptr, 10)));
-  }
-  if (seeds.empty())
-  {
-    seeds = { 1001, 1002, 1003 };
-  }
+  const std::vector<unsigned> seeds = SeedsFromArguments(argc, argv, 1, { 1001, 1002, 1003 });
   const std::vector<FlowPreset> flows = { FlowPreset::Steady, FlowPreset::Normal, FlowPreset::Tachycardia };
   std::vector<SuiteCase> oracleCases = MakeCases(AllGeometries(), seeds, flows, { 0.1 }, { 0.0 });
   std::vector<SuiteCase> cases =
@@ -46,11 +35,8 @@ int main(int argc, char** argv)
     }
   }
   std::vector<SuiteRun> oracle(oracleCases.size()), predictive(cases.size());
-  const std::size_t total = oracle.size() + predictive.size();
-  std::atomic<std::size_t> next{ 0 };
-  auto work = [&]()
-  {
-    for (std::size_t k = next++; k < total; k = next++)
+  ForEachOnEveryCore(oracle.size() + predictive.size(),
+    [&](std::size_t k)
     {
       if (k < oracle.size())
       {
@@ -60,18 +46,7 @@ int main(int argc, char** argv)
       {
         predictive[k - oracle.size()] = Run(cases[k - oracle.size()], SuiteController::Predictive);
       }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (unsigned t = 1; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
-  {
-    threads.emplace_back(work);
-  }
-  work();
-  for (std::thread& t : threads)
-  {
-    t.join();
-  }
+    });
   // The oracle's outcome per (supine, geometry, seed, flow); the tallies per (supine, geometry,
   // Tp ms): the oracle's clean runs, the default's, the default's losses where the oracle held,
   // and the cases either one holds (the best known).

@@ -13,27 +13,16 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <string>
-#include <thread>
 #include <tuple>
 
 int main(int argc, char** argv)
 {
   using namespace mrnav;
   using namespace mrnav::suite;
-  std::vector<unsigned> seeds;
-  for (int i = 1; i < argc; ++i)
-  {
-    seeds.push_back(static_cast<unsigned>(std::strtoul(argv[i], nullptr, 10)));
-  }
-  if (seeds.empty())
-  {
-    seeds = { 1001, 1002 };
-  }
+  const std::vector<unsigned> seeds = SeedsFromArguments(argc, argv, 1, { 1001, 1002 });
   std::vector<SuiteCase> cases = MakeCases(AllGeometries(), seeds,
     { FlowPreset::Steady, FlowPreset::Normal, FlowPreset::Tachycardia }, { 0.1, 0.2 }, { 0.2e-3 });
   const std::size_t main = cases.size();
@@ -52,10 +41,8 @@ int main(int argc, char** argv)
     Proportion Clean;
   };
   std::vector<Answer> answers(cases.size());
-  std::atomic<std::size_t> next{ 0 };
-  auto work = [&]()
-  {
-    for (std::size_t k = next++; k < cases.size(); k = next++)
+  ForEachOnEveryCore(cases.size(),
+    [&](std::size_t k)
     {
       const SuiteCase& c = cases[k];
       const NavigationPath path = MakePath(c.Shape, c.Seed).Path();
@@ -82,18 +69,7 @@ int main(int argc, char** argv)
           break;
         }
       }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (unsigned t = 1; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
-  {
-    threads.emplace_back(work);
-  }
-  work();
-  for (std::thread& t : threads)
-  {
-    t.join();
-  }
+    });
   // (supine, family, Tp ms) -> {map feasible and navigable, feasible not navigable, infeasible
   // navigable, infeasible not navigable, sum of the probabilities}; -1: all of them
   std::map<std::tuple<int, int, int>, std::array<double, 5>> table;

@@ -5,8 +5,11 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <thread>
 
 namespace mrnav::suite
 {
@@ -340,6 +343,38 @@ SuiteRun Run(const SuiteCase& c, SuiteController controller)
   run.PeakGradient = r.PeakGradient;
   run.PeakDbDt = AnalyzeGradientWaveform(r).PeakDbDt;
   return run;
+}
+
+std::vector<unsigned> SeedsFromArguments(int argc, char** argv, int first, std::vector<unsigned> fallback)
+{
+  std::vector<unsigned> seeds;
+  for (int i = first; i < argc; ++i)
+  {
+    seeds.push_back(static_cast<unsigned>(std::strtoul(argv[i], nullptr, 10)));
+  }
+  return seeds.empty() ? fallback : seeds;
+}
+
+void ForEachOnEveryCore(std::size_t count, const std::function<void(std::size_t)>& work)
+{
+  std::atomic<std::size_t> next{ 0 };
+  auto take = [&]()
+  {
+    for (std::size_t k = next++; k < count; k = next++)
+    {
+      work(k);
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (unsigned t = 1; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
+  {
+    helpers.emplace_back(take);
+  }
+  take();
+  for (std::thread& helper : helpers)
+  {
+    helper.join();
+  }
 }
 
 } // namespace mrnav::suite

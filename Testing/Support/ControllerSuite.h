@@ -12,6 +12,7 @@
 
 #include "NavigationSimulator.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -85,5 +86,11 @@ PeriodicFlow CaseFlow(const SuiteCase& c);
 NavigationOptions CaseOptions(const SuiteCase& c, SuiteController controller);
 
 SuiteRun Run(const SuiteCase& c, SuiteController controller);
+
+/// The benchmarks' seeds: the command line's arguments from `first` on, else `fallback`.
+std::vector<unsigned> SeedsFromArguments(int argc, char** argv, int first, std::vector<unsigned> fallback);
+
+/// work(0) ... work(count - 1), spread over every core (the cases are independent).
+void ForEachOnEveryCore(std::size_t count, const std::function<void(std::size_t)>& work);
 
 } // namespace mrnav::suite
