@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)
 # The version is written once, in the Python package (pvpython/mrnav/version.py).
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/pvpython/mrnav/version.py" mrnav_version_line REGEX "^VERSION = ")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # One plugin, MRNav.so, loading every MRNav VTK module with one proxy XML per filter.
 set(mrnav_module_files
   "${PROJECT_SOURCE_DIR}/Filters/Centerline/vtk.module"

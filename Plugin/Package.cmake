@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The Debian package: `cpack -G DEB` in the build folder writes mrnav_<version>_<arch>.deb from the
 # install's runtime component (the plugin, its modules and core, the mrnav package, mrnav-study,
 # the samples, the documentation and the start-up loading; no headers, no static archives).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The MRNav toolbar of the ParaView GUI: one button that builds the whole study pipeline on the
 // active image with the defaults of `mrnav.study`, shows it, and opens the time series as line
 // charts beside the 3-D view.

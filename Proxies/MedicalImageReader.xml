@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
     <SourceProxy name="MedicalImageReader" class="vtkMRNavMedicalImageReader" label="Medical Image Reader">

@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <!-- The navigation MRbotNavigationSimulator and EnsembleStudy share (not in any menu): the
        sphere model's properties and those of the scanner, tracking, controller and integration.

@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="NavigationPredictor" class="vtkMRNavNavigationPredictor" label="Navigation Predictor"

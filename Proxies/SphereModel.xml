@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <!-- The model MRbotNavigationSimulator and NavigabilityMap share (not in any menu). -->
   <ProxyGroup name="mrnav_internal">

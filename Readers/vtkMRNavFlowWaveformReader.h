@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavFlowWaveformReader
  * @brief Reads a blood flow waveform from a two-column text table (time, flow).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # MRNav's test layers, one CTest label each: unit, filters (beside each module), python, mpi,
 # gui, validation. Validation tests read ../shared/data (or MRNAV_DATA_DIR); when a file is absent
 # the whole test is skipped with a message (exit code 125), or fails under CI=true.
@@ -111,6 +112,11 @@ add_test(NAME Unit.FilterReference
   COMMAND Python3::Interpreter scripts/make_filter_reference.py --check docs/filters.md
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(Unit.FilterReference PROPERTIES LABELS unit)
+
+# Every source file git tracks says its licence (SPDX) in its first lines, and LICENSE holds it.
+add_test(NAME Unit.Licence COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestLicence.py"
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(Unit.Licence PROPERTIES LABELS unit)
 
 # The VTK-free core must stay free of VTK and ITK (as TTK checks its base layer).
 add_test(NAME Unit.CoreIsVTKFree

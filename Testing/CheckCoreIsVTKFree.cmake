@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Fails when a file of the numerical core includes a VTK or ITK header.
 file(GLOB_RECURSE core_files "${CORE_DIR}/*.h" "${CORE_DIR}/*.cxx" "${CORE_DIR}/*.hpp" "${CORE_DIR}/*.cpp")
 set(offenders)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Fails when MRNav's version (pvpython/mrnav/version.py) is written anywhere else in the sources:
 # the project, the plugin, study.json and the output marker all take it from there. Only the files
 # git tracks are read: what the main job (mrnav-output/) or a build writes into the checkout holds

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # What the Debian package installs besides the plugin: the mrnav package where Debian's pvpython
 # imports it, the mrnav-study command, the sample data, the documentation, and the start-up
 # loading of the plugin (README: Install).
@@ -19,6 +20,9 @@ install(FILES
   "${PROJECT_SOURCE_DIR}/Data/phantom-centerline.vtp" "${PROJECT_SOURCE_DIR}/Data/seed-path.vtp"
   DESTINATION "${MRNAV_SAMPLES_DESTINATION}" COMPONENT runtime)
 install(FILES "${PROJECT_SOURCE_DIR}/README.md" DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mrnav" COMPONENT runtime)
+# The licence where Debian looks for a package's (/usr/share/doc/PACKAGE/copyright).
+install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mrnav" RENAME copyright
+  COMPONENT runtime)
 # The guide's docs beside it, so that the README's links hold in the installed copy too.
 file(GLOB mrnav_docs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/docs/*.md")
 install(FILES ${mrnav_docs} DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/mrnav/docs" COMPONENT runtime)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Shared by MRNav's scripts: install what a fresh Debian 12 lacks, then configure and build.
 # Idempotent and quick when nothing changed. Source it; it sets MRNAV_SOURCE and MRNAV_BUILD.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes docs/filters.md, the reference of every proxy and property MRNav defines, from
 Proxies/*.xml (standard library only).
 

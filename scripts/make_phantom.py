@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes MRNav's bundled synthetic data into Data/ (run with pvpython): phantom-centerline.vtp,
 phantom-mra.mha (an angiogram of that tree) and seed-path.vtp.
 

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The numerical core, the imaging algorithms and the image header checks under AddressSanitizer and UndefinedBehaviorSanitizer:
 # builds their unit tests in build-sanitize/ (MRNAV_SANITIZE=ON) and runs them. The VTK/ParaView
 # layers are not built here: ParaView's own libraries are not instrumented, and its Python and

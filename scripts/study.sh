@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The main job: installs what is missing, builds, and runs the MRNav study on the bundled
 # sample data (or the options given, see `--help`), writing to ./mrnav-output by default (never
 # deleting a file MRNav did not write).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The tests: installs what is missing, builds, and runs every test layer with CTest
 # (labels unit, filters, fuzz, python, mpi, gui, validation). Extra arguments go to ctest.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Retrains the Navigation Predictor's bundled model (Data/NavigationPredictor) in one command:
 # builds; cuts the real vessels (MRNAV_DATA_DIR's TOF-MRA label and aorta.mha, through MRNav's
 # pipeline) into training and held-out blocks; simulates the training set (seeds 1-500, 4 draws

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavCenterlineBranches
  * @brief Splits centerlines that share a trunk into branches, with VMTK's branch arrays.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavCenterlinePCHIP
  * @brief Resamples centerline polylines by PCHIP and computes their geometry.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "BloodFlow.h"
 
 #include "PiecewiseCubic.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: blood flow rate waveforms Q(t) (VTK-free; s and ml/s).
 //
 // Normal and Tachycardia are one arterial cycle drawn through control points (PCHIP, periodic)

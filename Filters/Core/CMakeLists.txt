@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # MRNav's numerical core: plain C++17 (Eigen allowed), no VTK, no ITK. One shared library, so
 # that the five VTK modules that use it share one copy of its code and state in a process.
 add_library(MRNavCore SHARED

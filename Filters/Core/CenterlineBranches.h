@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: centerlines split into branches at their bifurcations, as VMTK's
 // vmtkbranchextractor does (VTK-free).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: resampling of one centerline polyline by PCHIP, with its
 // differential geometry (VTK-free; lengths in mm, curvature and torsion in 1/mm).
 //

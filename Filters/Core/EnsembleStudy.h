@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: an ensemble of navigation scenarios (VTK-free).
 //
 // A scenario varies what a planner is unsure of or may choose: the flow (preset and heart rate),

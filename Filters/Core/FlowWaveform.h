@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: a blood flow waveform read from a two-column text table (VTK-free).
 //
 // The format openBF writes for its inlets (e.g. Boileau et al. 2015's benchmark): one sample

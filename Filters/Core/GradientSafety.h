@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: dB/dt of gradient waveforms against the IEC 60601-2-33 limits (VTK-free).
 //
 // The seed's eq (14): dB/dt = slew rate x r, with r the distance from the isocentre (0.5 m in

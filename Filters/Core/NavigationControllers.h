@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: the gradient controllers of the navigation and the speed plan
 // (VTK-free, SI units).
 //

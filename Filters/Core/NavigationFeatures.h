@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: the features of a vessel path under given navigation conditions, the
 // inputs of the Navigation Predictor (VTK-free).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: the navigation's inputs and its physics rules, each written once and
 // used by the simulator, its controllers, the Navigability Map and the Ensemble Study alike
 // (VTK-free, SI units inside; the path comes in mm as CenterlinePCHIP writes it).

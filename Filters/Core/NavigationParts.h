@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: the scanner-side parts of the navigation stepper (VTK-free, SI units).
 //
 //  - Clock: fires every Period steps (a counter: no division in the step loop);

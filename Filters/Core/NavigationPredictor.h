@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: the Navigation Predictor, XGBoost's gradient-boosted trees trained on
 // MRNav's own simulations (Testing/Predictor/train_predictor.py), evaluated through XGBoost's C
 // API (VTK-free; a library of its own, MRNavPredictor, so that the core does not need XGBoost).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: a magnetised sphere steered along a vessel path by MRI gradients
 // (VTK-free, SI units inside; the path comes in mm as CenterlinePCHIP writes it).
 //

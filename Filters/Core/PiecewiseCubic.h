@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: piecewise cubic curves in one parameter (VTK-free).
 //
 // Two interpolants share one representation, so that positions (PCHIP) and smooth

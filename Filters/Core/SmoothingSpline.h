@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: a penalised smoothing spline for noisy sampled curves (VTK-free).
 //
 // Centerlines extracted from images carry voxel-scale noise (the staircase of the voxel path)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: forces on a magnetised sphere in blood (VTK-free, SI units).
 //
 // Drag laws, with w = u - v the velocity of the blood relative to the sphere:

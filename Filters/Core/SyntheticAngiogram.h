@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: a synthetic angiogram of known geometry (VTK-free).
 //
 // A vessel tree of straight segments in a box: a trunk along x through the middle (radius 4 mm

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav numerical core: the virtual-fixture corridor around a centerline (VTK-free, mm).
 //
 // The corridor radius at a point is lumen radius - sphere radius - safety margin: where it is

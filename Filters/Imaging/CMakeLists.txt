@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # ITK-based image filters: ITK stays inside this module (bridged in mrnavITKBridge.h).
 set(classes
   vtkMRNavCenterlineExtraction

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The one place MRNav maps images between VTK and ITK: origin, spacing and the direction matrix
 // carried both ways (for an image, or a part of it that processes gather or hand on); ITK's
 // exceptions and progress reported through the VTK algorithm.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The processes of ParaView's controller (pvbatch or pvserver under MPI; one process in a
 // built-in session) for the imaging algorithms, which know them only as mrnav::Processes, and
 // the boxes of voxels they exchange as VTK extents.

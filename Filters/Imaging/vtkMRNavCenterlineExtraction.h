@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavCenterlineExtraction
  * @brief Centerlines of a vessel label image: minimal paths through the lumen.

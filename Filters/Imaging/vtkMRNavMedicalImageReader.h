@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavMedicalImageReader
  * @brief Reads NIfTI, NRRD, MetaImage and DICOM series with ITK into patient coordinates.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavSyntheticAngiogram
  * @brief A synthetic angiogram of known geometry, and its true centerlines.

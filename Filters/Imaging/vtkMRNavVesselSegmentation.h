@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavVesselSegmentation
  * @brief Vessels of an MR (or CT) angiogram: Hessian vesselness, threshold, connected component.

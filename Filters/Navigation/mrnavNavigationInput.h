@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // VTK-side helpers of the navigation filters: the planned path and the flow from their inputs.
 #ifndef mrnavNavigationInput_h
 #define mrnavNavigationInput_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavBloodFlowWaveform
  * @brief Source of a blood flow rate waveform: a table Time (s), FlowRate (ml/s).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavEnsembleStudy
  * @brief Many navigations of one path: a grid (or a random sample of it) of scenarios, one row each.

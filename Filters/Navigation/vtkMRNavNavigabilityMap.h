@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavNavigabilityMap
  * @brief Point by point, what the scanner must give to navigate a path, and whether it can.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavNavigationPredictor
  * @brief Predicts, per vessel path, whether and how well the default controller navigates it,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavNavigationSimulator
  * @brief Simulates an MRbot (a magnetised sphere) steered along a vessel path by MRI gradients.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavSphereModel
  * @brief The physical model both navigation filters share: the sphere, the blood, the drag law,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavVirtualFixtureTube
  * @brief The virtual-fixture corridor around a centerline: the seed's white boundary.

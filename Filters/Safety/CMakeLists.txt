@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 set(classes
   vtkMRNavDbDtCalculator)
 vtk_module_add_module(MRNav::Safety

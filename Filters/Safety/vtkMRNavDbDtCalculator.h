@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkMRNavDbDtCalculator
  * @brief dB/dt of a gradient waveform and its IEC 60601-2-33 compliance.

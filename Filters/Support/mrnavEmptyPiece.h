@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // VTK-side helper shared by MRNav's filters: under MPI a process may hold no part of a polydata
 // input (the extracted centerline is process 0's), and its piece of the output is then empty,
 // silently; a lone process's empty input stays an error.

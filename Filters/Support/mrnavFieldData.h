@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // VTK-side helper shared by MRNav's filters: one-value field data arrays (the summaries).
 #ifndef mrnavFieldData_h
 #define mrnavFieldData_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // VTK-side helper shared by MRNav's filters: output arrays for large results.
 #ifndef mrnavNewArray_h
 #define mrnavNewArray_h

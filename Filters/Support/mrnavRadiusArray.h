@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // VTK-side helper shared by MRNav's filters: the lumen radius array a filter reads.
 #ifndef mrnavRadiusArray_h
 #define mrnavRadiusArray_h

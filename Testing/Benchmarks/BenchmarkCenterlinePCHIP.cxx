@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Throughput of PCHIP resampling: a 400-point centerline resampled to 10^6 points.
 // Prints one "name points_per_second" line per case (best of several runs), for
 // run_benchmarks.py to set beside SciPy measured in the same run.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The controller benchmark suite (Testing/Support/ControllerSuite.h): every case per controller,
 // a summary per geometry and tracking period, and a CSV of every run for run_benchmarks.py's
 // figure. Prints "name value" lines for run_benchmarks.py after the table.

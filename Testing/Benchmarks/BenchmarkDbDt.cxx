@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Throughput of the dB/dt analysis: a 10^7-sample gradient waveform, core and filter.
 #include "GradientSafety.h"
 #include "vtkMRNavDbDtCalculator.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Seconds and peak memory of the image half of the chain on a synthetic angiogram of a given
 // size: Vessel Segmentation with its defaults, then Centerline Extraction between the ends of
 // the trunk's inlet to both outlets. Usage: BenchmarkImaging NX NY NZ [THREADS [SPACING SCALE]].

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Throughput of the navigation simulator: integration steps per second on one core.
 // Prints "name value" lines for run_benchmarks.py, which times NumPy in the same run.
 #include "NavigationSimulator.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // How good could the controller be? The controller suite's oracle (ControllerSuite.h: the
 // Predictive plan with the sphere tracked at every update without latency or noise, iterated to
 // convergence) beside the default Predictive controller, per family and tracking period, for the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Throughput of the Navigation Predictor against the simulator it stands in for, in the same run:
 // paths per second of (a) the bundled model on precomputed features (a batch of 10^4 rows;
 // with and without the contributions), (b) features plus model, and (c) the simulation itself, over the

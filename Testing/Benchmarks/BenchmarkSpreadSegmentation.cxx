@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Seconds and peak memory of the Vessel Segmentation spread over MPI processes, without
 // ParaView's own cost per process (Python, the client-server layers: some 350 MB in pvbatch).
 // Usage: mpiexec -n N BenchmarkSpreadSegmentation NX NY NZ. Each process makes its slab of a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Does the Navigability Map agree with the simulator? On the controller suite (reserved seeds,
 // the default Predictive controller), each case's map verdict (the per-axis gradient it requires
 // within 90 % of the scanner's limit) against its clean-arrival probability over the procedure's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The vesselness against ITK's multi-scale objectness filter in the same run, on the same image
 // (a noisy bright cylinder on an NX x NY x NZ grid of 0.5 mm voxels, three scales 0.8-2 mm):
 // seconds of each, their ratio, and the largest difference relative to ITK's maximum.

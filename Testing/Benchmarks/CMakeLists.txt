@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks are programs, not tests: `cmake --build build --target benchmark` prints them.
 add_executable(BenchmarkCenterlinePCHIP BenchmarkCenterlinePCHIP.cxx)
 target_link_libraries(BenchmarkCenterlinePCHIP PRIVATE MRNav::Centerline MRNavCore)

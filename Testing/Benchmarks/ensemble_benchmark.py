@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Ensemble Study throughput (run by run_benchmarks.py under `mpiexec -n N pvbatch`): the seed
 vessel, 3 flows x Tp 0.1 / 0.2 s x 8 noise seeds (0.2 mm tracking noise) = 48 navigations with
 dB/dt. Prints "name value" lines: runs, processes, seconds (the filter's update, best of 2)."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """A straightforward NumPy implementation of the open-loop navigation model, for the benchmark:
 the same straight vessel, plug flow against the travel, Schiller-Naumann drag, constant gradient
 reached through slew-limited ramps, semi-implicit Euler at 1e-4 s, the lumen as a constraint."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """MRNav benchmarks: C++ and a peer measured in the same run, reported as ratios.
 
     python3 Testing/Benchmarks/run_benchmarks.py BUILD_DIR

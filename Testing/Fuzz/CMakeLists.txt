@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # fuzz: libFuzzer targets (clang from Debian, with AddressSanitizer and UndefinedBehaviorSanitizer)
 # for the reader's header checks and the flow-waveform parser, built from the same sources as the
 # plugin. Each CTest seeds its corpus from Data/ and MRNAV_DATA_DIR, replays the kept regression

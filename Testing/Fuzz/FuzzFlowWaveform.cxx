@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: a flow waveform table through the core's parser, in the unit the first byte
 // chooses. Only the parser's own error (std::invalid_argument) may leave it, and what it returns
 // must be a waveform: at least two samples, finite, times increasing.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: a MetaImage file through the reader's header check and, for compressed LOCAL
 // data, its inflation check. The first two bytes choose the byte count the image's dimensions
 // would declare (ITK computes it in the reader), up to 64 KiB. Only the checks' own error

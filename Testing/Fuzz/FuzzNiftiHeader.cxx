@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: a NIfTI file's first bytes through the reader's header check and its count
 // of non-finite voxels. Only the check's own error (std::invalid_argument) may leave it.
 #include "ImageHeaders.h"

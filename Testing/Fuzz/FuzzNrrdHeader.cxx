@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: a NRRD file through the reader's header check. Only the check's own error
 // (std::invalid_argument) may leave it.
 #include "ImageHeaders.h"

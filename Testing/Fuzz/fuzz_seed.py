@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The seed of one fuzzing run: a fresh one each run, so that runs try different inputs, unless
 MRNAV_FUZZ_SEED gives one to replay a failure. Printed either way."""
 import os

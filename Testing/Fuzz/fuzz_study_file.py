@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Fuzzes the study file (JSON) as `mrnav.study` reads it: 10^5 seeded mutations of the bundled
 study (values swapped for other types, NaN, infinities, huge or negative numbers, wrong lengths,
 keys removed or added, and bytes flipped in the text) go through load_study_file and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Runs one libFuzzer target for a bounded number of executions: first every kept regression input
 (Regressions/<target>/, the inputs that once crashed it), then a run from a corpus of real files
 (the first 4 KiB of each, gzip inflated; MRNAV_DATA_DIR's when it is there, optional here) and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """mpiexec -n 2 pvbatch: CenterlinePCHIP on lines spread over two processes gives the same
 answer as on one process.
 

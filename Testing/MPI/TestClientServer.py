@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """A client-server session: `mpiexec -n 2 pvserver` on a free local port, pvpython connected to it
 (Connect), MRNav loaded on both sides (mrnav.load_plugin), and the study's stages (mrnav.pipeline:
 reader, segmentation from the start, extraction to both outlets, PCHIP path, the simulator) run

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """mpiexec -n 2 pvbatch: the Ensemble Study's runs split over two processes give the same table,
 row for row and digit for digit, as on one process (Temporary/ensemble-1.csv, written by
 Python.EnsembleStudy)."""

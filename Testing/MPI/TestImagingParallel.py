@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """mpiexec -n 2 pvbatch: the image filters on a distributed image. The Medical Image Reader gives
 each process its slab of the bundled phantom angiogram; the Vessel Segmentation, spread over the
 processes, outputs each process's piece of the label, which together equal the one-process label

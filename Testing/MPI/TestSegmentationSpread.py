@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Vessel Segmentation spread over 1, 2 and 3 processes (`mpiexec -n N pvbatch
 segment_spread.py`): on a Synthetic Angiogram and on the bundled phantom angiogram (read slab by
 slab) the label, the vesselness and the lumen level put together from the pieces are the same,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """One run of the Vessel Segmentation with its defaults under `mpiexec -n N pvbatch`:
 
     pvbatch segment_spread.py OUT.json SOURCE [check]

@@ -1,4 +1,5 @@
 <?xml version="1.0" ?>
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <!-- The installed package's GUI: Sources > Synthetic Angiogram, applied; the MRNav toolbar's
      study button on it (the installed mrnav.pipeline, run in ParaView's Python); then Filters >
      MRNav > Centerline PCHIP Resample on the navigation, applied. None of them exists unless the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """A user's pvpython script on the installed package: no plugin loaded by hand, no path set.
 The MRNav filters are there at start-up; a small synthetic vessel is segmented and its centerline
 resampled, and the numbers are checked; the Navigation Predictor uses the installed model."""

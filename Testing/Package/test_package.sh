@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The Debian package as a user meets it: builds mrnav_<version>_<arch>.deb with CPack, installs it
 # with apt-get (dependencies resolved by apt) into a clean minimal Debian 12 root, and there, in
 # new login shells with nothing set by hand, runs mrnav-study on the bundled phantom, a plain
@@ -57,6 +58,10 @@ in_root() {
 echo "installing with apt-get"
 in_root "apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends /srv/test/$(basename "$deb") >/srv/test/apt.log 2>&1" \
   || { tail -20 "$root/srv/test/apt.log"; exit 1; }
+
+echo "the licence where Debian looks for it"
+in_root "grep -q 'BSD 3-Clause License' /usr/share/doc/mrnav/copyright" \
+  || { echo "FAIL: /usr/share/doc/mrnav/copyright is missing or not the BSD 3-Clause licence"; exit 1; }
 
 echo "mrnav-study on the bundled phantom"
 set +e

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The Navigation Predictor's training set generator (scripts/train-predictor.sh runs it).
 add_executable(MRNavTrainingSet NavigationTrainingSet.cxx)
 target_link_libraries(MRNavTrainingSet PRIVATE MRNavControllerSuite MPI::MPI_C Threads::Threads)

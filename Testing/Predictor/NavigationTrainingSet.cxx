@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Navigation Predictor's training set: seeded path families under seeded conditions, each
 // navigated by the default controller as the Ensemble Study navigates a scenario (RunScenario,
 // with the dB/dt analysis of its gradient waveform), written as one CSV row of features and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The bundled Navigation Predictor on runs it never saw, and retraining's determinism (plain
 Python with XGBoost; the training-set program is the first argument).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Navigation Predictor's training set under MPI, and its bad input (plain Python; the
 training-set program is the first argument, mpiexec the second).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Trains the Navigation Predictor's gradient-boosted trees (XGBoost) on a training set written by
 MRNavTrainingSet and validates them on sets it never saw.
 

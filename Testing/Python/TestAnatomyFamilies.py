@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Real anatomy, seeded: VMTK's two aorta centerlines turned into angiograms (mrnav_anatomy: the
 inscribed spheres swept along the lines, the whole anatomy scaled by 0.2-3, voxels of 0.3-1.0 mm
 isotropic or 1:2, a random orientation, grey with bias and Rician noise, or a binary label), each

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Real anatomy, seeded, from a real tree: the Lausanne TOF-MRA label's tree as MRNav extracts it
 (mrnav_anatomy.tof_lines), cut per seed to a connected sub-tree (a ball of 25-40 mm around a point
 of the tree, re-rooted where that point's line enters it, 2-6 outlets, radii of 0.3 mm and up,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Bad input the GUI's domains forbid but scripts can still set, and inputs too large to answer
 honestly: each filter enforces the domain itself, with one error that names the property and an
 empty output, before any step of work (no progress reported first): negative or non-finite radii and coordinates in

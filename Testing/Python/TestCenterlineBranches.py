@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Centerline Branches on the bundled phantom: its true tree (Data/phantom-centerline.vtp, two
 lines from the inlet sharing the trunk) splits into a trunk, one bifurcation and two branches,
 with VMTK's arrays; the lines that the chain extracts from the phantom's angiogram split the same

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Centerline Extraction on a real TOF-MRA vessel label (Lausanne cohort, sub-000, NIfTI read by
 the Medical Image Reader) with automatic endpoints: every centerline point lies inside the mask,
 and the radius never exceeds the distance map (SciPy's exact Euclidean distance transform of the

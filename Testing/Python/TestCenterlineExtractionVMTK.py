@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Centerline Extraction against VMTK's centerlines of the aorta
 (test_vmtkcenterlines_test_idlist_centerlines.vtp, RAS: x and y negated to compare in the image's
 LPS frame), on two lumens: the one VMTK's level sets found (aorta-final-levelset.mha < 0) and

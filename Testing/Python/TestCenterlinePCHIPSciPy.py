@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """CenterlinePCHIP in pvpython against SciPy on the same parameter.
 
 Positions and radius must equal scipy.interpolate.PchipInterpolator to 1e-9 mm; the Smooth

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Discrete mode reproduces VMTK's vtkvmtkCenterlineGeometry on the aorta centerline.
 
 Reference: vmtk-test-data's test_vmtkcenterlinegeometry_test_default_parameters.vtp, the

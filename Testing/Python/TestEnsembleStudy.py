@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Ensemble Study on one process: the seed vessel under the default grid (3 flows x Tp 0.1 / 0.2 s)
 times 2 noise seeds and 2 maximum gradients (24 runs). Five rows across the three flows and
 both periods equal what the MRbot Navigation Simulator and the DbDt Calculator give for that scenario alone;

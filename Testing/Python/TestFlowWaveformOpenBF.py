@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The waveform reader on openBF's Boileau 2015 common carotid inlet (m3/s), in pvpython:
 100 samples over one 1.1 s cycle, time-averaged flow 6.50 ml/s, peak 13.30 ml/s at 0.2 s,
 minimum 3.80 ml/s (the values of the file itself, computed with numpy.trapz in the notes of

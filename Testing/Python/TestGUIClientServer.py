@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The ParaView GUI connected to a pvserver: `mpiexec -n 2 pvserver` on a free local port and the
 GUI started with `--url=cs://127.0.0.1:PORT`, MRNav loaded at start-up on both sides (as the
 installed package loads it, through PV_PLUGIN_CONFIG_FILE). The GUI plays the study of

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The image-to-path chain on angiograms nobody tuned it for (mrnav_phantoms.py): helices and
 bends of known curvature and torsion, lumen radius 2 mm, in oblique grids (a seeded rotation per
 case) of anisotropic voxels (0.3 / 0.5 / 0.8 mm, 1.2 x along the third axis), with noise

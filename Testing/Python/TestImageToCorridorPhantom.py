@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The chain from image to corridor on the bundled synthetic angiogram, Data/phantom-mra.mha
 (scripts/make_phantom.py: the tree of Data/phantom-centerline.vtp drawn as a bright lumen with a
 partial-volume wall, a half-voxel point spread and Rician noise, 0.5 mm voxels). Medical Image

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Medical Image Reader (ITK) in pvpython: aorta.mha in LPS and RAS with its direction
 matrix, the Lausanne TOF-MRA label (NIfTI, .nii.gz), voxels equal to ParaView's own MetaImage
 reader; and damaged files — missing, truncated, an absurd header, an unknown type, a folder

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The navigation defaults agree across the layers: each property of NavigationModel.xml,
 SphereModel.xml and MRbotNavigationSimulator.xml (what the GUI and pvpython start from) against
 the same field of the core's NavigationOptions (what C++ callers start from), in the core's SI

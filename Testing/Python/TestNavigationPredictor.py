@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Navigation Predictor filter in pvpython: three lines (straight, S-bend, tight helix) through
 CenterlinePCHIP, gravity off.
 

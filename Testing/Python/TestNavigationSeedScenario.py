@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The seed scenario in pvpython: the bundled curved vessel (Data/seed-path.vtp, a rigid tube of
 lumen radius 2.5 mm), resampled by CenterlinePCHIP, the seed's 0.3 mm permendur sphere, gravity
 off, steady 1 ml/s: the MRbot Navigation Simulator reaches the end with no wall contact and no

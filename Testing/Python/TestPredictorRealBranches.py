@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The bundled Navigation Predictor on real vessels it never saw: the blocks that training left
 out (mrnav_real_vessels: the odd 30 mm blocks along the centerlines of a real TOF-MRA vessel label,
 Lausanne cohort sub-000, and of VMTK's aorta.mha, both through MRNav's pipeline), the TOF-MRA's cut

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Navigation Predictor validated on a real vessel it never saw: for each real vessel
 (mrnav_real_vessels: the Lausanne TOF-MRA label, sub-000, and VMTK's aorta.mha), a model trained
 with the bundled model's recipe (scripts/train-predictor.sh: seeds 1-500, 4 draws, the seven

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The proxies follow ParaView's property conventions (plain Python, the XML read as XML):
 every array-name property offers the input's arrays (ArrayListDomain); every number has a range,
 an enumeration or a boolean (positions excepted: any point of the image's frame, set with the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Every numeric property of every MRNav filter, source and reader (the proxies of Proxies/*.xml,
 read as XML, with the properties they inherit), one at a time on an otherwise default and small
 pipeline: set to its domain's bounds, just beyond them, NaN, +inf and -inf (integers: the bounds

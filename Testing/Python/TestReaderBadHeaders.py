@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Medical Image Reader on corrupt NIfTI headers and compressed MetaImage data. ITK hands a NIfTI header's orientation to
 vnl, which aborts the whole process on a non-finite sform (File > Open would kill ParaView) and
 loops for ever in its SVD on an absurd one: each such header is refused first, in one error that

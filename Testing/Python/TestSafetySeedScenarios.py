@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The three seed flows (steady, normal and fast heart rate, mean 1 ml/s) on the bundled seed
 vessel, gravity off, Tp 0.1 and 0.2 s: with SafetyMode Normal the DbDt Calculator finds no violation of
 IEC 60601-2-33 normal mode on the simulator's exact gradient waveform, and the navigation still

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """`pvpython -m mrnav.figures`: the seed's figures for the three flows and Tp 0.1 / 0.2 s are
 non-empty pictures, and the CSV tables behind them and the safety summary hold the numbers the
 filters give for the same scenario, recomputed here."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The study end to end on a real angiogram: VMTK's aorta.mha, from the source of VMTK's reference
 centerlines to its two targets (the points the README gives, LPS mm). The study reads, segments,
 extracts, plans and navigates; study.json holds both lines (their lengths within 10 % of VMTK's

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The main job, `pvpython -m mrnav.study`. With no arguments (the bundled phantom study: the
 synthetic angiogram, its inlet and both outlets) every file is there, the pictures are real PNGs
 of the expected size, the CSV agrees with the path it wrote, study.json holds both lines, the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The study is defined once (mrnav.pipeline): a default changed there reaches the GUI toolbar's
 pipeline (build_gui_study, what its button runs in ParaView's Python), mrnav.study's options and
 the figures' scenarios alike; and one stage is reused from a script of one's own."""

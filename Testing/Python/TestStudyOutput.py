@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The study's output folder rule (mrnav/output.py), without ParaView: a user's file survives
 every way of naming the output; an earlier study gets a numbered folder beside it, or with
 --force its own files replaced; stale partial folders of killed runs are removed, a running

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The study's --screen: the Navigation Predictor first, the simulator on the chosen scenarios.
 
 - The bundled phantom study: all 24 scenarios (2 lines x 3 flows x 2 Tp x 2 profiles) predicted;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Synthetic Angiogram source and the image filters on it: the image has the asked size and
 spacing, the lumen is bright (1000) and the background dark (100) as documented, the true
 centerlines are two lines from the inlet to each outlet with the documented radii; Vessel

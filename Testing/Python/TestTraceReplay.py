@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """A trace of building the study in the GUI replays: the ParaView GUI, with MRNav loaded at
 start-up, plays Testing/XML/StudyTrace.xml (Sources > Synthetic Angiogram, Apply, the MRNav
 toolbar's study button) under the GUI's trace (record_gui_trace.py starts it, as Tools > Start

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Vessel Segmentation on VMTK's aorta (aorta.mha, read by ParaView's MetaImage reader): with
 vmtkimagevesselenhancement's defaults (sigma 1 mm, one step, alpha = beta = 0.5, gamma 5,
 unscaled, bright) the vesselness equals VMTK's reference to 1e-5; with the filter's own defaults

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Virtual Fixture Tube's sampled function with FunctionRadius Lumen reproduces VMTK's
 vmtkcenterlinemodeller (default parameters: 64^3 over the bounds padded by twice the largest
 radius) on the aorta centerline: test_vmtkcenterlinemodeller_test_default_params.vti, voxel

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Seeded angiograms of real anatomy: real centerlines with their radii (VMTK's aorta lines, a
 tree extracted from the TOF-MRA label) turned into images, as VMTK's centerline modeller does —
 the inscribed spheres swept along each line into a lumen — at a scale of the whole anatomy

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The ensemble the serial and the MPI Ensemble Study tests share: the seed vessel, the default
 grid (three flows x Tp 0.1 / 0.2 s) times two noise seeds with 0.2 mm tracking noise, and two
 maximum gradients; written as CSV (every column, full precision) so that runs compare exactly."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Seeded angiograms of known geometry for validating the image-to-path chain on images the
 filters were never tuned on: a helix (constant curvature and torsion) and a planar bend (an arc
 between two straight runs), any lumen radius, in an oblique grid of anisotropic voxels, with a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The real vessels the Navigation Predictor learns from and is validated on: the centerline of a
 real TOF-MRA vessel label (Lausanne cohort, sub-000) and that of VMTK's aorta.mha, both through
 MRNav's own pipeline (Vessel Segmentation, which takes the label as it is, Centerline

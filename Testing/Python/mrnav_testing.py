@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Small helpers shared by MRNav's pvpython tests: data I/O through numpy and the skip rule."""
 import os
 import sys

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Run by the ParaView GUI at start-up (`paraview --script=record_gui_trace.py --test-script=
 StudyTrace.xml --exit`): starts the GUI's trace (what Tools > Start Trace starts) before the XML
 plays the user's clicks. The XML's last click, Sources > Sphere, marks the end: when that sphere

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The controller benchmark suite: seeded families of vessel paths and conditions that no
 // controller was tuned on, run per controller, with a plain feedforward baseline.
 //

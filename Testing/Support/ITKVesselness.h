@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The peer of mrnav::Vesselness that its unit tests and benchmark compare with: ITK's
 // multi-scale objectness filter with the same options.
 #pragma once

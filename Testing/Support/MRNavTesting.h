@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Test support for MRNav's VTK tests: an error-event counter (so a test can ask for exactly one
 // clear error) and a check that reports what failed and counts it.
 #ifndef MRNavTesting_h

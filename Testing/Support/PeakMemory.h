@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The peak resident memory of this process so far (MB), for the benchmarks.
 #pragma once
 

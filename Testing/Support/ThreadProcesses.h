@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // mrnav::Processes as threads of one test program: `RunOnProcesses(n, work)` runs `work(group)`
 // on n threads that exchange through shared mailboxes, so that the spread algorithms are tested
 // at several process counts without MPI.

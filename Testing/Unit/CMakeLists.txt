@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # unit: the VTK-free core on its own (GoogleTest).
 find_package(GTest REQUIRED)
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the branch split: lines sharing a trunk are cut where they part, into VMTK's
 // groups (one trunk, one blanked bifurcation, a branch each), also for nested bifurcations.
 #include "CenterlineBranches.h"

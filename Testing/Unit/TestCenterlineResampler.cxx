@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the VTK-free centerline resampler against closed forms.
 #include "CenterlineResampler.h"
 

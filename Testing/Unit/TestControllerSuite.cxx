@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The controller benchmark suite in small (the full table is BenchmarkControllers): on seeded
 // paths and conditions no controller was tuned on, the Predictive default against the seed's
 // PID and the plain feedforward baseline. The controllers' constants were chosen on the suite's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The uncertainty ensemble's draws (within their ranges, the same draw for every scenario,
 // reproducible, refused when a range is bad or the budget too small) and the Wilson interval
 // against published values.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the VTK-free waveform table parser.
 #include "BloodFlow.h"
 #include "FlowWaveform.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // dB/dt and the IEC 60601-2-33 limits: the numbers of the physics notes, by hand.
 #include "GradientSafety.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The image header checks (Filters/Imaging/Headers) on headers built in memory: a sound header of
 // each format passes, and each damaged field is refused with an error that names it.
 #include "ImageHeaders.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the imaging algorithms' path and segmentation steps on small synthetic images of a
 // cylinder (radius 2 mm along x, 0.5 mm voxels): the front, the descent, the centring, the
 // distance to the background, the growth to the half-maximum edge and the lumen level.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the imaging algorithms' lumen wall: on cylinders of known radius in anisotropic,
 // rotated grids the wall is found to a fraction of a voxel, an off-centre point is moved onto
 // the axis, and a point outside the lumen is told apart.

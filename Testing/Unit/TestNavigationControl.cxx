@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The closed-loop navigation (SeedPID) on a curved vessel, its convergence in the time step,
 // and its refusal of bad input.
 #include "CenterlineResampler.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Navigation Predictor's features against their closed forms on a straight tube and a
 // quarter circle, and the options the training kept at their defaults.
 #include "NavigationFeatures.h"

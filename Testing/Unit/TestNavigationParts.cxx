@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The stepper's parts one by one, each against the rule it implements: a change to a rule fails
 // here, not somewhere downstream.
 #include "NavigationSimulator.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Closed-form checks of the navigation model: terminal velocities for each drag law, the
 // Poiseuille centreline, settling under gravity, levitation feasibility, and the waveforms.
 #include "BloodFlow.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the VTK-free piecewise cubic interpolants against closed forms and SciPy.
 #include "PiecewiseCubic.h"
 

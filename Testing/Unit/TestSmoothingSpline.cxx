@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the penalised smoothing spline: its closed forms (parabolas pass unchanged,
 // the residual equals the tolerance asked for), the geometry it recovers from a noisy voxel-
 // scale helix through the resampler, cross-validation's noise estimate, and bad input.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The segmentation spread over processes (LumenSegmentation.h, Distribution.h), with threads as
 // the processes: on a seeded family of synthetic angiograms (size, voxel size and shape, noise,
 // the tree's orientation, sigmas, growth, holes) the label and the vesselness at 2, 3 and 4

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The synthetic angiogram (SyntheticAngiogram.h): a part is the whole image's part, voxel for
 // voxel (each voxel's noise comes from its own index), the noise is Gaussian of the asked
 // deviation, and parts outside the image are refused.

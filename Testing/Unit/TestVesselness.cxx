@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The vesselness (Vesselness.h) against ITK's multi-scale objectness filter on a noisy, bright
 // and dark cylinder at several scales and Frangi settings, and on a seeded family of cylinders
 // (orientation, radius, anisotropic voxels, noise, polarity, scales, Frangi constants); the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The corridor radius and VMTK's tube function by hand.
 #include "VirtualFixture.h"
 

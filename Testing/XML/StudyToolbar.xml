@@ -1,4 +1,5 @@
 <?xml version="1.0" ?>
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <!-- The GUI study: Sources > Synthetic Angiogram, Apply, then the MRNav toolbar's "MRNav Study"
      button builds segmentation, centerline, PCHIP path, corridor and navigation on it, with the
      line chart of the navigation beside the render view (Frame.1 of the split layout). The render

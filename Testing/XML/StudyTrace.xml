@@ -1,4 +1,5 @@
 <?xml version="1.0" ?>
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <!-- The clicks the GUI's trace records (Testing/Python/TestTraceReplay.py): Sources > Synthetic
      Angiogram, Apply, and the MRNav toolbar's study button; then Sources > Sphere, the end of the
      recording. -->

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """MRNav pipeline helpers for pvpython and pvbatch.
 
     import mrnav

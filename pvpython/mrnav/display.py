@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """An X display for the study's rendering: the one the user has when it answers, else a private
 `Xvfb -displayfd` of the study's own (never shared with another run), stopped at the end."""
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The seed paper's figures and the safety summary: `pvpython -m mrnav.figures [--output DIR]`.
 
 For the three flows (steady, normal and fast heart rate, mean 1 ml/s) and the tracking periods

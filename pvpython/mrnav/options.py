@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The study's options: the command line, the study file and the checks that every input passes
 before anything runs (`mrnav.study` reads them; no ParaView here). Every refusal is a StudyError
 of one sentence that names the problem and the fix."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Where the study writes, without ever deleting a file that MRNav did not write.
 
 Every folder MRNav writes holds a marker, `.mrnav-output.json`, that lists the files it wrote.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The study's pictures beside study.json: the path's curvature, what each line would take, the
 reachability atlas, the screening's predictions against the simulations, and the 3-D state
 (study.pvsm, view.png)."""

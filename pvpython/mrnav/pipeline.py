@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The MRNav study, defined once: its defaults (`StudyConfig`) and its stages, each a function of
 explicit inputs that makes one pipeline stage and returns its proxy. `mrnav.study`,
 `mrnav.figures` and the GUI's MRNav toolbar (through ParaView's embedded Python:

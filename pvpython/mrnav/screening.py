@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """--screen: the Navigation Predictor on every scenario first, the simulator on the chosen ones,
 and how the two compare; and the reachability atlas, which ranks the outlets by what they take."""
 import statistics

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The study's stages on the path, each a ParaView pipeline stage with its checks: the path from the
 image (or a centerline), its geometry per line and per branch, the Navigability Map per scanner
 profile and the simulator's confirmation of what a line would take."""

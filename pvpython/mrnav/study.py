@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The MRNav planning study: `pvpython -m mrnav.study [options]` (pvpython/ on PYTHONPATH).
 
 From an angiogram, a start point and one or more targets (mm, the image's LPS frame; without

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The study's verdict: each scenario (line x flow x Tp x scanner profile) as a probability.
 
 One run of a system this sensitive is not a verdict: a systole's timing, the patient's flow and

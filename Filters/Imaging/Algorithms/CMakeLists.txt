@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # MRNav's imaging algorithms (ITK, so outside the VTK- and ITK-free numerical core): algorithms on itk::Image with plain option structs, no VTK (the VTK
 # filters of MRNav::Imaging bridge images, handle pieces and report errors around it).
 add_library(MRNavImagingAlgorithms STATIC CenterlinePaths.cxx Distribution.cxx LumenSegmentation.cxx LumenWall.cxx VesselScales.cxx Vesselness.cxx)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav imaging algorithms (ITK only, no VTK; outside the numerical core, which has neither):
 // the centerline of a lumen label as Centerline Extraction computes it — a fast-marching front
 // from the source at a speed that grows with the distance to the wall, steepest descent from

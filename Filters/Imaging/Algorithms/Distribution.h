@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav imaging algorithms: an image spread over processes in slabs, without VTK or MPI. The
 // processes are reached through `Processes` (one process by default; the VTK filters pass one
 // built on ParaView's controller), and every reduction here is exact — counts, extremes and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav imaging algorithms (ITK only, no VTK; outside the numerical core, which has neither):
 // the Vessel Segmentation from the vesselness to the lumen — the threshold, the vessel's
 // component, its growth to the half-maximum edge, the filled holes and the lumen level that

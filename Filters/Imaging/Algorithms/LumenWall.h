@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav imaging algorithms (ITK only, no VTK; outside the numerical core, which has neither):
 // the lumen wall around a centerline point, to a fraction of a voxel.
 //

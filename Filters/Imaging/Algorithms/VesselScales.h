@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav imaging algorithms (ITK only, no VTK): what the Vessel Segmentation reads off an image
 // before it measures anything — whether the image is already a label (two values: a binary
 // segmentation, e.g. a TOF-MRA's vessel label), and, for a grey angiogram, the vesselness scales

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MRNav imaging algorithms: the multi-scale Hessian vesselness (the generalised Frangi measure
 // of ITK's HessianToObjectnessMeasureImageFilter for tubes, ObjectDimension 1, inside
 // MultiScaleHessianBasedMeasureImageFilter), with the symmetric 3 x 3 eigenvalues in closed form

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The Medical Image Reader's header checks: plain C++ and zlib (no VTK, no ITK), so that the
 # fuzz targets (Testing/Fuzz) run exactly what the reader runs.
 find_package(ZLIB REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #ifndef MRNAV_IMAGE_HEADERS_H
 #define MRNAV_IMAGE_HEADERS_H
 /**

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 vtk_add_test_cxx(MRNavReadersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestFlowWaveformReader.cxx)

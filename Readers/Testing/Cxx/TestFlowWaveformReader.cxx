@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The waveform reader: units, columns, and one clear error for a missing or bad file.
 #include "vtkMRNavFlowWaveformReader.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The filter's output arrays, names and values on two lines with known geometry.
 #include "MRNavTesting.h"
 #include "vtkMRNavCenterlinePCHIP.h"

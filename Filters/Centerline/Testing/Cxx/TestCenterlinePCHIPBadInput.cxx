@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every bad input gives one clear error, an empty output and no crash.
 #include "vtkMRNavCenterlinePCHIP.h"
 

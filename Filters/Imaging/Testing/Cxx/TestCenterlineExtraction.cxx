@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Centerline extraction on a synthetic straight vessel of known axis and radius, and one error
 // per bad input.
 #include "MRNavTesting.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Vessel segmentation on a synthetic bright tube with a direction matrix: the label covers the
 // tube, the surface lies in the physical frame, and bad input gives one error each.
 #include "MRNavTesting.h"

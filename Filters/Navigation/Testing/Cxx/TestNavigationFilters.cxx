@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The navigation filters through VTK: units at the wrapper, ports, time, field data, and one
 // clear error with empty outputs for each bad input.
 #include "MRNavTesting.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The dB/dt calculator through VTK: units, columns, field data, and one error per bad input.
 #include "MRNavTesting.h"
 #include "vtkMRNavDbDtCalculator.h"
