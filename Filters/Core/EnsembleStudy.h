@@ -110,6 +110,9 @@ struct ScenarioOutcome
   double WorstMarginNormal = 0.0;  ///< T/s against IEC normal mode
   bool CompliantNormal = true;
 
+  /// The verdict's clean arrival: reached, and no time step in contact with the wall.
+  bool Clean() const { return this->Reached && this->WallContacts == 0.0; }
+
   static constexpr std::size_t Count = 12;
   std::array<double, Count> Values() const;
   static ScenarioOutcome FromValues(const double* values);

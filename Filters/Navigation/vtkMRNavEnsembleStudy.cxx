@@ -394,17 +394,17 @@ int vtkMRNavEnsembleStudy::RequestData(
     {
       auto& c = classes[s.Nominal];
       ++c[0];
-      ++c[!o.Reached ? 3 : o.WallContacts > 0.0 ? 2 : 1];
+      ++c[o.Clean() ? 1 : o.Reached ? 2 : 3];
     }
   }
   for (std::size_t i = 0; i < nominal.size(); ++i) // the Uncertainty mode's probabilities
   {
     const mrnav::Scenario& s = nominal[i];
     const mrnav::Proportion clean = mrnav::WilsonInterval(classes[i][1], classes[i][0]);
+    const mrnav::NavigationOptions used = mrnav::ScenarioOptions(base, s);
     const std::pair<const char*, double> values[] = { { "Scenario", static_cast<double>(i) },
       { "HeartRate", mrnav::EffectiveHeartRate(s.Flow, s.HeartRate) }, { "TrackingPeriod", s.TrackingPeriod },
-      { "SphereRadius", mrnav::ScenarioOptions(base, s).Sphere.Radius * 1e3 },
-      { "MaxGradient", mrnav::ScenarioOptions(base, s).MaxGradient.maxCoeff() * 1e3 },
+      { "SphereRadius", used.Sphere.Radius * 1e3 }, { "MaxGradient", used.MaxGradient.maxCoeff() * 1e3 },
       { "Runs", static_cast<double>(classes[i][0]) }, { "Clean", static_cast<double>(classes[i][1]) },
       { "WallContact", static_cast<double>(classes[i][2]) },
       { "NotReached", static_cast<double>(classes[i][3]) }, { "CleanProbability", clean.Estimate },

@@ -61,7 +61,7 @@ int main(int argc, char** argv)
         for (const Scenario& s : UncertaintyEnsemble({ nominal }, uncertainty, more, c.Seed, runs))
         {
           const ScenarioOutcome r = RunScenario(path, s, o, flow, c.MeanFlow, 1.0);
-          clean += r.Reached && r.WallContacts == 0.0;
+          clean += r.Clean();
         }
         runs += more;
         answers[k].Clean = WilsonInterval(clean, runs);

@@ -366,7 +366,7 @@ TEST(Requirements, TheLevitationClosedFormHoldsAsAProbabilityOverTheUncertainty)
         continue;
       }
       ++compared;
-      clean += outcome.Reached && outcome.WallContacts == 0.0;
+      clean += outcome.Clean();
       expected += holds;
     }
     const Proportion p = WilsonInterval(clean, compared);
