@@ -6,7 +6,8 @@
 // while the interval straddles its answer, as the study runs it): navigable when the Wilson 95 %
 // lower bound is at least 0.9. Prints the confusion table per
 // family and tracking period, then in all, for the main cases (gravity off, the seed's scanner)
-// and the supine ones on the high-gradient insert, 0.2 mm of tracking noise in both.
+// and the supine ones on the high-gradient insert, 0.2 mm of tracking noise in both; and how many
+// cases keep their answer at 0.99 and 1.01 of the mean flow (the study's --flow-scale check).
 //
 //     BenchmarkVerdict [seed...]   (seeds 1001 1002 unless given)
 #include "ControllerSuite.h"
@@ -40,6 +41,8 @@ int main(int argc, char** argv)
   {
     bool MapFeasible = false;
     Proportion Clean;
+    int Answer = 0, AtLess = 0,
+        AtMore = 0; // 1 navigable, -1 not, 0 undecided: at 1, 0.99 and 1.01 of the flow
   };
   std::vector<Answer> answers(cases.size());
   ForEachOnEveryCore(cases.size(),
@@ -55,21 +58,28 @@ int main(int argc, char** argv)
       nominal.Flow = c.Flow;
       nominal.TrackingPeriod = c.TrackingPeriod;
       // As the study decides: the draws doubled while the interval straddles its answer.
-      std::size_t clean = 0, runs = 0;
-      for (std::size_t more = draws; more > 0; more = std::min(runs, mostDraws - runs))
+      auto decide = [&](double flowScale, Proportion& p)
       {
-        for (const Scenario& s : UncertaintyEnsemble({ nominal }, uncertainty, more, c.Seed, runs))
+        std::size_t clean = 0, runs = 0;
+        for (std::size_t more = draws; more > 0; more = std::min(runs, mostDraws - runs))
         {
-          const ScenarioOutcome r = RunScenario(path, s, o, flow, c.MeanFlow, 1.0);
-          clean += r.Clean();
+          for (const Scenario& s : UncertaintyEnsemble({ nominal }, uncertainty, more, c.Seed, runs))
+          {
+            clean += RunScenario(path, s, o, flow, flowScale * c.MeanFlow, 1.0).Clean();
+          }
+          runs += more;
+          p = WilsonInterval(clean, runs);
+          if (p.Low >= level || p.High < 0.5)
+          {
+            break;
+          }
         }
-        runs += more;
-        answers[k].Clean = WilsonInterval(clean, runs);
-        if (answers[k].Clean.Low >= level || answers[k].Clean.High < 0.5)
-        {
-          break;
-        }
-      }
+        return p.Low >= level ? 1 : p.High < 0.5 ? -1 : 0;
+      };
+      Proportion less, more;
+      answers[k].Answer = decide(1.0, answers[k].Clean);
+      answers[k].AtLess = decide(0.99, less);
+      answers[k].AtMore = decide(1.01, more);
     });
   // (supine, family, Tp ms) -> {map feasible and navigable, feasible not navigable, infeasible
   // navigable, infeasible not navigable, sum of the probabilities}; -1: all of them
@@ -100,6 +110,19 @@ int main(int argc, char** argv)
     std::printf("%-7s %-15s %4s %6.0f | %15.0f %14.0f %14.0f %13.0f | %.3f\n", supine ? "supine" : "main",
       shape < 0 ? "all" : GeometryName(static_cast<Geometry>(shape)),
       tp < 0 ? "all" : std::to_string(tp).c_str(), n, t[0], t[1], t[2], t[3], t[4] / n);
+  }
+  // The verdict's stability: the same answer at 0.99, 1 and 1.01 of the mean flow.
+  std::array<int, 2> same{ 0, 0 }, undecided{ 0, 0 };
+  for (std::size_t k = 0; k < cases.size(); ++k)
+  {
+    same[k >= main] += answers[k].AtLess == answers[k].Answer && answers[k].AtMore == answers[k].Answer;
+    undecided[k >= main] += answers[k].Answer == 0;
+  }
+  for (int supine : { 0, 1 })
+  {
+    std::printf("verdict_same_at_flow_0.99_1_1.01_%s %d of %d (%d undecided at 1)\n",
+      supine ? "supine" : "main", same[supine], static_cast<int>(supine ? cases.size() - main : main),
+      undecided[supine]);
   }
   for (int supine : { 0, 1 })
   {
