@@ -8,9 +8,10 @@ set(mrnav_module_files
   "${PROJECT_SOURCE_DIR}/Readers/vtk.module")
 set(mrnav_proxies
   "${PROJECT_SOURCE_DIR}/Proxies/CenterlinePCHIP.xml"
+  "${PROJECT_SOURCE_DIR}/Proxies/CenterlinePCHIPResample.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/CenterlineBranches.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/SphereModel.xml"
-  "${PROJECT_SOURCE_DIR}/Proxies/NavigationModel.xml"
+  "${PROJECT_SOURCE_DIR}/Proxies/NavigationProperties.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/MRbotNavigationSimulator.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/EnsembleStudy.xml"
   "${PROJECT_SOURCE_DIR}/Proxies/NavigationPredictor.xml"

@@ -1,7 +1,7 @@
 <!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
-    <SourceProxy name="CenterlinePCHIP" class="vtkMRNavCenterlinePCHIP" label="Centerline PCHIP Resample">
+    <SourceProxy name="CenterlinePCHIP" class="vtkMRNavCenterlinePCHIP" label="Centerline PCHIP">
       <Documentation
         long_help="Resamples centerline polylines (mm) by PCHIP and computes curvature, torsion, the Frenet frame, length and tortuosity."
         short_help="PCHIP resampling of centerlines with their geometry.">

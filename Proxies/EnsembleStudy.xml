@@ -2,7 +2,7 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="EnsembleStudy" class="vtkMRNavEnsembleStudy" label="Ensemble Study"
-      base_proxygroup="mrnav_internal" base_proxyname="NavigationModel">
+      base_proxygroup="mrnav_internal" base_proxyname="NavigationProperties">
       <Documentation
         long_help="Navigates the path under a grid (or a random sample) of scenarios, or each scenario over a procedure's uncertainty, and tabulates one row per run; runs are split over MPI processes."
         short_help="Many navigations of one path, one table row each.">

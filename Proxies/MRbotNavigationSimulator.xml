@@ -1,8 +1,8 @@
 <!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
-    <SourceProxy name="MRbotNavigationSimulator" class="vtkMRNavNavigationSimulator" label="MRbot Navigation Simulator"
-      base_proxygroup="mrnav_internal" base_proxyname="NavigationModel">
+    <SourceProxy name="MRbotNavigationSimulator" class="vtkMRNavMRbotNavigationSimulator" label="MRbot Navigation Simulator"
+      base_proxygroup="mrnav_internal" base_proxyname="NavigationProperties">
       <Documentation
         long_help="Simulates a magnetised sphere steered along a vessel path by MRI gradients under a PID + feedforward controller."
         short_help="MRI-gradient navigation of a sphere along a path.">

@@ -2,7 +2,7 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="NavigationPredictor" class="vtkMRNavNavigationPredictor" label="Navigation Predictor"
-      base_proxygroup="mrnav_internal" base_proxyname="NavigationModel">
+      base_proxygroup="mrnav_internal" base_proxyname="NavigationProperties">
       <Documentation
         long_help="Predicts for every line whether the default controller arrives cleanly, in what time and with what error, from the path's features and the conditions (XGBoost trained on MRNav's own simulations)."
         short_help="Navigability of every line in microseconds, learned from simulations.">

@@ -36,6 +36,7 @@ endfunction ()
 
 find_package(MPI REQUIRED COMPONENTS C)
 mrnav_add_pvpython_test(Python.CenterlinePCHIPSciPy Python/TestCenterlinePCHIPSciPy.py LABELS python)
+mrnav_add_pvpython_test(Python.OldFilterNames Python/TestOldFilterNames.py LABELS python)
 mrnav_add_pvpython_test(Validation.CenterlinePCHIPVMTK Python/TestCenterlinePCHIPVMTK.py LABELS validation)
 mrnav_add_pvpython_test(Validation.VirtualFixtureVMTK Python/TestVirtualFixtureVMTK.py LABELS validation)
 mrnav_add_pvpython_test(Validation.VesselSegmentationVMTK Python/TestVesselSegmentationVMTK.py LABELS validation)
@@ -100,6 +101,10 @@ set_tests_properties(Unit.NavigationDefaults PROPERTIES LABELS unit)
 # The proxies follow ParaView's property conventions (plain Python, the XML only).
 add_test(NAME Unit.PropertyAudit COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPropertyAudit.py")
 set_tests_properties(Unit.PropertyAudit PROPERTIES LABELS unit)
+
+# One name per filter: XML name, class, label and header agree; old names are deprecated proxies.
+add_test(NAME Unit.FilterNames COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestFilterNames.py")
+set_tests_properties(Unit.FilterNames PROPERTIES LABELS unit)
 
 # The version is written once (pvpython/mrnav/version.py) and the project is built with it.
 add_test(NAME Unit.VersionOnce

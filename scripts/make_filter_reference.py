@@ -346,7 +346,8 @@ def proxy_section(key, definitions, out):
 
 def reference():
     definitions, order = load()
-    shown = [key for key in order if key[0] in USER_GROUPS]
+    shown = [key for key in order if key[0] in USER_GROUPS and definitions[key][0].find("Deprecated") is None]
+    renamed = [key for key in order if definitions[key][0].find("Deprecated") is not None]
     out = [
         "# MRNav filter reference",
         "",
@@ -357,7 +358,7 @@ def reference():
         "",
         "In pvpython a proxy is called by its label without spaces and punctuation (the pvpython",
         "column below), and a property is set by its label the same way (the XML name where no",
-        "label is given), e.g. `CenterlinePCHIPResample(Input=lines, StepLength=0.1)`. An",
+        "label is given), e.g. `CenterlinePCHIP(Input=lines, StepLength=0.1)`. An",
         "enumeration takes its entry's text (`CurvatureMethod=\"Smooth\"`) or value. *Panel* is the",
         "property's visibility in the Properties panel: `default`, `advanced` (behind the gear",
         "button) or `never`, and when a decorator shows it only for some settings of another property.",
@@ -374,6 +375,18 @@ def reference():
     out.append("")
     for key in shown:
         proxy_section(key, definitions, out)
+    if renamed:
+        out += ["## Old names", "",
+                "Names kept for one release so that old scripts still run; each makes the same filter and",
+                "warns with its new name.", "",
+                "| old pvpython name | new name | removed in |", "| --- | --- | --- |"]
+        for key in renamed:
+            proxy = definitions[key][0]
+            old = re.sub(r"\W", "", proxy.get("label") or key[1])
+            new = proxy.get("base_proxyname")
+            removed = proxy.find("Deprecated").get("to_remove_in").split(" with ")[-1]
+            out.append(f"| `{old}` | [`{new}`](#{slug(definitions[(proxy.get('base_proxygroup'), new)][0].get('label'))}) | {removed} |")
+        out.append("")
     return "\n".join(out).rstrip("\n") + "\n"
 
 

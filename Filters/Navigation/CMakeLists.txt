@@ -3,7 +3,7 @@ set(classes
   vtkMRNavBloodFlowWaveform
   vtkMRNavEnsembleStudy
   vtkMRNavNavigationPredictor
-  vtkMRNavNavigationSimulator
+  vtkMRNavMRbotNavigationSimulator
   vtkMRNavNavigabilityMap
   vtkMRNavSphereModel
   vtkMRNavVirtualFixtureTube)

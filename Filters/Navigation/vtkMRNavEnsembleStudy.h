@@ -27,17 +27,17 @@
 #define vtkMRNavEnsembleStudy_h
 
 #include "MRNavNavigationModule.h"
-#include "vtkMRNavNavigationSimulator.h"
+#include "vtkMRNavMRbotNavigationSimulator.h"
 
 #include <vector>
 
 class vtkMultiProcessController;
 
-class MRNAVNAVIGATION_EXPORT vtkMRNavEnsembleStudy : public vtkMRNavNavigationSimulator
+class MRNAVNAVIGATION_EXPORT vtkMRNavEnsembleStudy : public vtkMRNavMRbotNavigationSimulator
 {
 public:
   static vtkMRNavEnsembleStudy* New();
-  vtkTypeMacro(vtkMRNavEnsembleStudy, vtkMRNavNavigationSimulator);
+  vtkTypeMacro(vtkMRNavEnsembleStudy, vtkMRNavMRbotNavigationSimulator);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{

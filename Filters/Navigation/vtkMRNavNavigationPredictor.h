@@ -24,15 +24,15 @@
 #define vtkMRNavNavigationPredictor_h
 
 #include "MRNavNavigationModule.h"
-#include "vtkMRNavNavigationSimulator.h"
+#include "vtkMRNavMRbotNavigationSimulator.h"
 
 #include <string>
 
-class MRNAVNAVIGATION_EXPORT vtkMRNavNavigationPredictor : public vtkMRNavNavigationSimulator
+class MRNAVNAVIGATION_EXPORT vtkMRNavNavigationPredictor : public vtkMRNavMRbotNavigationSimulator
 {
 public:
   static vtkMRNavNavigationPredictor* New();
-  vtkTypeMacro(vtkMRNavNavigationPredictor, vtkMRNavNavigationSimulator);
+  vtkTypeMacro(vtkMRNavNavigationPredictor, vtkMRNavMRbotNavigationSimulator);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// The folder of a model written by train_predictor.py; empty (default): the bundled model.

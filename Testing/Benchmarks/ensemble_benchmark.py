@@ -9,7 +9,7 @@ import mrnav
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
 
-path = simple.CenterlinePCHIPResample(Input=simple.XMLPolyDataReader(FileName=[mrnav.sample_path("seed-path.vtp")]))
+path = simple.CenterlinePCHIP(Input=simple.XMLPolyDataReader(FileName=[mrnav.sample_path("seed-path.vtp")]))
 path.UpdatePipeline()
 best = float("inf")
 for repeat in range(2):

@@ -39,9 +39,9 @@ with open(os.path.join(folder, "lines.pvtp"), "w") as pvtp:
                + "".join(f'<Piece Source="{p}"/>\n' for p in pieces) + "</PPolyData>\n</VTKFile>\n")
 
 settings = dict(StepLength=0.05, RadiusArrayName="Radius")
-distributed = simple.CenterlinePCHIPResample(
+distributed = simple.CenterlinePCHIP(
     Input=simple.XMLPartitionedPolydataReader(FileName=[os.path.join(folder, "lines.pvtp")]), **settings)
-serial = simple.CenterlinePCHIPResample(Input=simple.XMLPolyDataReader(FileName=[single]), **settings)
+serial = simple.CenterlinePCHIP(Input=simple.XMLPolyDataReader(FileName=[single]), **settings)
 
 owners = vtk_to_numpy(simple.servermanager.Fetch(simple.ProcessIdScalars(Input=distributed))
                       .GetPointData().GetArray("ProcessId"))

@@ -2,7 +2,7 @@
 <!-- SPDX-License-Identifier: BSD-3-Clause -->
 <!-- The installed package's GUI: Sources > Synthetic Angiogram, applied; the MRNav toolbar's
      study button on it (the installed mrnav.pipeline, run in ParaView's Python); then Filters >
-     MRNav > Centerline PCHIP Resample on the navigation, applied. None of them exists unless the
+     MRNav > Centerline PCHIP on the navigation, applied. None of them exists unless the
      MRNav plugin was loaded at start-up. -->
 <pqevents>
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuSources" />

@@ -7,7 +7,7 @@ from paraview.simple import *
 angiogram = SyntheticAngiogram()
 segmentation = VesselSegmentation(Input=angiogram)
 centerline = CenterlineExtraction(Input=segmentation)
-path = CenterlinePCHIPResample(Input=centerline, StepLength=0.5)
+path = CenterlinePCHIP(Input=centerline, StepLength=0.5)
 path.UpdatePipeline()
 info = path.GetDataInformation()
 points = info.GetNumberOfPoints()

@@ -3,7 +3,7 @@
 inscribed spheres swept along the lines, the whole anatomy scaled by 0.2-3, voxels of 0.3-1.0 mm
 isotropic or 1:2, a random orientation, grey with bias and Rician noise, or a binary label), each
 through the study's own chain with every default but the start and the targets — Vessel
-Segmentation (its scales from the image), Centerline Extraction, Centerline PCHIP Resample — and
+Segmentation (its scales from the image), Centerline Extraction, Centerline PCHIP — and
 scored against the generating lines.
 
 Seeds 1001-1012 only: no constant was chosen on them (the smoothing's were chosen on 1-12,

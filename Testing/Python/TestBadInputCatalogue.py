@@ -72,8 +72,8 @@ expect_error("a negative radius in the Virtual Fixture Tube",
 expect_error("a NaN coordinate in the Virtual Fixture Tube",
              simple.VirtualFixtureTube(Input=line_file("nan", straight[:5] + [(float("nan"), 0, 0)] + straight[6:],
                                                        [2.0] * 20)), "NaN or infinite coordinate")
-path = simple.CenterlinePCHIPResample(Input=line_file("good", straight, [2.0] * 20))
-dense = simple.CenterlinePCHIPResample(Input=line_file("dense", straight, [2.0] * 20), StepLength=1e-5)
+path = simple.CenterlinePCHIP(Input=line_file("good", straight, [2.0] * 20))
+dense = simple.CenterlinePCHIP(Input=line_file("dense", straight, [2.0] * 20), StepLength=1e-5)
 expect_error("a tube of 1.9e6 points x 24 sides", simple.VirtualFixtureTube(Input=dense), "would take more than 1 GB")
 for value in (-1.0, float("nan")):
     expect_error(f"MeanFlowRate {value} in the simulator",

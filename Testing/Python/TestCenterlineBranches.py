@@ -50,7 +50,7 @@ image = simple.MedicalImageReader(FileName=mrnav.sample_path("phantom-mra.mha"))
 vessel = simple.VesselSegmentation(Input=image, UseSeedPoint=1, SeedPoint=[0, 1, 0])
 extraction = simple.CenterlineExtraction(Input=vessel, UseSourcePoint=1, SourcePoint=[0, 1, 0],
                                          TargetPoints=[12.2, 122, 16.6, -37, 105, 7.9])
-path = simple.CenterlinePCHIPResample(Input=extraction, StepLength=0.1)
+path = simple.CenterlinePCHIP(Input=extraction, StepLength=0.1)
 branches, tracts, forks, groups, lengths = split(path)
 found = group_lengths(groups, lengths)
 mt.check(len(found) == 4 and forks.GetNumberOfPoints() == 1, f"image path: four groups, one fork ({len(found)})")

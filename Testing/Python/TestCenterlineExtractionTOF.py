@@ -3,7 +3,7 @@
 the Medical Image Reader) with automatic endpoints: every centerline point lies inside the mask,
 and the radius never exceeds the distance map (SciPy's exact Euclidean distance transform of the
 label, computed here) by more than one voxel. Then the study's chain with every default (Vessel
-Segmentation, which takes the label as it is, Centerline Extraction, Centerline PCHIP Resample):
+Segmentation, which takes the label as it is, Centerline Extraction, Centerline PCHIP):
 the path's curvature is a cerebral artery's, not the label's staircase — the real-anatomy issue's
 aims, a median within 0.15 /mm and a 99th percentile within 0.8 /mm (0.57 and 2.6 /mm before the
 smoothing at the vessel's scale)."""
@@ -38,7 +38,7 @@ mt.check(inside.all(), f"every point inside the mask ({inside.sum()} of {len(ins
 excess = radius - distance.ravel()[ids]
 mt.check(excess.max() <= max(spacing), f"radius at most one voxel over the distance map (max {excess.max():.3f} mm)")
 # The study's chain, every default.
-path = simple.servermanager.Fetch(simple.CenterlinePCHIPResample(Input=simple.CenterlineExtraction(
+path = simple.servermanager.Fetch(simple.CenterlinePCHIP(Input=simple.CenterlineExtraction(
     Input=simple.VesselSegmentation(Input=reader))))
 curvature = mt.point_array(path, "Curvature")
 # The aims on the longest line (the one line this test measured before the extraction found the whole

@@ -55,7 +55,7 @@ for name, lumen in (("level-set lumen", level_set_lumen), ("segmentation", segme
 
 # The planned path with MRNav's defaults (the spline at the image's voxel) against VMTK's lines:
 # the geometry issue's aims, 0.4 mm and 5 %.
-path = simple.CenterlinePCHIPResample(Input=extraction)
+path = simple.CenterlinePCHIP(Input=extraction)
 planned = simple.servermanager.Fetch(path)
 distance, nearest = vmtk_lines.query(mt.points(planned))
 ratio = np.median(mt.point_array(planned, "MaximumInscribedSphereRadius") / dense_radius[nearest])

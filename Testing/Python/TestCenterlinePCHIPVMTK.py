@@ -24,7 +24,7 @@ mrnav.load_plugin()
 from paraview import simple  # noqa: E402
 
 reader = simple.XMLPolyDataReader(FileName=[centerline])
-geometry = simple.CenterlinePCHIPResample(Input=reader, StepLength=0.0, CurvatureMethod="Discrete")
+geometry = simple.CenterlinePCHIP(Input=reader, StepLength=0.0, CurvatureMethod="Discrete")
 out = simple.servermanager.Fetch(geometry)
 
 

@@ -38,7 +38,7 @@ for kind in ("helix", "bend"):
             vessel = simple.VesselSegmentation(Input=image, UseSeedPoint=1, SeedPoint=list(case.start))
             centerline = simple.CenterlineExtraction(Input=vessel, UseSourcePoint=1, SourcePoint=list(case.start),
                                                      TargetPoints=list(case.target))
-            path = simple.CenterlinePCHIPResample(Input=centerline, StepLength=0.1)
+            path = simple.CenterlinePCHIP(Input=centerline, StepLength=0.1)
             corridor = simple.VirtualFixtureTube(Input=path, SphereRadius=SPHERE_RADIUS)
             data = simple.servermanager.Fetch(path)
             where = f"{kind}, {voxel} mm voxels, noise {noise:g}"

@@ -51,7 +51,7 @@ mt.check(dice > 0.9 and covered > 0.95, "the label is the true lumen")
 inlet, outlets = tree_points[tree_lines[0][0]], [tree_points[line[-1]] for line in tree_lines]
 extraction = simple.CenterlineExtraction(Input=segmentation, UseSourcePoint=1, SourcePoint=list(inlet),
                                          TargetPoints=[c for p in outlets for c in p])
-resampled = simple.CenterlinePCHIPResample(Input=extraction, StepLength=0.2)
+resampled = simple.CenterlinePCHIP(Input=extraction, StepLength=0.2)
 centerline = simple.servermanager.Fetch(resampled)
 points, radius = mt.points(centerline), mt.point_array(centerline, "MaximumInscribedSphereRadius")
 error, nearest = nearest_true.query(points)

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""The navigation defaults agree across the layers: each property of NavigationModel.xml,
+"""The navigation defaults agree across the layers: each property of NavigationProperties.xml,
 SphereModel.xml and MRbotNavigationSimulator.xml (what the GUI and pvpython start from) against
 the same field of the core's NavigationOptions (what C++ callers start from), in the core's SI
 units. Plain Python: the files are read as text."""
@@ -17,7 +17,7 @@ NOT_COMPARED = {"FlowDirection"}
 
 def xml_defaults():
     found = {}
-    for name in ("NavigationModel.xml", "SphereModel.xml", "MRbotNavigationSimulator.xml"):
+    for name in ("NavigationProperties.xml", "SphereModel.xml", "MRbotNavigationSimulator.xml"):
         text = open(os.path.join(SOURCE, "Proxies", name)).read()
         for m in re.finditer(r'<(?:Int|Double)VectorProperty name="(\w+)"[^>]*?default_values="([^"]*)"', text):
             found[m.group(1)] = [float(v) for v in m.group(2).split()]

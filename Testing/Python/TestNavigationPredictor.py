@@ -38,7 +38,7 @@ helix = np.array([[6 * math.cos(a), 6 * math.sin(a), 15 * a / (2 * math.pi)] for
 lines = [straight, sbend, helix]
 radius = [np.full(len(line), r) for line, r in zip(lines, (2.3, 2.2, 2.1))]
 reader = simple.XMLPolyDataReader(FileName=[mt.write_vtp(mt.polylines(lines, {"Radius": radius}))])
-path = simple.CenterlinePCHIPResample(Input=reader, StepLength=0.1)
+path = simple.CenterlinePCHIP(Input=reader, StepLength=0.1)
 conditions = dict(Gravity=[0, 0, 0], MeanFlowRate=0.5, TrackingPeriod=0.1, MaxGradient=[40, 40, 40])
 
 predictor = simple.NavigationPredictor(Path=path, **conditions)
@@ -147,7 +147,7 @@ script = os.path.join(work, "exits.py")
 with open(script, "w") as stream:
     stream.write("import mrnav\nmrnav.load_plugin()\nfrom paraview import simple\n"
                  f"reader = simple.XMLPolyDataReader(FileName=[{reader.FileName[0]!r}])\n"
-                 "path = simple.CenterlinePCHIPResample(Input=reader, StepLength=0.1)\n"
+                 "path = simple.CenterlinePCHIP(Input=reader, StepLength=0.1)\n"
                  "simple.NavigationPredictor(Path=path, Gravity=[0, 0, 0]).UpdatePipeline()\n"
                  "raise SystemExit(3)\n")
 ended = mt.pvpython("--force-offscreen-rendering", script, timeout=120)

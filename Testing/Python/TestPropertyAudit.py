@@ -24,7 +24,7 @@ EXPERT = {
     "SyntheticAngiogram": "Seed",
     "SphereModel": "BloodDensity BloodViscosity CarreauViscosity DragModel SeedDragCoefficient WallEffect "
                    "FlowProfile K0 R0 RGC",
-    "NavigationModel": "SafetyDistance GradientUpdatePeriod PropulsionDutyCycle TrackingLatency ReleasePhase "
+    "NavigationProperties": "SafetyDistance GradientUpdatePeriod PropulsionDutyCycle TrackingLatency ReleasePhase "
                        "PredictionHorizon Kr Kp Ki Kd TimeStep StallTime",
     "MRbotNavigationSimulator": "NoiseSeed OutputEvery",
     "EnsembleStudy": "NoiseSeeds RandomSeed NumberOfThreads FirstSample",

@@ -197,7 +197,7 @@ for k in range(points):
     half.GetLines().InsertCellPoint(k)
 seed = simple.XMLPolyDataReader(FileName=[mt.write_vtp(half, work)])
 phantom = simple.XMLPolyDataReader(FileName=[os.path.join(DATA, "phantom-centerline.vtp")])
-path = simple.CenterlinePCHIPResample(Input=seed, StepLength=0.5)
+path = simple.CenterlinePCHIP(Input=seed, StepLength=0.5)
 short = dict(MaxTime=2.0, Gravity=[0, 0, 0])
 angiogram = simple.SyntheticAngiogram(Dimensions=[40, 30, 20], Spacing=1.0, Noise=20)
 segmentation = simple.VesselSegmentation(Input=angiogram)
@@ -211,7 +211,7 @@ builders = {
     "MedicalImageReader": lambda: simple.MedicalImageReader(FileName=os.path.join(DATA, "phantom-mra.mha")),
     "VesselSegmentation": lambda: simple.VesselSegmentation(Input=angiogram),
     "CenterlineExtraction": lambda: simple.CenterlineExtraction(Input=segmentation),
-    "CenterlinePCHIP": lambda: simple.CenterlinePCHIPResample(Input=phantom, StepLength=0.5),
+    "CenterlinePCHIP": lambda: simple.CenterlinePCHIP(Input=phantom, StepLength=0.5),
     "CenterlineBranches": lambda: simple.CenterlineBranches(Input=phantom),
     "VirtualFixtureTube": lambda: simple.VirtualFixtureTube(Input=path, NumberOfSides=8),
     "MRbotNavigationSimulator": lambda: simple.MRbotNavigationSimulator(Path=path, OutputEvery=1000, **short),
@@ -220,8 +220,9 @@ builders = {
     "EnsembleStudy": lambda: simple.EnsembleStudy(Path=path, Flows=[0], TrackingPeriods=[0.1], **short),
     "DbDtCalculator": lambda: simple.DbDtCalculator(Input=simple.OutputPort(simulator, 3)),
 }
-internal = {name for name, p in proxies.items() if p.get("class") and name not in builders}
-mt.check(internal <= {"NavigationModel", "SphereModel"},
+internal = {name for name, p in proxies.items()
+            if p.get("class") and name not in builders and p.find("Deprecated") is None}
+mt.check(internal <= {"NavigationProperties", "SphereModel"},
          f"every proxy with a class of its own is swept ({sorted(internal)} are not)")
 only = sys.argv[1:]  # a proxy name or two, when run by hand
 for name, build in builders.items():

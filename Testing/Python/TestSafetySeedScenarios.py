@@ -12,7 +12,7 @@ from paraview import simple  # noqa: E402
 
 
 
-path = simple.CenterlinePCHIPResample(Input=simple.XMLPolyDataReader(FileName=[mrnav.sample_path("seed-path.vtp")]))
+path = simple.CenterlinePCHIP(Input=simple.XMLPolyDataReader(FileName=[mrnav.sample_path("seed-path.vtp")]))
 for preset in ("Steady", "Normal", "Tachycardia"):
     flow = simple.BloodFlowWaveform(Preset=preset, MeanFlowRate=1.0, Duration=60)
     for mode, tp in (("None", 0.1), ("Normal", 0.1), ("Normal", 0.2)):

@@ -34,7 +34,7 @@ for flow in ("steady", "normal", "tachycardia"):
 # The Normal flow, Tp 0.2 s, recomputed with the filters.
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
-path = simple.CenterlinePCHIPResample(Input=simple.XMLPolyDataReader(FileName=[mrnav.sample_path("seed-path.vtp")]))
+path = simple.CenterlinePCHIP(Input=simple.XMLPolyDataReader(FileName=[mrnav.sample_path("seed-path.vtp")]))
 flow = simple.BloodFlowWaveform(Preset="Normal", MeanFlowRate=1.0, Duration=120)
 sim = simple.MRbotNavigationSimulator(Path=path, Flow=flow, TrackingPeriod=0.2, Gravity=[0, 0, 0])
 dbdt = simple.servermanager.Fetch(simple.DbDtCalculator(Input=simple.OutputPort(sim, 3)))

@@ -59,7 +59,7 @@ for column, values in (("Abscissa_mm", mt.point_array(path, "Abscissa")),
 # through the same resampling), not the image's.
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
-truth = simple.CenterlinePCHIPResample(
+truth = simple.CenterlinePCHIP(
     Input=simple.XMLPolyDataReader(FileName=[mrnav.sample_path("phantom-centerline.vtp")]), StepLength=0.1)
 true_curvature = np.median(mt.point_array(simple.servermanager.Fetch(truth), "Curvature"))
 study_curvature = np.median([float(r["Curvature_per_mm"]) for r in rows])

@@ -381,7 +381,7 @@ def outlets(case, tree):
 
 def through_the_chain(case, folder, name):
     """The case written to `folder` and through the study's chain with every default but the start
-    and the targets (Vessel Segmentation, Centerline Extraction, Centerline PCHIP Resample), and
+    and the targets (Vessel Segmentation, Centerline Extraction, Centerline PCHIP), and
     the tree the extraction finds from the start without targets: (path, errors, tree), the image
     file and the proxies removed again."""
     import mrnav

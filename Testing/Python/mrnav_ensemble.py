@@ -14,7 +14,7 @@ SETTINGS = dict(NoiseSeeds=[1, 2], TrackingNoise=0.2, MaxGradients=[40, 60], Gra
 
 
 def run(simple):
-    path = simple.CenterlinePCHIPResample(Input=simple.XMLPolyDataReader(FileName=[mrnav.sample_path("seed-path.vtp")]))
+    path = simple.CenterlinePCHIP(Input=simple.XMLPolyDataReader(FileName=[mrnav.sample_path("seed-path.vtp")]))
     ensemble = simple.EnsembleStudy(Path=path, **SETTINGS)
     return path, ensemble, simple.servermanager.Fetch(ensemble)
 

@@ -44,7 +44,7 @@ def _centerlines():
     # The study's chain for both: the Vessel Segmentation takes the label as it is, with its wall.
     for name, source in (("TOF-MRA", simple.VesselSegmentation(Input=label)),
                          ("aorta", simple.VesselSegmentation(Input=image))):
-        path = simple.CenterlinePCHIPResample(Input=simple.CenterlineExtraction(Input=source), StepLength=STEP_MM)
+        path = simple.CenterlinePCHIP(Input=simple.CenterlineExtraction(Input=source), StepLength=STEP_MM)
         found.append((name, simple.servermanager.Fetch(path)))
     return found
 
@@ -122,7 +122,7 @@ def navigate(chosen, vessels=tuple(CONDITIONS), model_directory=""):
         mt.check(len(windows) >= 3, f"{name}: at least three windows ({len(windows)})")
         # One window per input, so that the predictor's refusal of one (a path feature outside its
         # training) leaves the others predicted.
-        resampled = [simple.CenterlinePCHIPResample(  # with its Curvature
+        resampled = [simple.CenterlinePCHIP(  # with its Curvature
             Input=simple.XMLPolyDataReader(FileName=[mt.write_vtp(mt.polylines([p], {"Radius": [r]}))]),
             StepLength=0.1) for p, r in windows]
         for flow in ("Steady", "Normal"):

@@ -1,6 +1,6 @@
 <?xml version="1.0" ?>
 <!-- SPDX-License-Identifier: BSD-3-Clause -->
-<!-- The GUI: a Line source, then Filters > MRNav > Centerline PCHIP Resample from the menu,
+<!-- The GUI: a Line source, then Filters > MRNav > Centerline PCHIP from the menu,
      Apply, colour by the filter's own Abscissa array (the step fails if the filter did not
      run), and compare the render view with the baseline. -->
 <pqevents>

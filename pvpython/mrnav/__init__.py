@@ -4,7 +4,7 @@
     import mrnav
     mrnav.load_plugin()                      # finds MRNav.so (see plugin_path)
     from paraview.simple import *
-    path = CenterlinePCHIPResample(Input=reader, StepLength=0.1)
+    path = CenterlinePCHIP(Input=reader, StepLength=0.1)
 """
 import glob
 import os

@@ -188,7 +188,7 @@ def main(argv=None):
         return 2
     mrnav.load_plugin()
     from paraview import simple
-    path = simple.CenterlinePCHIPResample(Input=simple.XMLPolyDataReader(FileName=[options.centerline]))
+    path = simple.CenterlinePCHIP(Input=simple.XMLPolyDataReader(FileName=[options.centerline]))
     try:
         seed = pipeline.seed_conditions().with_options(safety_mode=options.safety_mode)
         results, waveforms = run_scenarios(path, seed)

@@ -100,10 +100,10 @@ def extract_centerline(vessel, start=None, targets=(), name=None):
 
 
 def resample(centerline, config=None, radius="Automatic", name=None):
-    """The Centerline PCHIP Resample: the planned path, with its curvature and radius."""
+    """The Centerline PCHIP: the planned path, with its curvature and radius."""
     config = current(config)
     from paraview import simple
-    return simple.CenterlinePCHIPResample(registrationName=name, Input=centerline, StepLength=config.step_length,
+    return simple.CenterlinePCHIP(registrationName=name, Input=centerline, StepLength=config.step_length,
                                           CurvatureMethod=config.curvature_method,
                                           SmoothingMethod=config.smoothing_method,
                                           SplineTolerance=config.spline_tolerance,

@@ -3,8 +3,8 @@
 // clear error with empty outputs for each bad input.
 #include "MRNavTesting.h"
 #include "vtkMRNavBloodFlowWaveform.h"
+#include "vtkMRNavMRbotNavigationSimulator.h"
 #include "vtkMRNavNavigabilityMap.h"
-#include "vtkMRNavNavigationSimulator.h"
 #include "vtkMRNavVirtualFixtureTube.h"
 
 #include "vtkCellArray.h"
@@ -93,9 +93,9 @@ void TestWaveformSource()
 void TestOpenLoopTerminalVelocityThroughVTK()
 {
   // Stokes, plug flow, no gravity, 10 mT/m along x: v = u + V M G / (6 pi mu R) in mm/s.
-  vtkNew<vtkMRNavNavigationSimulator> sim;
+  vtkNew<vtkMRNavMRbotNavigationSimulator> sim;
   sim->SetInputData(0, Vessel(300, 5.0));
-  sim->SetControllerMode(vtkMRNavNavigationSimulator::OPEN_LOOP);
+  sim->SetControllerMode(vtkMRNavMRbotNavigationSimulator::OPEN_LOOP);
   sim->SetConstantGradient(10.0, 0.0, 0.0);
   sim->SetGravity(0.0, 0.0, 0.0);
   sim->SetDragModel(vtkMRNavSphereModel::STOKES);
@@ -134,10 +134,10 @@ void TestOpenLoopTerminalVelocityThroughVTK()
   MRNavCheck(info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), "port 2 announces its time steps");
 }
 
-void ExpectOneError(const char* label, const std::function<void(vtkMRNavNavigationSimulator*)>& setup,
+void ExpectOneError(const char* label, const std::function<void(vtkMRNavMRbotNavigationSimulator*)>& setup,
   const std::string& fragment)
 {
-  vtkNew<vtkMRNavNavigationSimulator> sim;
+  vtkNew<vtkMRNavMRbotNavigationSimulator> sim;
   vtkNew<MRNavErrorCounter> errors;
   sim->AddObserver(vtkCommand::ErrorEvent, errors);
   sim->SetInputData(0, Vessel(50, 3.0));
@@ -155,25 +155,25 @@ void ExpectOneError(const char* label, const std::function<void(vtkMRNavNavigati
 void TestBadInput()
 {
   ExpectOneError(
-    "no radius", [](vtkMRNavNavigationSimulator* s) { s->SetInputData(0, Vessel(50, 3, false)); },
+    "no radius", [](vtkMRNavMRbotNavigationSimulator* s) { s->SetInputData(0, Vessel(50, 3, false)); },
     "no radius array");
   ExpectOneError(
-    "sphere too large", [](vtkMRNavNavigationSimulator* s) { s->SetSphereRadius(4.0); },
+    "sphere too large", [](vtkMRNavMRbotNavigationSimulator* s) { s->SetSphereRadius(4.0); },
     "larger than the lumen");
   ExpectOneError(
-    "zero-length path", [](vtkMRNavNavigationSimulator* s) { s->SetInputData(0, Vessel(0, 3)); },
+    "zero-length path", [](vtkMRNavMRbotNavigationSimulator* s) { s->SetInputData(0, Vessel(0, 3)); },
     "fewer than two distinct points");
   ExpectOneError(
-    "zero tracking period", [](vtkMRNavNavigationSimulator* s) { s->SetTrackingPeriod(0.0); },
+    "zero tracking period", [](vtkMRNavMRbotNavigationSimulator* s) { s->SetTrackingPeriod(0.0); },
     "must be > 0 s");
   ExpectOneError(
-    "time step above the tracking period", [](vtkMRNavNavigationSimulator* s) { s->SetTimeStep(0.5); },
+    "time step above the tracking period", [](vtkMRNavMRbotNavigationSimulator* s) { s->SetTimeStep(0.5); },
     "TimeStep must not exceed");
   ExpectOneError(
-    "no line", [](vtkMRNavNavigationSimulator* s) { s->SetInputData(0, vtkNew<vtkPolyData>()); },
+    "no line", [](vtkMRNavMRbotNavigationSimulator* s) { s->SetInputData(0, vtkNew<vtkPolyData>()); },
     "has no line");
   ExpectOneError(
-    "bad path index", [](vtkMRNavNavigationSimulator* s) { s->SetPathIndex(3); }, "PathIndex 3");
+    "bad path index", [](vtkMRNavMRbotNavigationSimulator* s) { s->SetPathIndex(3); }, "PathIndex 3");
 }
 
 void TestNavigabilityMap()

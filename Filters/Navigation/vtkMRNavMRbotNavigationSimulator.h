@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @class vtkMRNavNavigationSimulator
+ * @class vtkMRNavMRbotNavigationSimulator
  * @brief Simulates an MRbot (a magnetised sphere) steered along a vessel path by MRI gradients.
  *
  * Input 0 (Path): polydata whose line (PathIndex) is the planned path in mm, with a lumen radius
@@ -17,8 +17,8 @@
  * breakpoints (Time s, Gradient mT/m), for the DbDt Calculator. The model is
  * mrnav::SimulateNavigation.
  */
-#ifndef vtkMRNavNavigationSimulator_h
-#define vtkMRNavNavigationSimulator_h
+#ifndef vtkMRNavMRbotNavigationSimulator_h
+#define vtkMRNavMRbotNavigationSimulator_h
 
 #include "MRNavNavigationModule.h"
 #include "vtkMRNavSphereModel.h"
@@ -30,11 +30,11 @@ namespace mrnav
 struct NavigationResult;
 }
 
-class MRNAVNAVIGATION_EXPORT vtkMRNavNavigationSimulator : public vtkMRNavSphereModel
+class MRNAVNAVIGATION_EXPORT vtkMRNavMRbotNavigationSimulator : public vtkMRNavSphereModel
 {
 public:
-  static vtkMRNavNavigationSimulator* New();
-  vtkTypeMacro(vtkMRNavNavigationSimulator, vtkMRNavSphereModel);
+  static vtkMRNavMRbotNavigationSimulator* New();
+  vtkTypeMacro(vtkMRNavMRbotNavigationSimulator, vtkMRNavSphereModel);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum SafetyModes
@@ -107,8 +107,8 @@ public:
   vtkGetMacro(OutputEvery, int);
 
 protected:
-  vtkMRNavNavigationSimulator();
-  ~vtkMRNavNavigationSimulator() override;
+  vtkMRNavMRbotNavigationSimulator();
+  ~vtkMRNavMRbotNavigationSimulator() override;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -132,8 +132,8 @@ protected:
   int OutputEvery = 100;
 
 private:
-  vtkMRNavNavigationSimulator(const vtkMRNavNavigationSimulator&) = delete;
-  void operator=(const vtkMRNavNavigationSimulator&) = delete;
+  vtkMRNavMRbotNavigationSimulator(const vtkMRNavMRbotNavigationSimulator&) = delete;
+  void operator=(const vtkMRNavMRbotNavigationSimulator&) = delete;
 
   bool Simulate(vtkInformationVector** inputVector); // fills Result, or reports an error
   std::unique_ptr<mrnav::NavigationResult> Result;

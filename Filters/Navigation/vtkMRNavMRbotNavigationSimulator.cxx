@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "vtkMRNavNavigationSimulator.h"
+#include "vtkMRNavMRbotNavigationSimulator.h"
 
 #include "mrnavEmptyPiece.h"
 #include "mrnavFieldData.h"
@@ -22,7 +22,7 @@
 #include <cmath>
 #include <functional>
 
-vtkStandardNewMacro(vtkMRNavNavigationSimulator);
+vtkStandardNewMacro(vtkMRNavMRbotNavigationSimulator);
 
 namespace
 {
@@ -59,20 +59,20 @@ const std::vector<Series>& AllSeries()
 
 } // namespace
 
-vtkMRNavNavigationSimulator::vtkMRNavNavigationSimulator()
+vtkMRNavMRbotNavigationSimulator::vtkMRNavMRbotNavigationSimulator()
 {
   this->SetNumberOfOutputPorts(4);
 }
 
-vtkMRNavNavigationSimulator::~vtkMRNavNavigationSimulator() = default;
+vtkMRNavMRbotNavigationSimulator::~vtkMRNavMRbotNavigationSimulator() = default;
 
-int vtkMRNavNavigationSimulator::FillOutputPortInformation(int port, vtkInformation* info)
+int vtkMRNavMRbotNavigationSimulator::FillOutputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 1 || port == 3 ? "vtkTable" : "vtkPolyData");
   return 1;
 }
 
-int vtkMRNavNavigationSimulator::RequestInformation(
+int vtkMRNavMRbotNavigationSimulator::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   // The sphere (port 2) is time-aware: one step per tracking period, up to MaxTime. Port 0
@@ -95,7 +95,7 @@ int vtkMRNavNavigationSimulator::RequestInformation(
   return 1;
 }
 
-void vtkMRNavNavigationSimulator::FillNavigationOptions(mrnav::NavigationOptions& o) const
+void vtkMRNavMRbotNavigationSimulator::FillNavigationOptions(mrnav::NavigationOptions& o) const
 {
   this->FillModelOptions(o);
   o.RampSafety = static_cast<mrnav::SafetyMode>(this->SafetyMode);
@@ -122,7 +122,7 @@ void vtkMRNavNavigationSimulator::FillNavigationOptions(mrnav::NavigationOptions
   o.OutputEvery = this->OutputEvery;
 }
 
-bool vtkMRNavNavigationSimulator::Simulate(vtkInformationVector** inputVector)
+bool vtkMRNavMRbotNavigationSimulator::Simulate(vtkInformationVector** inputVector)
 {
   vtkPolyData* pathData = vtkPolyData::GetData(inputVector[0], 0);
   vtkTable* flowTable = vtkTable::GetData(inputVector[1], 0);
@@ -177,7 +177,7 @@ bool vtkMRNavNavigationSimulator::Simulate(vtkInformationVector** inputVector)
   return true;
 }
 
-int vtkMRNavNavigationSimulator::RequestData(
+int vtkMRNavMRbotNavigationSimulator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* trajectory = vtkPolyData::GetData(outputVector, 0);
@@ -300,7 +300,7 @@ int vtkMRNavNavigationSimulator::RequestData(
   return 1;
 }
 
-void vtkMRNavNavigationSimulator::PrintSelf(ostream& os, vtkIndent indent)
+void vtkMRNavMRbotNavigationSimulator::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ControllerMode: " << this->ControllerMode << "\n"

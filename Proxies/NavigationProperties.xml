@@ -5,7 +5,7 @@
        What one run takes and the ensemble varies (Tracking Period, Noise Seed) or does not
        record (Output Every) is the simulator's own (MRbotNavigationSimulator.xml). -->
   <ProxyGroup name="mrnav_internal">
-    <SourceProxy name="NavigationModel" class="vtkMRNavNavigationSimulator"
+    <SourceProxy name="NavigationProperties" class="vtkMRNavMRbotNavigationSimulator"
       base_proxygroup="mrnav_internal" base_proxyname="SphereModel">
       <IntVectorProperty name="SafetyMode" label="Safety Mode" command="SetSafetyMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
