@@ -46,5 +46,5 @@ mrnav_add_fuzzer(FuzzMetaImage SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/FuzzMetaImag
   INCLUDES "${headers}" SEEDS .mha .mhd)
 mrnav_add_fuzzer(FuzzNrrdHeader SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/FuzzNrrdHeader.cxx" "${headers}/ImageHeaders.cxx"
   INCLUDES "${headers}" SEEDS .nrrd .nhdr)
-mrnav_add_fuzzer(FuzzFlowWaveform SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/FuzzFlowWaveform.cxx" "${core}/FlowWaveform.cxx"
-  INCLUDES "${core}" SEEDS .dat .csv .txt)
+mrnav_add_fuzzer(FuzzFlowWaveform SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/FuzzFlowWaveform.cxx" "${core}/Navigation/FlowWaveform.cxx"
+  INCLUDES "${core}/Navigation" SEEDS .dat .csv .txt)

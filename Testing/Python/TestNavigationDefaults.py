@@ -25,7 +25,7 @@ def xml_defaults():
 
 
 def core_defaults():
-    text = open(os.path.join(SOURCE, "Filters", "Core", "NavigationModel.h")).read()
+    text = open(os.path.join(SOURCE, "Filters", "Core", "Navigation", "NavigationModel.h")).read()
     body = text[text.index("struct NavigationOptions"):]
     body = body[:body.index("};")]
     found = {}

@@ -2,6 +2,7 @@
 // The stepper's parts one by one, each against the rule it implements: a change to a rule fails
 // here, not somewhere downstream.
 #include "NavigationSimulator.h"
+#include "SpeedPlan.h"
 
 #include <gtest/gtest.h>
 

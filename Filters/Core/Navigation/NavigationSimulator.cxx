@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "NavigationSimulator.h"
+#include "SpeedPlan.h"
 
 #include <algorithm>
 #include <cmath>

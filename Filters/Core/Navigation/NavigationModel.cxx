@@ -375,7 +375,7 @@ NavigationModel::WallContact NavigationModel::ConstrainToLumen(
   const Vector3 radial = path.AxisOffset(here, x);
   WallContact c;
   c.Offset = radial.norm();
-  c.Limit = here.Radius - this->Rs;
+  c.Limit = this->LumenLimit(here.Radius);
   c.Touching = c.Offset > c.Limit;
   if (c.Touching)
   {

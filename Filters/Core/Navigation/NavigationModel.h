@@ -14,6 +14,7 @@
 #include "BloodFlow.h"
 #include "GradientSafety.h"
 #include "SpherePhysics.h"
+#include "VirtualFixture.h"
 
 #include <cstddef>
 #include <string>
@@ -196,6 +197,8 @@ public:
   }
   /// The seed's set-point speed, eq (3): V0 / (1 + kappa / K0) + (Rs - R_GC) / R0 (m/s, >= 0).
   double SeedSetpointSpeed(double curvature) const;
+  /// How far from the axis the sphere's centre may go in a lumen of radius R (m): R - Rs.
+  double LumenLimit(double lumenRadius) const { return mrnav::LumenLimit(lumenRadius, this->Rs); }
   /// Corridor radius (m) of a lumen radius: R - Rs - SafetyMargin.
   double Corridor(double lumenRadius) const;
   /// The gradient (T/m) that holds the net weight, |W| / m (0 without gravity).

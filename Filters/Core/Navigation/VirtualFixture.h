@@ -15,10 +15,17 @@
 namespace mrnav
 {
 
+/// How far from the axis the sphere's centre may go (in the radii's unit): the lumen radius less
+/// the sphere's, where the sphere touches the wall.
+inline double LumenLimit(double lumenRadius, double sphereRadius)
+{
+  return lumenRadius - sphereRadius;
+}
+
 /// Corridor radius (mm) for a lumen radius; negative where the sphere does not fit.
 inline double CorridorRadius(double lumenRadius, double sphereRadius, double safetyMargin)
 {
-  return lumenRadius - sphereRadius - safetyMargin;
+  return LumenLimit(lumenRadius, sphereRadius) - safetyMargin;
 }
 
 /// The tube function of polylines (each a list of points with a radius), VMTK's PolyBallLine.
