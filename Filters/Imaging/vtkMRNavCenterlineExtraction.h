@@ -35,7 +35,13 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <array>
+#include <string>
 #include <vector>
+
+namespace mrnav
+{
+struct ExtractionOptions; // CenterlinePaths.h (ITK: not for this header's users)
+}
 
 class MRNAVIMAGING_EXPORT vtkMRNavCenterlineExtraction : public vtkPolyDataAlgorithm
 {
@@ -75,6 +81,10 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The sentence refusing a bad setting, empty when they are good.
+  std::string SettingsProblem() const;
+  /// The settings for the algorithm, with a warning for each that is set but ignored.
+  void ReadSettings(mrnav::ExtractionOptions& options);
 
   bool UseSourcePoint = false;
   double SourcePoint[3] = { 0.0, 0.0, 0.0 };

@@ -25,12 +25,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
-
-#include <zlib.h>
 
 vtkStandardNewMacro(vtkMRNavMedicalImageReader);
 
@@ -85,122 +82,6 @@ std::vector<std::string> ImageFiles(const std::string& name)
   return { name };
 }
 
-bool EndsWith(const std::string& name, const char* tail)
-{
-  const std::string lower = itksys::SystemTools::LowerCase(name);
-  return lower.size() >= std::strlen(tail) &&
-    lower.compare(lower.size() - std::strlen(tail), std::string::npos, tail) == 0;
-}
-
-// MetaImage's reader reports a short or damaged data block only on the console and returns what
-// it read: so the header is checked, and the block's length (LOCAL or a raw file) and, when
-// compressed, what it inflates to, against the `expected` bytes. Returns the bytes of compressed
-// data (0 when uncompressed), which MetaIO holds while it inflates them.
-unsigned long long CheckMetaImage(const std::string& name, unsigned long long expected)
-{
-  std::ifstream stream(name, std::ios::binary);
-  const mrnav::headers::MetaImageLayout layout = mrnav::headers::ReadMetaImageHeader(stream, name);
-  std::ifstream detached;
-  unsigned long long available = 0;
-  if (layout.DataFile == "LOCAL")
-  {
-    available = itksys::SystemTools::FileLength(name) - static_cast<unsigned long long>(stream.tellg());
-  }
-  else if (!layout.DataFile.empty() && layout.DataFile.find('%') == std::string::npos &&
-    layout.DataFile != "LIST")
-  {
-    const std::string raw =
-      itksys::SystemTools::CollapseFullPath(layout.DataFile, itksys::SystemTools::GetFilenamePath(name));
-    if (!itksys::SystemTools::FileExists(raw))
-    {
-      throw std::invalid_argument("the data file " + raw + " of " + name + " is missing.");
-    }
-    available = itksys::SystemTools::FileLength(raw);
-    detached.open(raw, std::ios::binary);
-  }
-  else
-  {
-    return 0; // a list of slice files: ITK checks them
-  }
-  const unsigned long long declared =
-    layout.Compressed && layout.CompressedSize ? layout.CompressedSize : expected;
-  if (available < declared)
-  {
-    throw std::invalid_argument(name + " is truncated: its image data holds " + std::to_string(available) +
-      " of the " + std::to_string(declared) + " bytes its header declares.");
-  }
-  if (layout.Compressed)
-  {
-    mrnav::headers::CheckInflatesTo(detached.is_open() ? detached : stream,
-      layout.CompressedSize ? layout.CompressedSize : available, expected, name);
-    return layout.CompressedSize ? layout.CompressedSize : available;
-  }
-  return 0;
-}
-
-// The first 348 bytes of a NIfTI-1 header (.nii, .nii.gz, .hdr), checked; other files pass.
-mrnav::headers::NiftiLayout CheckNiftiHeader(const std::string& name)
-{
-  if (!(EndsWith(name, ".nii") || EndsWith(name, ".nii.gz") || EndsWith(name, ".hdr")))
-  {
-    return {};
-  }
-  unsigned char header[348] = {};
-  gzFile file = gzopen(name.c_str(), "rb"); // reads plain files as they are
-  const int got = file ? gzread(file, header, sizeof(header)) : -1;
-  if (file)
-  {
-    gzclose(file);
-  }
-  mrnav::headers::NiftiLayout layout =
-    mrnav::headers::CheckNiftiHeader(header, static_cast<std::size_t>(std::max(got, 0)), name);
-  layout.Nifti1 = layout.Nifti1 && !EndsWith(name, ".hdr"); // voxels in the file itself
-  return layout;
-}
-
-// The text headers of NRRD and MetaImage files, checked; other files pass.
-void CheckTextHeader(const std::string& name)
-{
-  std::ifstream stream(name, std::ios::binary);
-  if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
-  {
-    mrnav::headers::CheckNrrdHeader(stream, name);
-  }
-  else if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
-  {
-    mrnav::headers::ReadMetaImageHeader(stream, name);
-  }
-}
-
-// ITK's NIfTI reader (nifti1_io) sets NaN and infinite float voxels to 0 without a word: they are
-// counted here from the file itself, so that the reader can say so.
-std::size_t CountNonFiniteNiftiVoxels(const std::string& name)
-{
-  const mrnav::headers::NiftiLayout layout = CheckNiftiHeader(name);
-  if (!layout.Nifti1 || !(layout.VoxOffset >= 348.0))
-  {
-    return 0;
-  }
-  gzFile file = gzopen(name.c_str(), "rb");
-  if (!file)
-  {
-    return 0;
-  }
-  std::size_t count = 0;
-  if (gzseek(file, static_cast<z_off_t>(layout.VoxOffset), SEEK_SET) >= 0)
-  {
-    std::vector<unsigned char> chunk(1 << 21); // a multiple of every voxel size
-    int got;
-    while ((got = gzread(file, chunk.data(), static_cast<unsigned>(chunk.size()))) > 0)
-    {
-      count += mrnav::headers::CountNonFiniteVoxels(
-        chunk.data(), static_cast<std::size_t>(got), layout.Datatype, layout.Swap);
-    }
-  }
-  gzclose(file);
-  return count;
-}
-
 // A reader of the files whose output information (not pixels) is read and checked; the
 // headers' warnings go to `warnings` (if given).
 itk::ImageSource<FloatImage>::Pointer OpenImage(
@@ -221,12 +102,12 @@ itk::ImageSource<FloatImage>::Pointer OpenImage(
   else
   {
     // Before ITK looks at them.
-    const mrnav::headers::NiftiLayout nifti = CheckNiftiHeader(name);
+    const mrnav::headers::NiftiLayout nifti = mrnav::headers::CheckNiftiFile(name);
     if (warnings)
     {
       warnings->insert(warnings->end(), nifti.Warnings.begin(), nifti.Warnings.end());
     }
-    CheckTextHeader(name);
+    mrnav::headers::CheckTextHeaderFile(name);
     itk::ImageIOBase::Pointer io =
       itk::ImageIOFactory::CreateImageIO(name.c_str(), itk::IOFileModeEnum::ReadMode);
     if (!io)
@@ -248,10 +129,10 @@ itk::ImageSource<FloatImage>::Pointer OpenImage(
     }
     componentBytes = static_cast<int>(io->GetComponentSize() * io->GetNumberOfComponents());
     if (voxels <= vtkMRNavMedicalImageReader::MaximumVoxels &&
-      (EndsWith(name, ".mha") || EndsWith(name, ".mhd")))
+      (mrnav::headers::EndsWith(name, ".mha") || mrnav::headers::EndsWith(name, ".mhd")))
     {
       mrnav::headers::CheckMemoryBudget(voxels, componentBytes, 0.0, name); // before inflating
-      compressedBytes = double(CheckMetaImage(name, io->GetImageSizeInBytes()));
+      compressedBytes = double(mrnav::headers::CheckMetaImageFile(name, io->GetImageSizeInBytes()));
     }
     auto single = itk::ImageFileReader<FloatImage>::New();
     single->SetFileName(name);
@@ -392,7 +273,7 @@ int vtkMRNavMedicalImageReader::RequestData(
     scalars->SetName("ImageScalars");
     mrnav::CopyExtent(image, itkIndexZero, extent, scalars.GetPointer());
     output->GetPointData()->SetScalars(scalars);
-    if (const std::size_t lost = CountNonFiniteNiftiVoxels(this->FileName))
+    if (const std::size_t lost = mrnav::headers::CountNonFiniteNiftiFileVoxels(this->FileName))
     {
       vtkWarningMacro(
         "MedicalImageReader: " << this->FileName << " holds " << lost

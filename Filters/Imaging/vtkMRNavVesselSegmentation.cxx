@@ -110,52 +110,30 @@ int vtkMRNavVesselSegmentation::RequestUpdateExtent(
   return 1;
 }
 
-int vtkMRNavVesselSegmentation::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  using Pipeline = vtkStreamingDemandDrivenPipeline;
-  vtkInformation* inputInfo = inputVector[0]->GetInformationObject(0);
-  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
-  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
-  surface->Initialize();
-  int whole[6], asked[6];
-  inputInfo->Get(Pipeline::WHOLE_EXTENT(), whole);
-  const bool spread = this->SpreadExtent(inputInfo, outputVector->GetInformationObject(0), asked);
-  mrnav::ControllerProcesses many(vtkMultiProcessController::GetGlobalController());
-  mrnav::Processes one;
-  mrnav::Processes& group = spread ? static_cast<mrnav::Processes&>(many) : one;
-  int piece[6]; // this process's part of the output (the whole image on one process)
-  mrnav::RequestedPiece(outputVector->GetInformationObject(0), whole, piece);
-  int dims[3];
-  for (int c = 0; c < 3; ++c)
-  {
-    dims[c] = whole[2 * c + 1] - whole[2 * c] + 1; // of the whole image, which a process may hold a slab of
-  }
-  vtkDataArray* scalars = input->GetPointData()->GetScalars();
-  if (!scalars)
-  {
-    scalars = input->GetPointData()->GetNumberOfArrays() ? input->GetPointData()->GetArray(0) : nullptr;
-  }
-  // The checks of the voxels are over each process's slab and summed, so that every process
-  // takes the same decision.
+// What the voxels of every process's slab hold, summed so that every process takes the same
+// decision: missing scalars, a part not held (what was asked of the input is not what came),
+// non-finite voxels, the least and the largest voxel.
+struct ImageSurvey
+{
+  double Missing = 0, Lacking = 0, Invalid = 0, Low = HUGE_VAL, High = -HUGE_VAL;
+};
+
+ImageSurvey SurveyImage(mrnav::Processes& group, vtkImageData* input, vtkDataArray* scalars,
+  const mrnav::Spread& slabs, const int whole[6], bool spread)
+{
   const int* extent = input->GetExtent();
   const vtkIdType plane = vtkIdType(extent[1] - extent[0] + 1) * (extent[3] - extent[2] + 1);
   vtkIdType first = 0, last = scalars ? scalars->GetNumberOfTuples() : 0;
-  std::string problem;
-  const mrnav::Spread slabs = mrnav::SpreadInSlabs(group, { dims[0], dims[1], dims[2] },
-    spread ? GhostPlanes(inputInfo->Get(vtkDataObject::SPACING()), this->GrowToEdge, this->MaximumGrowth)
-           : 0);
-  // Missing scalars, a part not held (what was asked of the input is not what came), non-finite
-  // voxels, the least and minus the largest voxel.
-  double tally[5] = { 0.0, 0.0, 0.0, HUGE_VAL, HUGE_VAL };
+  double tally[5] = { 0.0, 0.0, 0.0, HUGE_VAL, HUGE_VAL }; // the largest as minus the least of -value
   const Box held = ExtentBox(extent, whole);
   if (!scalars)
   {
     tally[0] = 1.0;
   }
-  else if (!(mrnav::Intersection(held, slabs.Local()) == slabs.Local() && held.Size(0) == dims[0] &&
-             held.Size(1) == dims[1]))
+  else if (!(mrnav::Intersection(held, slabs.Local()) == slabs.Local() &&
+             held.Size(0) == whole[1] - whole[0] + 1 && held.Size(1) == whole[3] - whole[2] + 1))
   {
     tally[1] = 1.0;
   }
@@ -179,83 +157,175 @@ int vtkMRNavVesselSegmentation::RequestData(
     }
   }
   const std::vector<double> tallies = mrnav::GatherAll(group, std::vector<double>(tally, tally + 5));
-  double missing = 0.0, lacking = 0.0, invalid = 0.0, low = HUGE_VAL, high = -HUGE_VAL;
+  ImageSurvey survey;
   for (std::size_t r = 0; r < tallies.size(); r += 5)
   {
-    missing += tallies[r];
-    lacking += tallies[r + 1];
-    invalid += tallies[r + 2];
-    low = std::min(low, tallies[r + 3]);
-    high = std::max(high, -tallies[r + 4]);
+    survey.Missing += tallies[r];
+    survey.Lacking += tallies[r + 1];
+    survey.Invalid += tallies[r + 2];
+    survey.Low = std::min(survey.Low, tallies[r + 3]);
+    survey.High = std::max(survey.High, -tallies[r + 4]);
   }
+  return survey;
+}
+
+// Port 0: Label, Vesselness and (with the edge growth) LumenLevel on the input's grid, this
+// process's piece of it, from the slabs that hold it; and what was measured: the scales (chosen
+// from the image by default), or none for a label.
+void WriteLabel(vtkImageData* output, vtkImageData* input, mrnav::Processes& group,
+  const mrnav::Spread& slabs, const mrnav::Segmentation& result, int piece[6], const int whole[6],
+  double edgeFraction)
+{
+  const std::vector<Box> pieces = mrnav::GatherBoxes(group, ExtentBox(piece, whole));
+  const Box mine = pieces[group.Rank()];
+  auto hand = [&](const char* name, const auto* slab, auto* array)
+  {
+    array->SetName(name);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(mine.Count()));
+    mrnav::Redistribute(group, slabs.Slabs, slabs.Slabs, slab, pieces, array->GetPointer(0));
+  };
+  output->SetExtent(piece);
+  output->SetOrigin(input->GetOrigin());
+  output->SetSpacing(input->GetSpacing());
+  output->SetDirectionMatrix(input->GetDirectionMatrix());
+  vtkNew<vtkUnsignedCharArray> labels;
+  hand("Label", result.Label->GetBufferPointer(), labels.GetPointer());
+  vtkNew<vtkFloatArray> measure;
+  hand("Vesselness", result.Vesselness->GetBufferPointer(), measure.GetPointer());
+  output->GetPointData()->Initialize();
+  output->GetPointData()->SetScalars(labels);
+  output->GetPointData()->AddArray(measure);
+  output->GetFieldData()->Initialize();
+  vtkFieldData* field = output->GetFieldData();
+  mrnav::AddFieldValue(field, "InputIsLabel", result.FromLabel ? 1.0 : 0.0);
+  mrnav::AddFieldValue(field, "SigmaMinimumUsed", result.FromLabel ? 0.0 : result.Scales.SigmaMinimum);
+  mrnav::AddFieldValue(field, "SigmaMaximumUsed", result.FromLabel ? 0.0 : result.Scales.SigmaMaximum);
+  mrnav::AddFieldValue(
+    field, "NumberOfSigmaStepsUsed", result.FromLabel ? 0.0 : double(result.Scales.NumberOfSigmaSteps));
+  if (result.Level)
+  {
+    // The wall to a fraction of a voxel, for the surface and Centerline Extraction's radii.
+    vtkNew<vtkFloatArray> level;
+    hand("LumenLevel", result.Level->GetBufferPointer(), level.GetPointer());
+    output->GetPointData()->AddArray(level);
+    mrnav::AddFieldValue(field, "EdgeFraction", edgeFraction);
+  }
+}
+
+// Port 1: the lumen surface of this piece (pieces share their boundary planes, so their
+// surfaces join), moved into the image's physical frame: where the lumen level crosses the
+// edge (sub-voxel), or at Label 0.5 without the edge growth.
+vtkSmartPointer<vtkPolyData> LumenSurface(
+  vtkImageData* label, vtkImageData* input, double edgeFraction, int smoothingIterations)
+{
+  vtkNew<vtkImageData> grid;
+  grid->SetExtent(label->GetExtent());
+  grid->SetOrigin(input->GetOrigin());
+  grid->SetSpacing(input->GetSpacing());
+  vtkDataArray* level = label->GetPointData()->GetArray("LumenLevel");
+  grid->GetPointData()->SetScalars(level ? level : label->GetPointData()->GetArray("Label"));
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(grid);
+  contour->SetValue(0, level ? edgeFraction : 0.5);
+  contour->ComputeNormalsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  vtkSmartPointer<vtkPolyData> lumen = contour->GetOutput();
+  if (smoothingIterations > 0)
+  {
+    vtkNew<vtkWindowedSincPolyDataFilter> smooth;
+    smooth->SetInputData(lumen);
+    smooth->SetNumberOfIterations(smoothingIterations);
+    smooth->NormalizeCoordinatesOn();
+    smooth->Update();
+    lumen = smooth->GetOutput();
+  }
+  vtkMatrix3x3* direction = input->GetDirectionMatrix();
+  const double* origin = input->GetOrigin();
+  vtkPoints* points = lumen->GetPoints();
+  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    points->GetPoint(i, p);
+    for (int r = 0; r < 3; ++r)
+    {
+      q[r] = origin[r];
+      for (int c = 0; c < 3; ++c)
+      {
+        q[r] += direction->GetElement(r, c) * (p[c] - origin[c]);
+      }
+    }
+    points->SetPoint(i, q);
+  }
+  return lumen;
+}
+} // namespace
+
+namespace
+{
+// The sentence refusing the image or a setting, empty when both are good.
+std::string ImageProblem(
+  const vtkMRNavVesselSegmentation* self, const ImageSurvey& survey, vtkImageData* input, const int dims[3])
+{
+  auto* filter = const_cast<vtkMRNavVesselSegmentation*>(self); // VTK's getters are not const
   const double voxels = double(dims[0]) * dims[1] * dims[2];
-  if (missing > 0.0)
+  std::ostringstream s;
+  if (survey.Missing > 0.0)
   {
-    problem = "the image has no point scalars: connect an MR or CT angiogram.";
+    s << "the image has no point scalars: connect an MR or CT angiogram.";
   }
-  else if (lacking > 0.0)
+  else if (survey.Lacking > 0.0)
   {
-    problem = "the input does not hold the part of the image that this filter asked it for; its source "
-              "must produce the extents it is asked for.";
+    s << "the input does not hold the part of the image that this filter asked it for; its source "
+         "must produce the extents it is asked for.";
   }
   else if (dims[0] < 3 || dims[1] < 3 || dims[2] < 3)
   {
-    problem = "the image must have at least 3 voxels along each axis (a 3-D volume).";
+    s << "the image must have at least 3 voxels along each axis (a 3-D volume).";
   }
-  else if (!this->AutomaticScales &&
-    !(this->SigmaMinimum > 0.0 && this->SigmaMaximum >= this->SigmaMinimum &&
-      std::isfinite(this->SigmaMaximum) && this->NumberOfSigmaSteps >= 1 && this->NumberOfSigmaSteps <= 20))
+  else if (!filter->GetAutomaticScales() &&
+    !(filter->GetSigmaMinimum() > 0.0 && filter->GetSigmaMaximum() >= filter->GetSigmaMinimum() &&
+      std::isfinite(filter->GetSigmaMaximum()) && filter->GetNumberOfSigmaSteps() >= 1 &&
+      filter->GetNumberOfSigmaSteps() <= 20))
   {
     // each scale is a Hessian of the image: beyond 20 they cost minutes and change nothing
-    problem =
-      "SigmaMinimum must be > 0 mm, SigmaMaximum finite and >= SigmaMinimum, NumberOfSigmaSteps within "
-      "1-20 (or turn AutomaticScales on).";
+    s << "SigmaMinimum must be > 0 mm, SigmaMaximum finite and >= SigmaMinimum, NumberOfSigmaSteps within "
+         "1-20 (or turn AutomaticScales on).";
   }
-  else if (!this->AutomaticScales && this->SigmaMaximum > FittingScale(input, dims))
+  else if (!filter->GetAutomaticScales() && filter->GetSigmaMaximum() > FittingScale(input, dims))
   {
     // A Hessian at sigma reads about three sigmas around each voxel: a quarter of the image's
     // narrowest side is the most a vessel's scale can be (the automatic scales read no radius
     // larger than that).
-    std::ostringstream text;
-    text << "SigmaMaximum (" << this->SigmaMaximum << " mm) cannot fit the image: a scale may be at most a "
-         << "quarter of its narrowest side (" << FittingScale(input, dims)
-         << " mm); lower the scales or turn AutomaticScales on.";
-    problem = text.str();
+    s << "SigmaMaximum (" << filter->GetSigmaMaximum()
+      << " mm) cannot fit the image: a scale may be at most a "
+      << "quarter of its narrowest side (" << FittingScale(input, dims)
+      << " mm); lower the scales or turn AutomaticScales on.";
   }
-  else if (this->GrowToEdge &&
-    !(this->EdgeFraction > 0.0 && this->EdgeFraction < 1.0 && this->MaximumGrowth >= 0.0 &&
-      std::isfinite(this->MaximumGrowth)))
+  else if (filter->GetGrowToEdge() &&
+    !(filter->GetEdgeFraction() > 0.0 && filter->GetEdgeFraction() < 1.0 &&
+      filter->GetMaximumGrowth() >= 0.0 && std::isfinite(filter->GetMaximumGrowth())))
   {
-    problem = "EdgeFraction must lie strictly between 0 and 1 and MaximumGrowth must be finite and >= 0 mm.";
+    s << "EdgeFraction must lie strictly between 0 and 1 and MaximumGrowth must be finite and >= 0 mm.";
   }
-  else if (invalid > 0.0)
+  else if (survey.Invalid > 0.0)
   {
     // What ITK would otherwise answer with "Lower threshold cannot be greater than upper
     // threshold": voxels that are not numbers, or an image with no contrast.
-    std::ostringstream s;
-    s << "the image holds " << vtkIdType(invalid) << " NaN or infinite voxels of " << vtkIdType(voxels)
+    s << "the image holds " << vtkIdType(survey.Invalid) << " NaN or infinite voxels of " << vtkIdType(voxels)
       << ": replace them (e.g. with a Calculator or Threshold) or fix the file they come from.";
-    problem = s.str();
   }
-  else if (!(high > low))
+  else if (!(survey.High > survey.Low))
   {
-    std::ostringstream s;
-    s << "the image has no contrast (every voxel is " << low << "): connect an angiogram in which the "
+    s << "the image has no contrast (every voxel is " << survey.Low << "): connect an angiogram in which the "
       << "vessels are brighter than their surroundings.";
-    problem = s.str();
   }
-  const bool speaks = group.Rank() == 0; // warnings and errors once, not once per process
-  if (!problem.empty())
-  {
-    output->Initialize();
-    if (speaks) // every process refuses alike
-    {
-      vtkErrorMacro("VesselSegmentation: " << problem);
-    }
-    return 1;
-  }
+  return s.str();
+}
+} // namespace
 
-  mrnav::SegmentationOptions options;
+void vtkMRNavVesselSegmentation::ReadSettings(mrnav::SegmentationOptions& options, bool speaks)
+{
   options.AutomaticScales = this->AutomaticScales;
   options.Vesselness.SigmaMinimum = this->SigmaMinimum;
   options.Vesselness.SigmaMaximum = this->SigmaMaximum;
@@ -279,16 +349,75 @@ int vtkMRNavVesselSegmentation::RequestData(
   {
     vtkWarningMacro("VesselSegmentation: " << ignored);
   }
+}
+
+void vtkMRNavVesselSegmentation::WarnOfWeakResult(const mrnav::Segmentation& result)
+{
+  if (result.FromLabel && result.LabelVoxels < LeastLabelVoxels)
+  {
+    vtkWarningMacro("VesselSegmentation: the image holds two values, so it is taken as a label, and the "
+                    "component kept holds only "
+      << result.LabelVoxels << " voxels: it may hold no vessel; check the image and the seed point.");
+  }
+  if (!(result.ContrastToNoise >= LeastContrastToNoise))
+  {
+    vtkWarningMacro("VesselSegmentation: the structure found stands out from the rest of the image by a "
+                    "contrast-to-noise ratio of only "
+      << result.ContrastToNoise << " (vesselness " << result.VesselnessMinimum << " to "
+      << result.VesselnessMaximum << ", threshold " << result.Threshold
+      << "): the image may hold no vessel, only noise, or a vessel too faint in its noise "
+         "for a reliable wall; check the image, BrightVessels and the sigmas against the "
+         "vessels' size.");
+  }
+}
+
+int vtkMRNavVesselSegmentation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* inputInfo = inputVector[0]->GetInformationObject(0);
+  vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
+  surface->Initialize();
+  int whole[6], asked[6];
+  inputInfo->Get(Pipeline::WHOLE_EXTENT(), whole);
+  const bool spread = this->SpreadExtent(inputInfo, outputVector->GetInformationObject(0), asked);
+  mrnav::ControllerProcesses many(vtkMultiProcessController::GetGlobalController());
+  mrnav::Processes one;
+  mrnav::Processes& group = spread ? static_cast<mrnav::Processes&>(many) : one;
+  int piece[6]; // this process's part of the output (the whole image on one process)
+  mrnav::RequestedPiece(outputVector->GetInformationObject(0), whole, piece);
+  const int dims[3] = { whole[1] - whole[0] + 1, whole[3] - whole[2] + 1, whole[5] - whole[4] + 1 };
+  vtkDataArray* scalars = input->GetPointData()->GetScalars();
+  if (!scalars)
+  {
+    scalars = input->GetPointData()->GetNumberOfArrays() ? input->GetPointData()->GetArray(0) : nullptr;
+  }
+  const mrnav::Spread slabs = mrnav::SpreadInSlabs(group, { dims[0], dims[1], dims[2] },
+    spread ? GhostPlanes(inputInfo->Get(vtkDataObject::SPACING()), this->GrowToEdge, this->MaximumGrowth)
+           : 0);
+  const ImageSurvey survey = SurveyImage(group, input, scalars, slabs, whole, spread);
+  const bool speaks = group.Rank() == 0; // warnings and errors once, not once per process
+  const std::string problem = ImageProblem(this, survey, input, dims);
+  mrnav::SegmentationOptions options;
+  if (problem.empty())
+  {
+    this->ReadSettings(options, speaks);
+  }
   try
   {
+    if (!problem.empty())
+    {
+      throw std::invalid_argument(problem); // every process refuses alike
+    }
     // A failure on some of the processes (memory, ITK) stops all of them alike (Together).
     mrnav::Together(group,
       [&]
       {
         // The input may hold more than was asked for (what an earlier request left upstream).
-        const Box local = slabs.Local();
         int localExtent[6];
-        mrnav::BoxExtent(local, whole, localExtent);
+        mrnav::BoxExtent(slabs.Local(), whole, localExtent);
         FloatImage::Pointer image;
         try
         {
@@ -305,69 +434,11 @@ int vtkMRNavVesselSegmentation::RequestData(
             this->UpdateProgress(done);
             return !this->GetAbortExecute(); // ParaView's abort: stops after this scale
           });
-        if (result.FromLabel && result.LabelVoxels < LeastLabelVoxels && speaks)
+        if (speaks)
         {
-          vtkWarningMacro(
-            "VesselSegmentation: the image holds two values, so it is taken as a label, and the "
-            "component kept holds only "
-            << result.LabelVoxels << " voxels: it may hold no vessel; check the image and the seed point.");
+          this->WarnOfWeakResult(result);
         }
-        if (!(result.ContrastToNoise >= LeastContrastToNoise) && speaks)
-        {
-          vtkWarningMacro(
-            "VesselSegmentation: the structure found stands out from the rest of the image by a "
-            "contrast-to-noise ratio of only "
-            << result.ContrastToNoise << " (vesselness " << result.VesselnessMinimum << " to "
-            << result.VesselnessMaximum << ", threshold " << result.Threshold
-            << "): the image may hold no vessel, only noise, or a vessel too faint in its noise "
-               "for a reliable wall; check the image, BrightVessels and the sigmas against the "
-               "vessels' size.");
-        }
-
-        // Port 0: Label then Vesselness on the input's grid, this process's piece of it, from the
-        // slabs that hold it.
-        std::vector<Box> pieces;
-        const std::vector<int> all = mrnav::GatherAll(group, std::vector<int>(piece, piece + 6));
-        for (std::size_t r = 0; r < all.size(); r += 6)
-        {
-          pieces.push_back(ExtentBox(&all[r], whole));
-        }
-        const Box mine = pieces[group.Rank()];
-        auto hand = [&](const auto* slab, auto* array)
-        {
-          array->SetNumberOfTuples(static_cast<vtkIdType>(mine.Count()));
-          mrnav::Redistribute(group, slabs.Slabs, slabs.Slabs, slab, pieces, array->GetPointer(0));
-        };
-        output->SetExtent(piece);
-        output->SetOrigin(input->GetOrigin());
-        output->SetSpacing(input->GetSpacing());
-        output->SetDirectionMatrix(input->GetDirectionMatrix());
-        vtkNew<vtkUnsignedCharArray> labels;
-        labels->SetName("Label");
-        hand(result.Label->GetBufferPointer(), labels.GetPointer());
-        vtkNew<vtkFloatArray> measure;
-        measure->SetName("Vesselness");
-        hand(result.Vesselness->GetBufferPointer(), measure.GetPointer());
-        output->GetPointData()->Initialize();
-        output->GetPointData()->SetScalars(labels);
-        output->GetPointData()->AddArray(measure);
-        output->GetFieldData()->Initialize();
-        // What was measured: the scales (chosen from the image by default), or none for a label.
-        vtkFieldData* field = output->GetFieldData();
-        mrnav::AddFieldValue(field, "InputIsLabel", result.FromLabel ? 1.0 : 0.0);
-        mrnav::AddFieldValue(field, "SigmaMinimumUsed", result.FromLabel ? 0.0 : result.Scales.SigmaMinimum);
-        mrnav::AddFieldValue(field, "SigmaMaximumUsed", result.FromLabel ? 0.0 : result.Scales.SigmaMaximum);
-        mrnav::AddFieldValue(
-          field, "NumberOfSigmaStepsUsed", result.FromLabel ? 0.0 : double(result.Scales.NumberOfSigmaSteps));
-        if (result.Level)
-        {
-          // The wall to a fraction of a voxel, for the surface below and Centerline Extraction's radii.
-          vtkNew<vtkFloatArray> level;
-          level->SetName("LumenLevel");
-          hand(result.Level->GetBufferPointer(), level.GetPointer());
-          output->GetPointData()->AddArray(level);
-          mrnav::AddFieldValue(output->GetFieldData(), "EdgeFraction", this->EdgeFraction);
-        }
+        WriteLabel(output, input, group, slabs, result, piece, whole, this->EdgeFraction);
       });
   }
   // Said by process 0: another process's failure reaches it as a PeerFailure naming it.
@@ -389,50 +460,7 @@ int vtkMRNavVesselSegmentation::RequestData(
     }
     return 1;
   }
-
-  // Port 1: the lumen surface of this piece (pieces share their boundary planes, so their
-  // surfaces join), moved into the image's physical frame: where the lumen level crosses the
-  // edge (sub-voxel), or at Label 0.5 without the edge growth.
-  vtkNew<vtkImageData> grid;
-  grid->SetExtent(piece);
-  grid->SetOrigin(input->GetOrigin());
-  grid->SetSpacing(input->GetSpacing());
-  vtkDataArray* level = output->GetPointData()->GetArray("LumenLevel");
-  grid->GetPointData()->SetScalars(level ? level : output->GetPointData()->GetArray("Label"));
-  vtkNew<vtkFlyingEdges3D> contour;
-  contour->SetInputData(grid);
-  contour->SetValue(0, level ? this->EdgeFraction : 0.5);
-  contour->ComputeNormalsOff();
-  contour->ComputeScalarsOff();
-  contour->Update();
-  vtkSmartPointer<vtkPolyData> lumen = contour->GetOutput();
-  if (this->SurfaceSmoothingIterations > 0)
-  {
-    vtkNew<vtkWindowedSincPolyDataFilter> smooth;
-    smooth->SetInputData(lumen);
-    smooth->SetNumberOfIterations(this->SurfaceSmoothingIterations);
-    smooth->NormalizeCoordinatesOn();
-    smooth->Update();
-    lumen = smooth->GetOutput();
-  }
-  vtkMatrix3x3* direction = input->GetDirectionMatrix();
-  const double* origin = input->GetOrigin();
-  vtkPoints* points = lumen->GetPoints();
-  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    points->GetPoint(i, p);
-    for (int r = 0; r < 3; ++r)
-    {
-      q[r] = origin[r];
-      for (int c = 0; c < 3; ++c)
-      {
-        q[r] += direction->GetElement(r, c) * (p[c] - origin[c]);
-      }
-    }
-    points->SetPoint(i, q);
-  }
-  surface->ShallowCopy(lumen);
+  surface->ShallowCopy(LumenSurface(output, input, this->EdgeFraction, this->SurfaceSmoothingIterations));
   return 1;
 }
 

@@ -36,6 +36,12 @@
 #include "MRNavImagingModule.h"
 #include "vtkImageAlgorithm.h"
 
+namespace mrnav
+{
+struct SegmentationOptions; // LumenSegmentation.h (ITK: not for this header's users)
+struct Segmentation;
+}
+
 class MRNAVIMAGING_EXPORT vtkMRNavVesselSegmentation : public vtkImageAlgorithm
 {
 public:
@@ -122,6 +128,10 @@ protected:
   /// process, at least one z plane each): its slab and ghost planes; false when every process
   /// takes the whole image.
   bool SpreadExtent(vtkInformation* input, vtkInformation* output, int extent[6]) const;
+  /// The settings for the algorithm, with a warning (from process 0: `speaks`) for an ignored seed.
+  void ReadSettings(mrnav::SegmentationOptions& options, bool speaks);
+  /// Warns when what was found may be no vessel: a tiny label component, a low contrast to noise.
+  void WarnOfWeakResult(const mrnav::Segmentation& result);
 
   bool AutomaticScales = true;
   double SigmaMinimum = 1.0, SigmaMaximum = 3.0;

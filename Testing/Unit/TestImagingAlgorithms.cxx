@@ -323,3 +323,59 @@ TEST(ImagingAlgorithms, GrowthToTheHalfMaximumEdgeAndTheLumenLevel)
   }
   EXPECT_THROW(mrnav::GrowToLumenEdge(image, Label(0.0), 0.5, 2.0, lumen, background), std::invalid_argument);
 }
+
+// The whole extraction from a label: along the cylinder from a source to a target point, on the
+// axis with the radius to the wall and the length between the points; progress to 0.8 in order,
+// and an abort stops it; without targets its one outlet (the wall's short stubs passed over); an
+// outlet longer than the vessel can hold is refused with its setting named.
+TEST(ImagingAlgorithms, ExtractCenterlinesAlongACylinder)
+{
+  auto label = Label(Radius);
+  mrnav::ExtractionOptions options;
+  options.UseSourcePoint = true;
+  options.SourcePoint = { 3.0, 6.3, 5.8 };
+  options.TargetPoints = { { 26.0, 5.6, 6.4 } };
+  std::vector<double> reported;
+  const mrnav::Extraction result = mrnav::ExtractCenterlines(label, nullptr, options,
+    [&](double done)
+    {
+      reported.push_back(done);
+      return true;
+    });
+  ASSERT_EQ(result.Lines.size(), 1u);
+  const mrnav::ExtractedLine& line = result.Lines[0];
+  ASSERT_EQ(line.Points.size(), line.Radii.size());
+  for (std::size_t i = 0; i < line.Points.size(); ++i)
+  {
+    FloatImage::PointType p;
+    std::copy(line.Points[i].begin(), line.Points[i].end(), p.Begin());
+    if (p[0] > 5.0 && p[0] < 24.0)
+    {
+      EXPECT_LT(AxisDistance(p), 0.3) << i;
+      // the nearest background voxel's centre, less half a voxel: the wall within half a voxel
+      EXPECT_NEAR(line.Radii[i], Radius - 0.25 * Spacing, 0.25 * Spacing + 1e-9) << i;
+    }
+  }
+  EXPECT_NEAR(line.Length, 23.0, 1.5);
+  ASSERT_FALSE(reported.empty());
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_DOUBLE_EQ(reported.back(), 0.8);
+  EXPECT_THROW(
+    mrnav::ExtractCenterlines(label, nullptr, options, [](double) { return false; }), itk::ProcessAborted);
+
+  mrnav::ExtractionOptions outlets;
+  const mrnav::Extraction tree = mrnav::ExtractCenterlines(label, nullptr, outlets);
+  ASSERT_EQ(tree.Lines.size(), 1u);
+  EXPECT_FALSE(tree.Truncated);
+  EXPECT_GT(tree.Lines[0].Length, 15.0);
+  outlets.Outlets.MinimumBranchLength = 40.0;
+  try
+  {
+    mrnav::ExtractCenterlines(label, nullptr, outlets);
+    ADD_FAILURE() << "an outlet longer than the vessel was accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("MinimumBranchLength (40 mm)"), std::string::npos) << e.what();
+  }
+}

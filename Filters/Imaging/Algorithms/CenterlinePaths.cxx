@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CenterlinePaths.h"
+#include "LumenWall.h"
 
+#include "itkDanielssonDistanceMapImageFilter.h"
 #include "itkFastMarchingImageFilter.h"
 #include "itkImageRegionConstIteratorWithIndex.h"
 #include "itkLinearInterpolateImageFunction.h"
@@ -393,5 +395,171 @@ std::vector<std::array<double, 3>> Centre(const FloatImage* distance, const std:
     centred[i] = { q[0], q[1], q[2] };
   }
   return centred;
+}
+
+namespace
+{
+// The distance (mm) from each voxel to the nearest background voxel: Danielsson's map of the
+// background (ITK 5.2's signed Maurer map gave inside distances short by about a voxel here).
+itk::DanielssonDistanceMapImageFilter<MaskImage, FloatImage>::Pointer DistanceToWall(
+  const MaskImage* lumen, const std::function<bool(double)>& progress)
+{
+  auto background = MaskImage::New();
+  background->CopyInformation(lumen);
+  background->SetRegions(lumen->GetLargestPossibleRegion());
+  background->Allocate();
+  const auto count = lumen->GetLargestPossibleRegion().GetNumberOfPixels();
+  std::transform(lumen->GetBufferPointer(), lumen->GetBufferPointer() + count, background->GetBufferPointer(),
+    [](unsigned char inside) { return static_cast<unsigned char>(!inside); });
+  auto map = itk::DanielssonDistanceMapImageFilter<MaskImage, FloatImage>::New();
+  map->SetInput(background);
+  map->InputIsBinaryOn();
+  map->SetUseImageSpacing(true);
+  if (progress)
+  {
+    itk::ProcessObject* filter = map;
+    map->AddObserver(itk::ProgressEvent(),
+      [filter, &progress](const itk::EventObject&)
+      {
+        if (!progress(0.2 * filter->GetProgress()))
+        {
+          filter->AbortGenerateDataOn(); // ITK stops with ProcessAborted
+        }
+      });
+  }
+  map->Update();
+  return map;
+}
+
+// Speed (D / Dmax)^p inside, 0 outside (the front never leaves the lumen); `deepest` is where
+// D is largest.
+FloatImage::Pointer FrontSpeed(const FloatImage* distance, double power, Index& deepest)
+{
+  double largest = 0.0;
+  itk::ImageRegionConstIteratorWithIndex<FloatImage> it(distance, distance->GetLargestPossibleRegion());
+  for (; !it.IsAtEnd(); ++it)
+  {
+    if (it.Get() > largest)
+    {
+      largest = it.Get();
+      deepest = it.GetIndex();
+    }
+  }
+  if (!(largest > 0.0))
+  {
+    throw std::invalid_argument("the label image has no lumen voxel (no value above 0.5).");
+  }
+  auto speed = FloatImage::New();
+  speed->CopyInformation(distance);
+  speed->SetRegions(distance->GetLargestPossibleRegion());
+  speed->Allocate();
+  const auto count = distance->GetLargestPossibleRegion().GetNumberOfPixels();
+  const float* d = distance->GetBufferPointer();
+  float* v = speed->GetBufferPointer();
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    v[i] = d[i] > 0 ? static_cast<float>(std::max(std::pow(d[i] / largest, power), 1e-6)) : 0.0f;
+  }
+  return speed;
+}
+} // namespace
+
+Extraction ExtractCenterlines(const MaskImage* lumen, const FloatImage* level,
+  const ExtractionOptions& options, const std::function<bool(double)>& progress)
+{
+  auto report = [&](double done)
+  {
+    if (progress && !progress(done))
+    {
+      throw itk::ProcessAborted(__FILE__, __LINE__); // as ITK's own filters stop
+    }
+  };
+  auto map = DistanceToWall(lumen, progress);
+  report(0.2);
+  const FloatImage* distance = map->GetOutput();
+  Index deepest;
+  const FloatImage::Pointer speed = FrontSpeed(distance, options.CostPower, deepest);
+  const Index source = options.UseSourcePoint ? Snap(distance, options.SourcePoint.data(), "source point")
+                                              : Farthest(March(speed, deepest), distance);
+  report(0.4);
+  const FloatImage::Pointer time = March(speed, source);
+  report(0.8);
+  Extraction result;
+  std::vector<Index> targets;
+  std::vector<std::size_t> branchVoxels; // per automatic target: its own branch, for its end's trim
+  for (const auto& p : options.TargetPoints)
+  {
+    targets.push_back(Snap(distance, p.data(), "target point"));
+  }
+  if (targets.empty())
+  {
+    const OutletSearch search = Outlets(time, distance, options.Outlets);
+    targets = search.Ends;
+    branchVoxels = search.BranchVoxels;
+    result.OutletsPassedOver = search.Rejected;
+    result.Truncated = search.Truncated;
+    if (targets.empty())
+    {
+      std::ostringstream none;
+      none << "no branch of the vessel tree reached from the source is at least MinimumBranchLength ("
+           << options.Outlets.MinimumBranchLength << " mm) long with a median radius of at least "
+           << "MinimumBranchRadius (" << options.Outlets.MinimumBranchRadius
+           << " mm): lower them, or give target points.";
+      throw std::invalid_argument(none.str());
+    }
+  }
+
+  const OffsetImage* toBackground = map->GetVectorDistanceMap();
+  const auto& spacing = distance->GetSpacing();
+  const double wallOffset = 0.5 * std::max({ spacing[0], spacing[1], spacing[2] });
+  const double minimumRadius = 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
+  WallOptions wall;
+  wall.Edge = options.Edge;
+  for (std::size_t k = 0; k < targets.size(); ++k)
+  {
+    std::vector<Index> path = Descend(time, targets[k]);
+    std::reverse(path.begin(), path.end()); // source to target
+    TrimAutomaticEnds(path, distance, !options.UseSourcePoint, options.TargetPoints.empty(),
+      branchVoxels.empty() ? 0 : branchVoxels[k]);
+    ExtractedLine line;
+    line.Points = Centre(distance, path);
+    line.Radii.resize(line.Points.size());
+    for (std::size_t i = 0; i < line.Points.size(); ++i)
+    {
+      FloatImage::PointType q;
+      std::copy(line.Points[i].begin(), line.Points[i].end(), q.Begin());
+      // The lumen's surface lies up to half a voxel nearer than the first background voxel's
+      // centre, between it and the last lumen voxel.
+      const double voxelRadius = BackgroundDistance(toBackground, q);
+      line.Radii[i] = std::max(voxelRadius - wallOffset, minimumRadius);
+      if (level)
+      {
+        // the tangent over a few voxels: the voxel path's own steps zigzag
+        const auto& before = line.Points[i >= 3 ? i - 3 : 0];
+        const auto& after = line.Points[std::min(i + 3, line.Points.size() - 1)];
+        wall.MaximumRadius = 2.0 * voxelRadius + 4.0 * wallOffset;
+        const WallProfile profile = ProfileWall(
+          level, line.Points[i], { after[0] - before[0], after[1] - before[1], after[2] - before[2] }, wall);
+        if (profile.Found)
+        {
+          // The rays see the cross-section; a wall ahead or behind (a carina, a bend's inner
+          // side) can be nearer, and is never beyond the nearest background voxel's centre.
+          FloatImage::PointType c;
+          std::copy(profile.Centre.begin(), profile.Centre.end(), c.Begin());
+          line.Points[i] = profile.Centre;
+          line.Radii[i] =
+            std::max(std::min(profile.Radius, BackgroundDistance(toBackground, c)), minimumRadius);
+        }
+      }
+    }
+    for (std::size_t i = 1; i < line.Points.size(); ++i)
+    {
+      const auto &a = line.Points[i], &b = line.Points[i - 1];
+      line.Length += std::sqrt(
+        (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+    }
+    result.Lines.push_back(std::move(line));
+  }
+  return result;
 }
 } // namespace mrnav

@@ -10,6 +10,7 @@
 #include "itkImage.h"
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace mrnav
@@ -74,5 +75,41 @@ double BackgroundDistance(const OffsetImage* toBackground, const FloatImage::Poi
 /// Each voxel-path point moved up the trilinear distance map within the plane normal to the
 /// path, by at most one voxel: physical points (mm).
 std::vector<std::array<double, 3>> Centre(const FloatImage* distance, const std::vector<Index>& path);
+
+/// What Centerline Extraction's properties choose.
+struct ExtractionOptions
+{
+  double CostPower = 2.0;      ///< the front's speed is (D / Dmax)^CostPower inside the lumen
+  bool UseSourcePoint = false; ///< else the source is the end farthest from the deepest voxel
+  std::array<double, 3> SourcePoint{ 0.0, 0.0, 0.0 };
+  std::vector<std::array<double, 3>> TargetPoints; ///< none: every outlet (Outlets)
+  OutletOptions Outlets;
+  double Edge = 0.5; ///< the lumen level's edge fraction, when a level is given
+};
+
+/// One centerline, source to target: physical points (mm), the lumen radius at each, its length.
+struct ExtractedLine
+{
+  std::vector<std::array<double, 3>> Points;
+  std::vector<double> Radii;
+  double Length = 0.0;
+};
+
+struct Extraction
+{
+  std::vector<ExtractedLine> Lines;
+  std::size_t OutletsPassedOver = 0; ///< ends Outlets found too short or too narrow
+  bool Truncated = false;            ///< more outlets than Outlets.MaximumOutlets
+};
+
+/// The centerlines of a lumen label (1 lumen, 0 background, with the image's geometry): the
+/// distance to the wall, the front from the source, a descent from each target or outlet,
+/// trimmed and centred, with the radius to the nearest background voxel's centre less half a
+/// voxel — or, given the segmentation's lumen level (null: none), to the wall found on it to a
+/// fraction of a voxel (LumenWall.h). `progress` gets the fraction done; returning false stops
+/// the extraction with itk::ProcessAborted. Bad points and a tree without an outlet throw
+/// std::invalid_argument with the sentence to show.
+Extraction ExtractCenterlines(const MaskImage* lumen, const FloatImage* level,
+  const ExtractionOptions& options, const std::function<bool(double)>& progress = {});
 
 } // namespace mrnav

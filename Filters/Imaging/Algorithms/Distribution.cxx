@@ -17,6 +17,20 @@ bool Box::Contains(const std::array<long, 3>& index) const
   return true;
 }
 
+std::vector<Box> GatherBoxes(Processes& processes, const Box& mine)
+{
+  std::vector<long> corners(mine.Lo.begin(), mine.Lo.end());
+  corners.insert(corners.end(), mine.Hi.begin(), mine.Hi.end());
+  const std::vector<long> all = GatherAll(processes, corners);
+  std::vector<Box> boxes(all.size() / 6);
+  for (std::size_t r = 0; r < boxes.size(); ++r)
+  {
+    std::copy(all.begin() + 6 * r, all.begin() + 6 * r + 3, boxes[r].Lo.begin());
+    std::copy(all.begin() + 6 * r + 3, all.begin() + 6 * r + 6, boxes[r].Hi.begin());
+  }
+  return boxes;
+}
+
 Box Intersection(const Box& a, const Box& b)
 {
   Box box;

@@ -157,6 +157,9 @@ std::vector<T> GatherAll(Processes& processes, const std::vector<T>& mine)
   return all;
 }
 
+/// Every process's box (each gives its own), in rank order, on every process.
+std::vector<Box> GatherBoxes(Processes& processes, const Box& mine);
+
 /// Copies the voxels of `region` from `source` (a buffer holding `sourceBox`) to `target` (one
 /// holding `targetBox`); `region` lies in both.
 template <class T>

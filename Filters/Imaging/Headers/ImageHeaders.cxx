@@ -7,10 +7,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -606,5 +609,124 @@ void CheckMemoryBudget(double voxels, int componentBytes, double compressedBytes
       << " GB; crop or downsample the image first, or raise the budget with MRNAV_MEMORY_BUDGET_GB.";
     throw std::invalid_argument(s.str());
   }
+}
+
+// The checks of the files themselves, as the reader makes them before ITK opens a file.
+
+bool EndsWith(const std::string& name, const char* tail)
+{
+  std::string lower = name;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  return lower.size() >= std::strlen(tail) &&
+    lower.compare(lower.size() - std::strlen(tail), std::string::npos, tail) == 0;
+}
+
+// MetaImage's reader reports a short or damaged data block only on the console and returns what
+// it read: so the header is checked, and the block's length (LOCAL or a raw file) and, when
+// compressed, what it inflates to, against the `expected` bytes. Returns the bytes of compressed
+// data (0 when uncompressed), which MetaIO holds while it inflates them.
+unsigned long long CheckMetaImageFile(const std::string& name, unsigned long long expected)
+{
+  std::ifstream stream(name, std::ios::binary);
+  const MetaImageLayout layout = ReadMetaImageHeader(stream, name);
+  std::ifstream detached;
+  unsigned long long available = 0;
+  if (layout.DataFile == "LOCAL")
+  {
+    available = std::filesystem::file_size(name) - static_cast<unsigned long long>(stream.tellg());
+  }
+  else if (!layout.DataFile.empty() && layout.DataFile.find('%') == std::string::npos &&
+    layout.DataFile != "LIST")
+  {
+    const std::string raw =
+      std::filesystem::absolute(std::filesystem::path(name).parent_path() / layout.DataFile)
+        .lexically_normal();
+    if (!std::filesystem::exists(raw))
+    {
+      throw std::invalid_argument("the data file " + raw + " of " + name + " is missing.");
+    }
+    available = std::filesystem::file_size(raw);
+    detached.open(raw, std::ios::binary);
+  }
+  else
+  {
+    return 0; // a list of slice files: ITK checks them
+  }
+  const unsigned long long declared =
+    layout.Compressed && layout.CompressedSize ? layout.CompressedSize : expected;
+  if (available < declared)
+  {
+    throw std::invalid_argument(name + " is truncated: its image data holds " + std::to_string(available) +
+      " of the " + std::to_string(declared) + " bytes its header declares.");
+  }
+  if (layout.Compressed)
+  {
+    CheckInflatesTo(detached.is_open() ? detached : stream,
+      layout.CompressedSize ? layout.CompressedSize : available, expected, name);
+    return layout.CompressedSize ? layout.CompressedSize : available;
+  }
+  return 0;
+}
+
+// The first 348 bytes of a NIfTI-1 header (.nii, .nii.gz, .hdr), checked; other files pass.
+NiftiLayout CheckNiftiFile(const std::string& name)
+{
+  if (!(EndsWith(name, ".nii") || EndsWith(name, ".nii.gz") || EndsWith(name, ".hdr")))
+  {
+    return {};
+  }
+  unsigned char header[348] = {};
+  gzFile file = gzopen(name.c_str(), "rb"); // reads plain files as they are
+  const int got = file ? gzread(file, header, sizeof(header)) : -1;
+  if (file)
+  {
+    gzclose(file);
+  }
+  NiftiLayout layout = CheckNiftiHeader(header, static_cast<std::size_t>(std::max(got, 0)), name);
+  layout.Nifti1 = layout.Nifti1 && !EndsWith(name, ".hdr"); // voxels in the file itself
+  return layout;
+}
+
+// The text headers of NRRD and MetaImage files, checked; other files pass.
+void CheckTextHeaderFile(const std::string& name)
+{
+  std::ifstream stream(name, std::ios::binary);
+  if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
+  {
+    CheckNrrdHeader(stream, name);
+  }
+  else if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
+  {
+    ReadMetaImageHeader(stream, name);
+  }
+}
+
+// ITK's NIfTI reader (nifti1_io) sets NaN and infinite float voxels to 0 without a word: they are
+// counted here from the file itself, so that the reader can say so.
+std::size_t CountNonFiniteNiftiFileVoxels(const std::string& name)
+{
+  const NiftiLayout layout = CheckNiftiFile(name);
+  if (!layout.Nifti1 || !(layout.VoxOffset >= 348.0))
+  {
+    return 0;
+  }
+  gzFile file = gzopen(name.c_str(), "rb");
+  if (!file)
+  {
+    return 0;
+  }
+  std::size_t count = 0;
+  if (gzseek(file, static_cast<z_off_t>(layout.VoxOffset), SEEK_SET) >= 0)
+  {
+    std::vector<unsigned char> chunk(1 << 21); // a multiple of every voxel size
+    int got;
+    while ((got = gzread(file, chunk.data(), static_cast<unsigned>(chunk.size()))) > 0)
+    {
+      count +=
+        CountNonFiniteVoxels(chunk.data(), static_cast<std::size_t>(got), layout.Datatype, layout.Swap);
+    }
+  }
+  gzclose(file);
+  return count;
 }
 } // namespace mrnav::headers

@@ -7,7 +7,8 @@
  * ever in its SVD on an absurd one, and several of its readers report damaged data only on the
  * console. Plain C++ on bytes and streams (no VTK, no ITK), so that the fuzz targets in
  * Testing/Fuzz run exactly what the reader runs. Each check throws std::invalid_argument with a
- * sentence that names the file, the field and what is wrong with it.
+ * sentence that names the file, the field and what is wrong with it. The checks of whole files
+ * (the last five) read them with the standard library and zlib.
  */
 
 #include <cstddef>
@@ -78,6 +79,26 @@ double MemoryBudget();
 /// `componentBytes` bytes in the file (read into a buffer of that type, converted to float by ITK,
 /// then copied to VTK's float array), plus `compressedBytes` held while inflating.
 void CheckMemoryBudget(double voxels, int componentBytes, double compressedBytes, const std::string& name);
+
+/// True when `name` ends with `tail` (lower case), in any case.
+bool EndsWith(const std::string& name, const char* tail);
+
+/// The NIfTI-1 header of a .nii, .nii.gz or .hdr file (its first 348 bytes), checked as
+/// CheckNiftiHeader does; other files pass with an empty layout.
+NiftiLayout CheckNiftiFile(const std::string& name);
+
+/// The text header of a NRRD (.nrrd, .nhdr) or MetaImage (.mha, .mhd) file, checked; other files pass.
+void CheckTextHeaderFile(const std::string& name);
+
+/// MetaImage's reader reports a short or damaged data block only on the console and returns
+/// what it read: the header is checked, and the block's length (LOCAL or a raw file) and, when
+/// compressed, what it inflates to, against the `expected` bytes. Returns the bytes of
+/// compressed data (0 when uncompressed), which MetaIO holds while it inflates them.
+unsigned long long CheckMetaImageFile(const std::string& name, unsigned long long expected);
+
+/// ITK's NIfTI reader (nifti1_io) sets NaN and infinite float voxels to 0 without a word: they
+/// are counted from the file itself, so that the reader can say so.
+std::size_t CountNonFiniteNiftiFileVoxels(const std::string& name);
 } // namespace mrnav::headers
 
 #endif
