@@ -106,6 +106,10 @@ set_tests_properties(Unit.PropertyAudit PROPERTIES LABELS unit)
 add_test(NAME Unit.FilterNames COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestFilterNames.py")
 set_tests_properties(Unit.FilterNames PROPERTIES LABELS unit)
 
+# The house's size rules: every RequestData at most 100 lines, no pvpython module over 400.
+add_test(NAME Unit.ThinWrappers COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestThinWrappers.py")
+set_tests_properties(Unit.ThinWrappers PROPERTIES LABELS unit)
+
 # The version is written once (pvpython/mrnav/version.py) and the project is built with it.
 add_test(NAME Unit.VersionOnce
   COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckVersionOnce.cmake")

@@ -2,6 +2,7 @@
 #include "vtkMRNavCenterlineBranches.h"
 
 #include "CenterlineBranches.h"
+#include "mrnavPolylines.h"
 #include "mrnavRadiusArray.h"
 
 #include "vtkCellArray.h"
@@ -32,67 +33,14 @@ vtkMRNavCenterlineBranches::vtkMRNavCenterlineBranches()
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "");
 }
 
-int vtkMRNavCenterlineBranches::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* bifurcations = vtkPolyData::GetData(outputVector, 1);
-  output->Initialize();
-  bifurcations->Initialize();
-  if (!input || !input->GetLines() || input->GetLines()->GetNumberOfCells() == 0)
-  {
-    vtkErrorMacro("The input has no lines: connect centerlines (Centerline Extraction, Centerline PCHIP "
-                  "or VMTK's).");
-    return 1;
-  }
-  std::string radiusError;
-  vtkDataArray* radius = mrnav::FindRadiusArray(this, input, radiusError);
-  if (!radiusError.empty())
-  {
-    vtkErrorMacro(<< radiusError);
-    return 1;
-  }
-
-  // Each line's points and radii, and the input point ids behind them.
-  std::vector<std::vector<double>> xyz, radii;
-  std::vector<std::vector<vtkIdType>> ids;
-  auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType count;
-    const vtkIdType* cell;
-    it->GetCurrentCell(count, cell);
-    xyz.emplace_back(3 * count);
-    radii.emplace_back(radius ? count : 0);
-    ids.emplace_back(cell, cell + count);
-    for (vtkIdType j = 0; j < count; ++j)
-    {
-      input->GetPoint(cell[j], &xyz.back()[3 * j]);
-      if (radius)
-      {
-        radii.back()[j] = radius->GetComponent(cell[j], 0);
-      }
-    }
-  }
-  std::vector<mrnav::BranchLine> lines;
-  for (std::size_t i = 0; i < xyz.size(); ++i)
-  {
-    lines.push_back({ xyz[i].data(), radius ? radii[i].data() : nullptr, ids[i].size() });
-  }
-  mrnav::BranchSplit split;
-  try
-  {
-    split = mrnav::SplitBranches(lines, this->SharedTolerance);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    return 1;
-  }
-
-  // Output 0: the tracts, their points copied with every point array (a tract's first point is
-  // the previous one's last: each tract is a polyline of its own, as VMTK writes them).
+// Output 0: the tracts, their points copied with every point array (a tract's first point is
+// the previous one's last: each tract is a polyline of its own, as VMTK writes them), with VMTK's
+// cell arrays and each tract's length.
+void WriteTracts(
+  vtkPolyData* output, vtkPolyData* input, const mrnav::Polylines& lines, const mrnav::BranchSplit& split)
+{
   vtkPointData* in = input->GetPointData();
   vtkPointData* out = output->GetPointData();
   vtkIdType total = 0;
@@ -124,13 +72,13 @@ int vtkMRNavCenterlineBranches::RequestData(
     double total = 0.0;
     for (std::size_t k = tract.First; k <= tract.Last; ++k)
     {
-      const double* p = &xyz[tract.Line][3 * k];
+      const double* p = &lines.Points[tract.Line][3 * k];
       if (k > tract.First)
       {
         total += std::sqrt(std::pow(p[0] - p[-3], 2) + std::pow(p[1] - p[-2], 2) + std::pow(p[2] - p[-1], 2));
       }
       const vtkIdType id = points->InsertNextPoint(p);
-      out->CopyData(in, ids[tract.Line][k], id);
+      out->CopyData(in, lines.Ids[tract.Line][k], id);
       cells->InsertCellPoint(id);
     }
     centerlineIds->InsertNextValue(static_cast<int>(tract.Line));
@@ -141,8 +89,11 @@ int vtkMRNavCenterlineBranches::RequestData(
   }
   output->SetPoints(points);
   output->SetLines(cells);
+}
 
-  // Output 1: where each bifurcation begins.
+// Output 1: where each bifurcation begins.
+void WriteBifurcations(vtkPolyData* bifurcations, const mrnav::BranchSplit& split)
+{
   vtkNew<vtkPoints> forks;
   vtkNew<vtkCellArray> vertices;
   vtkNew<vtkIntArray> forkGroups;
@@ -156,6 +107,49 @@ int vtkMRNavCenterlineBranches::RequestData(
   bifurcations->SetPoints(forks);
   bifurcations->SetVerts(vertices);
   bifurcations->GetPointData()->AddArray(forkGroups);
+}
+} // namespace
+
+int vtkMRNavCenterlineBranches::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* bifurcations = vtkPolyData::GetData(outputVector, 1);
+  output->Initialize();
+  bifurcations->Initialize();
+  if (!input || !input->GetLines() || input->GetLines()->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("The input has no lines: connect centerlines (Centerline Extraction, Centerline PCHIP "
+                  "or VMTK's).");
+    return 1;
+  }
+  std::string radiusError;
+  vtkDataArray* radius = mrnav::FindRadiusArray(this, input, radiusError);
+  if (!radiusError.empty())
+  {
+    vtkErrorMacro(<< radiusError);
+    return 1;
+  }
+  const mrnav::Polylines lines = mrnav::ReadPolylines(input, radius);
+  std::vector<mrnav::BranchLine> branchLines;
+  for (std::size_t i = 0; i < lines.Points.size(); ++i)
+  {
+    branchLines.push_back(
+      { lines.Points[i].data(), radius ? lines.Radii[i].data() : nullptr, lines.Ids[i].size() });
+  }
+  mrnav::BranchSplit split;
+  try
+  {
+    split = mrnav::SplitBranches(branchLines, this->SharedTolerance);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 1;
+  }
+  WriteTracts(output, input, lines, split);
+  WriteBifurcations(bifurcations, split);
   return 1;
 }
 

@@ -4,10 +4,10 @@
 #include "CenterlineResampler.h"
 #include "mrnavEmptyPiece.h"
 #include "mrnavNewArray.h"
+#include "mrnavPolylines.h"
 #include "mrnavRadiusArray.h"
 
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
@@ -39,6 +39,158 @@ namespace
 vtkSmartPointer<vtkDoubleArray> MakeArray(const char* name, int components, vtkIdType tuples)
 {
   return mrnav::NewArray<vtkDoubleArray>(name, components, tuples);
+}
+
+// Every line fitted (the first 20 % of the progress); lines from one source share their trunk,
+// smoothed again with one trunk between them. Throws std::invalid_argument naming the line.
+std::vector<std::unique_ptr<mrnav::CenterlineResampler>> FitLines(
+  vtkAlgorithm* self, vtkPolyData* input, vtkDataArray* radius, mrnav::ResampleOptions options)
+{
+  const mrnav::Polylines lines = mrnav::ReadPolylines(input, radius);
+  const std::vector<std::vector<double>>&xyz = lines.Points, &radii = lines.Radii;
+  const auto numberOfLines = static_cast<vtkIdType>(xyz.size());
+  std::vector<std::unique_ptr<mrnav::CenterlineResampler>> fitted;
+  auto fit = [&](vtkIdType i)
+  {
+    try
+    {
+      return std::make_unique<mrnav::CenterlineResampler>(
+        xyz[i].data(), radius ? radii[i].data() : nullptr, xyz[i].size() / 3, options);
+    }
+    catch (const std::exception& e)
+    {
+      throw std::invalid_argument("Line " + std::to_string(i) + ": " + e.what());
+    }
+  };
+  for (vtkIdType lineIndex = 0; lineIndex < numberOfLines; ++lineIndex)
+  {
+    fitted.push_back(fit(lineIndex));
+  }
+  std::vector<std::vector<double>> smoothed;
+  for (const auto& line : fitted)
+  {
+    smoothed.push_back(line->Smoothed());
+  }
+  // (only lines smoothed at the vessel's scale have a trunk to share: skip the pairing otherwise)
+  const bool atScale =
+    std::any_of(smoothed.begin(), smoothed.end(), [](const auto& p) { return !p.empty(); });
+  const std::vector<std::vector<double>> trunks = atScale
+    ? mrnav::SharedTrunks(smoothed, mrnav::SharedPoints(xyz))
+    : std::vector<std::vector<double>>(numberOfLines);
+  for (vtkIdType lineIndex = 0; lineIndex < numberOfLines; ++lineIndex)
+  {
+    if (!trunks[lineIndex].empty())
+    {
+      options.Trunk = trunks[lineIndex];
+      fitted[lineIndex] = fit(lineIndex);
+    }
+    if (fitted[lineIndex]->IsClosed())
+    {
+      vtkWarningWithObjectMacro(self,
+        "Line " << lineIndex
+                << " is closed (its ends coincide): its Tortuosity is undefined "
+                   "and reported as 0.");
+    }
+    self->UpdateProgress(0.2 * (lineIndex + 1) / numberOfLines);
+  }
+  return fitted;
+}
+
+// The samples of every line (the rest of the progress), allocated once at their final size: the
+// points, Abscissa, the radius (the path's scalar: downstream filters pick it), the geometry
+// when asked, and per line its input cell data, Length, Tortuosity and SplineTolerance (when
+// smoothed by the spline).
+void WriteSamples(vtkAlgorithm* self, vtkPolyData* output, vtkPolyData* input,
+  const std::vector<std::unique_ptr<mrnav::CenterlineResampler>>& fitted, vtkDataArray* radius, bool geometry,
+  bool spline)
+{
+  const auto numberOfLines = static_cast<vtkIdType>(fitted.size());
+  vtkIdType total = 0;
+  for (const auto& line : fitted)
+  {
+    total += static_cast<vtkIdType>(line->NumberOfSamples());
+  }
+  vtkSmartPointer<vtkDoubleArray> coordinates = MakeArray("Points", 3, total);
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  double* pointData = coordinates->GetPointer(0);
+  vtkPointData* outPD = output->GetPointData();
+  auto abscissa = MakeArray("Abscissa", 1, total);
+  outPD->AddArray(abscissa);
+  vtkSmartPointer<vtkDoubleArray> radiusOut;
+  if (radius)
+  {
+    radiusOut = MakeArray(radius->GetName(), 1, total);
+    outPD->SetScalars(radiusOut);
+  }
+  vtkSmartPointer<vtkDoubleArray> curvature, torsion, tangent, normal, binormal;
+  if (geometry)
+  {
+    curvature = MakeArray("Curvature", 1, total);
+    torsion = MakeArray("Torsion", 1, total);
+    tangent = MakeArray("FrenetTangent", 3, total);
+    normal = MakeArray("FrenetNormal", 3, total);
+    binormal = MakeArray("FrenetBinormal", 3, total);
+    for (vtkDoubleArray* array :
+      { curvature.Get(), torsion.Get(), tangent.Get(), normal.Get(), binormal.Get() })
+    {
+      outPD->AddArray(array);
+    }
+  }
+  auto pointer = [](vtkDoubleArray* array, vtkIdType offset)
+  { return array ? array->GetPointer(array->GetNumberOfComponents() * offset) : nullptr; };
+  vtkCellData* inCD = input->GetCellData();
+  vtkCellData* outCD = output->GetCellData();
+  outCD->CopyAllocate(inCD, numberOfLines);
+  auto length = MakeArray("Length", 1, numberOfLines);
+  auto tortuosity = MakeArray("Tortuosity", 1, numberOfLines);
+  auto splineTolerance = MakeArray("SplineTolerance", 1, numberOfLines);
+  // 64-bit cell arrays are what vtkCellArray stores: SetData then shares them, not copies.
+  using CellIds = vtkCellArray::ArrayType64;
+  auto offsets = mrnav::NewArray<CellIds>("Offsets", 1, numberOfLines + 1);
+  auto connectivity = mrnav::NewArray<CellIds>("Connectivity", 1, total);
+  const vtkIdType firstLineCellId = input->GetNumberOfVerts();
+  vtkIdType offset = 0;
+  for (vtkIdType i = 0; i < numberOfLines; ++i)
+  {
+    const mrnav::CenterlineResampler& line = *fitted[i];
+    mrnav::ResampleOutput out;
+    out.Points = pointData + 3 * offset;
+    out.Abscissa = pointer(abscissa, offset);
+    out.Radius = pointer(radiusOut, offset);
+    out.Curvature = pointer(curvature, offset);
+    out.Torsion = pointer(torsion, offset);
+    out.Tangent = pointer(tangent, offset);
+    out.Normal = pointer(normal, offset);
+    out.Binormal = pointer(binormal, offset);
+    const auto n = static_cast<vtkIdType>(line.NumberOfSamples());
+    vtkSMPTools::For(0, n, 65536,
+      [&](vtkIdType first, vtkIdType last)
+      {
+        line.Evaluate(out, static_cast<std::size_t>(first), static_cast<std::size_t>(last));
+        std::iota(
+          connectivity->GetPointer(offset + first), connectivity->GetPointer(offset + last), offset + first);
+      });
+    offsets->SetValue(i, offset);
+    offset += n;
+    length->SetValue(i, line.Length());
+    tortuosity->SetValue(i, line.Tortuosity());
+    splineTolerance->SetValue(i, line.SmoothingTolerance());
+    outCD->CopyData(inCD, firstLineCellId + i, i);
+    self->UpdateProgress(0.2 + 0.8 * (i + 1) / numberOfLines);
+  }
+  offsets->SetValue(numberOfLines, offset);
+  outCD->AddArray(length);
+  outCD->AddArray(tortuosity);
+  if (spline)
+  {
+    outCD->AddArray(splineTolerance);
+  }
+  output->GetFieldData()->PassData(input->GetFieldData());
+  vtkNew<vtkCellArray> outLines;
+  outLines->SetData(offsets, connectivity);
+  output->SetPoints(points);
+  output->SetLines(outLines);
 }
 } // namespace
 
@@ -74,16 +226,35 @@ int vtkMRNavCenterlinePCHIP::RequestData(
                                       "(line or poly-line cells).");
     return 1;
   }
-
-  std::string radiusError;
-  vtkDataArray* radius = mrnav::FindRadiusArray(this, input, radiusError);
-  if (!radiusError.empty())
+  std::string problem;
+  vtkDataArray* radius = mrnav::FindRadiusArray(this, input, problem);
+  mrnav::ResampleOptions options;
+  if (problem.empty())
   {
-    vtkErrorMacro(<< radiusError);
+    problem = this->ReadSettings(input, options);
+  }
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
     return 1;
   }
+  std::vector<std::unique_ptr<mrnav::CenterlineResampler>> fitted;
+  try
+  {
+    fitted = FitLines(this, input, radius, options);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 1;
+  }
+  WriteSamples(this, output, input, fitted, radius, this->ComputeGeometry,
+    mrnav::EffectiveSmoothing(options) == mrnav::SmoothingMethod::Spline);
+  return 1;
+}
 
-  mrnav::ResampleOptions options;
+std::string vtkMRNavCenterlinePCHIP::ReadSettings(vtkPolyData* input, mrnav::ResampleOptions& options)
+{
   options.StepLength = this->StepLength;
   options.Method = static_cast<mrnav::CurvatureMethod>(this->CurvatureMethod);
   options.Smoothing = static_cast<mrnav::SmoothingMethod>(this->SmoothingMethod);
@@ -101,12 +272,10 @@ int vtkMRNavCenterlinePCHIP::RequestData(
     options.ImageSpacing = components > 0 ? sum / components : std::nan("");
     if (!(options.ImageSpacing > 0.0) || !std::isfinite(options.ImageSpacing))
     {
-      vtkErrorMacro("The input's ImageSpacing field array holds no finite, positive voxel size; remove it "
-                    "or write the spacing (mm) of the image the centerline came from.");
-      return 1;
+      return "The input's ImageSpacing field array holds no finite, positive voxel size; remove it "
+             "or write the spacing (mm) of the image the centerline came from.";
     }
   }
-
   if (this->SmoothingIterations > 0 &&
     mrnav::EffectiveSmoothing(options) != mrnav::SmoothingMethod::Laplacian)
   {
@@ -115,164 +284,7 @@ int vtkMRNavCenterlinePCHIP::RequestData(
       << ") applies to SmoothingMethod Laplacian only and is ignored; set "
          "SmoothingMethod to Laplacian to use it.");
   }
-  // Fit every line first, so the output arrays are allocated once at their final size.
-  const vtkIdType numberOfLines = lines->GetNumberOfCells();
-  const vtkIdType firstLineCellId = input->GetNumberOfVerts();
-  std::vector<std::unique_ptr<mrnav::CenterlineResampler>> fitted;
-  fitted.reserve(numberOfLines);
-  std::vector<std::vector<double>> xyz(numberOfLines), radii(numberOfLines);
-  auto it = vtk::TakeSmartPointer(lines->NewIterator());
-  vtkIdType lineIndex = 0;
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++lineIndex)
-  {
-    vtkIdType count;
-    const vtkIdType* ids;
-    it->GetCurrentCell(count, ids);
-    xyz[lineIndex].resize(3 * count);
-    radii[lineIndex].resize(radius ? count : 0);
-    for (vtkIdType j = 0; j < count; ++j)
-    {
-      input->GetPoint(ids[j], &xyz[lineIndex][3 * j]);
-      if (radius)
-      {
-        radii[lineIndex][j] = radius->GetComponent(ids[j], 0);
-      }
-    }
-  }
-  for (lineIndex = 0; lineIndex < numberOfLines; ++lineIndex)
-  {
-    try
-    {
-      fitted.push_back(std::make_unique<mrnav::CenterlineResampler>(xyz[lineIndex].data(),
-        radius ? radii[lineIndex].data() : nullptr, xyz[lineIndex].size() / 3, options));
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro("Line " << lineIndex << ": " << e.what());
-      return 1;
-    }
-  }
-  // Lines from one source share their trunk: smoothed again with one trunk between them.
-  std::vector<std::vector<double>> smoothed;
-  for (const auto& line : fitted)
-  {
-    smoothed.push_back(line->Smoothed());
-  }
-  // (only lines smoothed at the vessel's scale have a trunk to share: skip the pairing otherwise)
-  const bool atScale =
-    std::any_of(smoothed.begin(), smoothed.end(), [](const auto& p) { return !p.empty(); });
-  const std::vector<std::vector<double>> trunks = atScale
-    ? mrnav::SharedTrunks(smoothed, mrnav::SharedPoints(xyz))
-    : std::vector<std::vector<double>>(numberOfLines);
-  for (lineIndex = 0; lineIndex < numberOfLines; ++lineIndex)
-  {
-    if (!trunks[lineIndex].empty())
-    {
-      options.Trunk = trunks[lineIndex];
-      fitted[lineIndex] = std::make_unique<mrnav::CenterlineResampler>(xyz[lineIndex].data(),
-        radius ? radii[lineIndex].data() : nullptr, xyz[lineIndex].size() / 3, options);
-    }
-    if (fitted[lineIndex]->IsClosed())
-    {
-      vtkWarningMacro("Line " << lineIndex
-                              << " is closed (its ends coincide): its Tortuosity is undefined "
-                                 "and reported as 0.");
-    }
-    this->UpdateProgress(0.2 * (lineIndex + 1) / numberOfLines);
-  }
-
-  vtkIdType total = 0;
-  for (const auto& line : fitted)
-  {
-    total += static_cast<vtkIdType>(line->NumberOfSamples());
-  }
-
-  vtkSmartPointer<vtkDoubleArray> coordinates = MakeArray("Points", 3, total);
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
-  double* pointData = coordinates->GetPointer(0);
-
-  vtkPointData* outPD = output->GetPointData();
-  auto abscissa = MakeArray("Abscissa", 1, total);
-  outPD->AddArray(abscissa);
-  vtkSmartPointer<vtkDoubleArray> radiusOut;
-  if (radius)
-  {
-    radiusOut = MakeArray(radius->GetName(), 1, total);
-    outPD->SetScalars(radiusOut); // the radius is the path's scalar: downstream filters pick it
-  }
-  vtkSmartPointer<vtkDoubleArray> curvature, torsion, tangent, normal, binormal;
-  if (this->ComputeGeometry)
-  {
-    curvature = MakeArray("Curvature", 1, total);
-    torsion = MakeArray("Torsion", 1, total);
-    tangent = MakeArray("FrenetTangent", 3, total);
-    normal = MakeArray("FrenetNormal", 3, total);
-    binormal = MakeArray("FrenetBinormal", 3, total);
-    for (vtkDoubleArray* array :
-      { curvature.Get(), torsion.Get(), tangent.Get(), normal.Get(), binormal.Get() })
-    {
-      outPD->AddArray(array);
-    }
-  }
-  auto pointer = [](vtkDoubleArray* array, vtkIdType offset)
-  { return array ? array->GetPointer(array->GetNumberOfComponents() * offset) : nullptr; };
-
-  vtkCellData* inCD = input->GetCellData();
-  vtkCellData* outCD = output->GetCellData();
-  outCD->CopyAllocate(inCD, numberOfLines);
-  auto length = MakeArray("Length", 1, numberOfLines);
-  auto tortuosity = MakeArray("Tortuosity", 1, numberOfLines);
-  auto splineTolerance = MakeArray("SplineTolerance", 1, numberOfLines);
-
-  // 64-bit cell arrays are what vtkCellArray stores: SetData then shares them, not copies.
-  using CellIds = vtkCellArray::ArrayType64;
-  auto offsets = mrnav::NewArray<CellIds>("Offsets", 1, numberOfLines + 1);
-  auto connectivity = mrnav::NewArray<CellIds>("Connectivity", 1, total);
-
-  vtkIdType offset = 0;
-  for (vtkIdType i = 0; i < numberOfLines; ++i)
-  {
-    const mrnav::CenterlineResampler& line = *fitted[i];
-    mrnav::ResampleOutput out;
-    out.Points = pointData + 3 * offset;
-    out.Abscissa = pointer(abscissa, offset);
-    out.Radius = pointer(radiusOut, offset);
-    out.Curvature = pointer(curvature, offset);
-    out.Torsion = pointer(torsion, offset);
-    out.Tangent = pointer(tangent, offset);
-    out.Normal = pointer(normal, offset);
-    out.Binormal = pointer(binormal, offset);
-    const auto n = static_cast<vtkIdType>(line.NumberOfSamples());
-    vtkSMPTools::For(0, n, 65536,
-      [&](vtkIdType first, vtkIdType last)
-      {
-        line.Evaluate(out, static_cast<std::size_t>(first), static_cast<std::size_t>(last));
-        std::iota(
-          connectivity->GetPointer(offset + first), connectivity->GetPointer(offset + last), offset + first);
-      });
-    offsets->SetValue(i, offset);
-    offset += n;
-    length->SetValue(i, line.Length());
-    tortuosity->SetValue(i, line.Tortuosity());
-    splineTolerance->SetValue(i, line.SmoothingTolerance());
-    outCD->CopyData(inCD, firstLineCellId + i, i);
-    this->UpdateProgress(0.2 + 0.8 * (i + 1) / numberOfLines);
-  }
-  offsets->SetValue(numberOfLines, offset);
-  outCD->AddArray(length);
-  outCD->AddArray(tortuosity);
-  if (mrnav::EffectiveSmoothing(options) == mrnav::SmoothingMethod::Spline)
-  {
-    outCD->AddArray(splineTolerance);
-  }
-  output->GetFieldData()->PassData(input->GetFieldData());
-
-  vtkNew<vtkCellArray> outLines;
-  outLines->SetData(offsets, connectivity);
-  output->SetPoints(points);
-  output->SetLines(outLines);
-  return 1;
+  return std::string();
 }
 
 void vtkMRNavCenterlinePCHIP::PrintSelf(ostream& os, vtkIndent indent)

@@ -22,6 +22,13 @@
 #include "vtkDataObject.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <string>
+
+namespace mrnav
+{
+struct ResampleOptions; // CenterlineResampler.h, the core's
+}
+
 class MRNAVCENTERLINE_EXPORT vtkMRNavCenterlinePCHIP : public vtkPolyDataAlgorithm
 {
 public:
@@ -94,6 +101,9 @@ protected:
   ~vtkMRNavCenterlinePCHIP() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The settings for the resampler (the voxel size from the input's ImageSpacing), with a
+  /// warning for an ignored one; the sentence refusing a bad ImageSpacing, else empty.
+  std::string ReadSettings(vtkPolyData* input, mrnav::ResampleOptions& options);
 
   double StepLength = 0.1;
   int CurvatureMethod = SMOOTH;

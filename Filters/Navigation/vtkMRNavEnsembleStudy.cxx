@@ -150,101 +150,205 @@ int vtkMRNavEnsembleStudy::RequestUpdateExtent(
   return 1;
 }
 
-int vtkMRNavEnsembleStudy::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkTable* output = vtkTable::GetData(outputVector, 0);
-  vtkTable* summary = vtkTable::GetData(outputVector, 1);
-  output->Initialize();
-  summary->Initialize();
-  const int processes = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
-  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+constexpr std::size_t Width = mrnav::ScenarioOutcome::Count + 1; // a run's values and a failure flag
 
-  // Every process has the same inputs, so they all stop here together on bad input.
-  mrnav::NavigationOptions base;
-  std::unique_ptr<mrnav::NavigationPath> path;
-  std::unique_ptr<mrnav::PeriodicFlow> flowTable;
-  std::vector<mrnav::Scenario> scenarios, nominal;
-  try
+// Everything a run could refuse, refused before any process runs anything: the options, and
+// each pulsatile flow (its heart rate, and the samples the run's duration asks for).
+void CheckScenarios(const std::vector<mrnav::Scenario>& scenarios, const mrnav::NavigationOptions& base,
+  const mrnav::NavigationPath& path, double meanFlow, double duration)
+{
+  std::set<std::pair<int, double>> flows;
+  for (const auto& scenario : scenarios)
   {
-    this->FillNavigationOptions(base);
-    vtkTable* flowInput = vtkTable::GetData(inputVector[1], 0);
-    path = std::make_unique<mrnav::NavigationPath>(
-      mrnav::ReadNavigationPath(this, vtkPolyData::GetData(inputVector[0], 0), this->PathIndex));
-    flowTable = std::make_unique<mrnav::PeriodicFlow>(mrnav::ReadFlow(flowInput, this->MeanFlowRate));
-    mrnav::ScenarioAxes axes;
-    for (int flow : this->Flows)
+    mrnav::ValidateNavigationOptions(mrnav::ScenarioOptions(base, scenario), path);
+    const double heartRate = mrnav::EffectiveHeartRate(scenario.Flow, scenario.HeartRate);
+    if (heartRate > 0.0 && flows.insert({ static_cast<int>(scenario.Flow), heartRate }).second)
     {
-      if (flow < 0 || flow > 3)
-      {
-        throw std::invalid_argument("Flows holds " + std::to_string(flow) +
-          ": use 0 Steady, 1 Normal, 2 Tachycardia or 3 (the Flow input).");
-      }
-      if (flow == 3 && !flowInput)
-      {
-        throw std::invalid_argument("Flows holds 3 (the Flow input) but no flow table is connected.");
-      }
-      axes.Flows.push_back(static_cast<mrnav::FlowPreset>(flow));
-    }
-    axes.HeartRates = this->HeartRates;
-    axes.TrackingPeriods = this->TrackingPeriods;
-    for (int seed : this->NoiseSeeds)
-    {
-      axes.NoiseSeeds.push_back(static_cast<unsigned>(seed));
-    }
-    for (double r : this->SphereRadii)
-    {
-      axes.SphereRadii.push_back(std::max(r, 0.0) * 1e-3);
-    }
-    for (double g : this->MaxGradients)
-    {
-      axes.MaxGradients.push_back(std::max(g, 0.0) * 1e-3);
-    }
-    if (this->SamplingMode != GRID && this->NumberOfSamples < 1)
-    {
-      throw std::invalid_argument("NumberOfSamples must be at least 1.");
-    }
-    const auto samples = static_cast<std::size_t>(this->NumberOfSamples);
-    const auto seed = static_cast<unsigned>(this->RandomSeed);
-    if (this->SamplingMode == UNCERTAINTY)
-    {
-      mrnav::ProcedureUncertainty uncertainty;
-      uncertainty.MeanFlow = this->MeanFlowUncertainty;
-      uncertainty.HeartRate = this->HeartRateUncertainty;
-      uncertainty.Magnetization = this->MagnetizationUncertainty;
-      uncertainty.LumenRadius = this->LumenRadiusUncertainty * 1e-3;
-      uncertainty.ReleasePhase = this->ReleasePhaseUncertainty;
-      nominal = mrnav::ScenarioGrid(axes);
-      scenarios = mrnav::UncertaintyEnsemble(
-        nominal, uncertainty, samples, seed, static_cast<std::size_t>(this->FirstSample));
-    }
-    else
-    {
-      scenarios = this->SamplingMode == RANDOM ? mrnav::RandomScenarios(axes, samples, seed)
-                                               : mrnav::ScenarioGrid(axes);
-    }
-    // Everything a run could refuse, refused here, before any process runs anything: the
-    // options, and each pulsatile flow (its heart rate, and the samples MaxTime asks for).
-    std::set<std::pair<int, double>> flows;
-    for (const auto& scenario : scenarios)
-    {
-      mrnav::ValidateNavigationOptions(mrnav::ScenarioOptions(base, scenario), *path);
-      const double heartRate = mrnav::EffectiveHeartRate(scenario.Flow, scenario.HeartRate);
-      if (heartRate > 0.0 && flows.insert({ static_cast<int>(scenario.Flow), heartRate }).second)
-      {
-        mrnav::MakeFlowWaveform(scenario.Flow, heartRate, this->MeanFlowRate, this->FlowDuration(), 0.005);
-      }
+      mrnav::MakeFlowWaveform(scenario.Flow, heartRate, meanFlow, duration, 0.005);
     }
   }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("EnsembleStudy: " << e.what());
-    return 1;
-  }
+}
 
+// The runs' table, one row per run with what it drew; returns per combination of the
+// Uncertainty mode its runs, clean, wall-contact and not-reached counts.
+std::vector<std::array<std::size_t, 4>> WriteRuns(vtkTable* output,
+  const std::vector<mrnav::Scenario>& scenarios, std::size_t combinations,
+  const mrnav::NavigationOptions& base, const std::vector<double>& rows, double tableMean,
+  double meanFlowRate)
+{
+  auto column = [output](const char* name, auto array)
+  {
+    array->SetName(name);
+    array->SetNumberOfTuples(0);
+    output->AddColumn(array);
+    return array;
+  };
+  auto scenarioId = column("Scenario", vtkSmartPointer<vtkIntArray>::New());
+  auto flowName = column("Flow", vtkSmartPointer<vtkStringArray>::New());
+  auto heartRate = column("HeartRate", vtkSmartPointer<vtkDoubleArray>::New());
+  auto period = column("TrackingPeriod", vtkSmartPointer<vtkDoubleArray>::New());
+  auto seed = column("NoiseSeed", vtkSmartPointer<vtkIntArray>::New());
+  auto radius = column("SphereRadius", vtkSmartPointer<vtkDoubleArray>::New());
+  auto gradient = column("MaxGradient", vtkSmartPointer<vtkDoubleArray>::New());
+  auto reached = column("Reached", vtkSmartPointer<vtkIntArray>::New());
+  auto reason = column("EndReason", vtkSmartPointer<vtkStringArray>::New());
+  auto timeToTarget = column("TimeToTarget", vtkSmartPointer<vtkDoubleArray>::New());
+  auto rms = column("RMSError", vtkSmartPointer<vtkDoubleArray>::New());
+  auto maxError = column("MaxError", vtkSmartPointer<vtkDoubleArray>::New());
+  auto contacts = column("WallContacts", vtkSmartPointer<vtkIntArray>::New());
+  auto violations = column("CorridorViolations", vtkSmartPointer<vtkIntArray>::New());
+  auto peakGradient = column("PeakGradient", vtkSmartPointer<vtkDoubleArray>::New());
+  auto peakSlew = column("PeakSlewRate", vtkSmartPointer<vtkDoubleArray>::New());
+  auto peakDbDt = column("PeakDbDt", vtkSmartPointer<vtkDoubleArray>::New());
+  auto margin = column("WorstMarginNormal", vtkSmartPointer<vtkDoubleArray>::New());
+  auto compliant = column("CompliantNormal", vtkSmartPointer<vtkIntArray>::New());
+  auto ofNominal = column("Nominal", vtkSmartPointer<vtkIntArray>::New());
+  auto meanFlow = column("MeanFlowRate", vtkSmartPointer<vtkDoubleArray>::New());
+  auto magnetization = column("MagnetizationScale", vtkSmartPointer<vtkDoubleArray>::New());
+  auto radiusOffset = column("LumenRadiusOffset", vtkSmartPointer<vtkDoubleArray>::New());
+  auto releasePhase = column("ReleasePhase", vtkSmartPointer<vtkDoubleArray>::New());
+  std::vector<std::array<std::size_t, 4>> classes(
+    combinations, { 0, 0, 0, 0 }); // runs, clean, contact, not reached
+  for (std::size_t i = 0; i < scenarios.size(); ++i)
+  {
+    const mrnav::Scenario& s = scenarios[i];
+    const auto o = mrnav::ScenarioOutcome::FromValues(&rows[i * Width]);
+    scenarioId->InsertNextValue(static_cast<int>(i));
+    flowName->InsertNextValue(FlowNames[static_cast<int>(s.Flow)]);
+    heartRate->InsertNextValue(mrnav::EffectiveHeartRate(s.Flow, s.HeartRate));
+    period->InsertNextValue(s.TrackingPeriod);
+    seed->InsertNextValue(static_cast<int>(s.NoiseSeed));
+    const mrnav::NavigationOptions used = mrnav::ScenarioOptions(base, s);
+    radius->InsertNextValue(used.Sphere.Radius * 1e3);
+    gradient->InsertNextValue(used.MaxGradient.maxCoeff() * 1e3);
+    reached->InsertNextValue(o.Reached ? 1 : 0);
+    reason->InsertNextValue(mrnav::EndReasonName(o.Reason));
+    timeToTarget->InsertNextValue(o.TimeToTarget);
+    rms->InsertNextValue(o.RMSError * 1e3);
+    maxError->InsertNextValue(o.MaxError * 1e3);
+    contacts->InsertNextValue(static_cast<int>(o.WallContacts));
+    violations->InsertNextValue(static_cast<int>(o.CorridorViolations));
+    peakGradient->InsertNextValue(o.PeakGradient * 1e3);
+    peakSlew->InsertNextValue(o.PeakSlewRate);
+    peakDbDt->InsertNextValue(o.PeakDbDt);
+    margin->InsertNextValue(o.WorstMarginNormal);
+    compliant->InsertNextValue(o.CompliantNormal ? 1 : 0);
+    ofNominal->InsertNextValue(static_cast<int>(combinations == 0 ? i : s.Nominal));
+    meanFlow->InsertNextValue(
+      s.Flow == mrnav::FlowPreset::Table ? tableMean : meanFlowRate * s.MeanFlowScale);
+    magnetization->InsertNextValue(s.MagnetizationScale);
+    radiusOffset->InsertNextValue(s.RadiusOffset * 1e3);
+    releasePhase->InsertNextValue(used.ReleasePhase);
+    if (combinations > 0)
+    {
+      auto& c = classes[s.Nominal];
+      ++c[0];
+      ++c[o.Clean() ? 1 : o.Reached ? 2 : 3];
+    }
+  }
+  return classes;
+}
+
+// The Uncertainty mode's summary: per combination its runs, outcome classes and the clean
+// arrival's probability with its Wilson interval.
+void WriteSummary(vtkTable* summary, const std::vector<mrnav::Scenario>& nominal,
+  const mrnav::NavigationOptions& base, const std::vector<std::array<std::size_t, 4>>& classes)
+{
+  for (std::size_t i = 0; i < nominal.size(); ++i)
+  {
+    const mrnav::Scenario& s = nominal[i];
+    const mrnav::Proportion clean = mrnav::WilsonInterval(classes[i][1], classes[i][0]);
+    const mrnav::NavigationOptions used = mrnav::ScenarioOptions(base, s);
+    const std::pair<const char*, double> values[] = { { "Scenario", static_cast<double>(i) },
+      { "HeartRate", mrnav::EffectiveHeartRate(s.Flow, s.HeartRate) }, { "TrackingPeriod", s.TrackingPeriod },
+      { "SphereRadius", used.Sphere.Radius * 1e3 }, { "MaxGradient", used.MaxGradient.maxCoeff() * 1e3 },
+      { "Runs", static_cast<double>(classes[i][0]) }, { "Clean", static_cast<double>(classes[i][1]) },
+      { "WallContact", static_cast<double>(classes[i][2]) },
+      { "NotReached", static_cast<double>(classes[i][3]) }, { "CleanProbability", clean.Estimate },
+      { "CleanIntervalLow", clean.Low }, { "CleanIntervalHigh", clean.High } };
+    if (i == 0)
+    {
+      vtkNew<vtkStringArray> flows;
+      flows->SetName("Flow");
+      summary->AddColumn(flows);
+      for (const auto& [name, value] : values)
+      {
+        vtkNew<vtkDoubleArray> array;
+        array->SetName(name);
+        summary->AddColumn(array);
+      }
+    }
+    vtkStringArray::SafeDownCast(summary->GetColumnByName("Flow"))
+      ->InsertNextValue(FlowNames[static_cast<int>(s.Flow)]);
+    for (const auto& [name, value] : values)
+    {
+      vtkDoubleArray::SafeDownCast(summary->GetColumnByName(name))->InsertNextValue(value);
+    }
+  }
+}
+} // namespace
+
+std::vector<mrnav::Scenario> vtkMRNavEnsembleStudy::MakeScenarios(
+  std::vector<mrnav::Scenario>& nominal, bool flowInput) const
+{
+  mrnav::ScenarioAxes axes;
+  for (int flow : this->Flows)
+  {
+    if (flow < 0 || flow > 3)
+    {
+      throw std::invalid_argument("Flows holds " + std::to_string(flow) +
+        ": use 0 Steady, 1 Normal, 2 Tachycardia or 3 (the Flow input).");
+    }
+    if (flow == 3 && !flowInput)
+    {
+      throw std::invalid_argument("Flows holds 3 (the Flow input) but no flow table is connected.");
+    }
+    axes.Flows.push_back(static_cast<mrnav::FlowPreset>(flow));
+  }
+  axes.HeartRates = this->HeartRates;
+  axes.TrackingPeriods = this->TrackingPeriods;
+  for (int seed : this->NoiseSeeds)
+  {
+    axes.NoiseSeeds.push_back(static_cast<unsigned>(seed));
+  }
+  for (double r : this->SphereRadii)
+  {
+    axes.SphereRadii.push_back(std::max(r, 0.0) * 1e-3);
+  }
+  for (double g : this->MaxGradients)
+  {
+    axes.MaxGradients.push_back(std::max(g, 0.0) * 1e-3);
+  }
+  if (this->SamplingMode != GRID && this->NumberOfSamples < 1)
+  {
+    throw std::invalid_argument("NumberOfSamples must be at least 1.");
+  }
+  const auto samples = static_cast<std::size_t>(this->NumberOfSamples);
+  const auto seed = static_cast<unsigned>(this->RandomSeed);
+  if (this->SamplingMode == UNCERTAINTY)
+  {
+    mrnav::ProcedureUncertainty uncertainty;
+    uncertainty.MeanFlow = this->MeanFlowUncertainty;
+    uncertainty.HeartRate = this->HeartRateUncertainty;
+    uncertainty.Magnetization = this->MagnetizationUncertainty;
+    uncertainty.LumenRadius = this->LumenRadiusUncertainty * 1e-3;
+    uncertainty.ReleasePhase = this->ReleasePhaseUncertainty;
+    nominal = mrnav::ScenarioGrid(axes);
+    return mrnav::UncertaintyEnsemble(
+      nominal, uncertainty, samples, seed, static_cast<std::size_t>(this->FirstSample));
+  }
+  return this->SamplingMode == RANDOM ? mrnav::RandomScenarios(axes, samples, seed)
+                                      : mrnav::ScenarioGrid(axes);
+}
+
+std::vector<double> vtkMRNavEnsembleStudy::RunScenarios(const std::vector<mrnav::Scenario>& scenarios,
+  const mrnav::NavigationOptions& base, const mrnav::NavigationPath& path,
+  const mrnav::PeriodicFlow& flowTable, int processes, int rank)
+{
   // Run every processes-th scenario; the rows (plus a failure flag) are summed over processes.
-  constexpr std::size_t width = mrnav::ScenarioOutcome::Count + 1;
-  const std::size_t n = scenarios.size();
+  const std::size_t n = scenarios.size(), width = Width;
   std::vector<double> mine(n * width, 0.0), all(n * width, 0.0);
   std::string failure; // this process's first failed run, with its scenario
   std::mutex failing;
@@ -267,9 +371,9 @@ int vtkMRNavEnsembleStudy::RequestData(
       {
         try
         {
-          const auto values = mrnav::RunScenario(
-            *path, scenarios[i], base, *flowTable, this->MeanFlowRate, this->FlowDuration())
-                                .Values();
+          const auto values =
+            mrnav::RunScenario(path, scenarios[i], base, flowTable, this->MeanFlowRate, this->FlowDuration())
+              .Values();
           std::copy(values.begin(), values.end(), mine.begin() + i * width);
         }
         catch (const std::exception& e)
@@ -317,118 +421,52 @@ int vtkMRNavEnsembleStudy::RequestData(
   {
     if (all[i * width + width - 1] != 0.0)
     {
-      vtkErrorMacro("EnsembleStudy: "
-        << (failure.empty() ? "scenario " + std::to_string(i) + " failed on another process" : failure));
-      return 1;
+      throw std::runtime_error(
+        failure.empty() ? "scenario " + std::to_string(i) + " failed on another process" : failure);
     }
+  }
+  return all;
+}
+
+int vtkMRNavEnsembleStudy::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkTable* output = vtkTable::GetData(outputVector, 0);
+  vtkTable* summary = vtkTable::GetData(outputVector, 1);
+  output->Initialize();
+  summary->Initialize();
+  const int processes = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+  // Every process has the same inputs, so they all stop here together on bad input.
+  mrnav::NavigationOptions base;
+  std::unique_ptr<mrnav::NavigationPath> path;
+  std::unique_ptr<mrnav::PeriodicFlow> flowTable;
+  std::vector<mrnav::Scenario> scenarios, nominal;
+  std::vector<double> rows;
+  try
+  {
+    this->FillNavigationOptions(base);
+    vtkTable* flowInput = vtkTable::GetData(inputVector[1], 0);
+    path = std::make_unique<mrnav::NavigationPath>(
+      mrnav::ReadNavigationPath(this, vtkPolyData::GetData(inputVector[0], 0), this->PathIndex));
+    flowTable = std::make_unique<mrnav::PeriodicFlow>(mrnav::ReadFlow(flowInput, this->MeanFlowRate));
+    scenarios = this->MakeScenarios(nominal, flowInput != nullptr);
+    CheckScenarios(scenarios, base, *path, this->MeanFlowRate, this->FlowDuration());
+    rows = this->RunScenarios(scenarios, base, *path, *flowTable, processes, rank);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("EnsembleStudy: " << e.what());
+    return 1;
   }
   if (rank != 0)
   {
     return 1; // process 0 holds the table
   }
-
-  auto column = [output](const char* name, auto array)
-  {
-    array->SetName(name);
-    array->SetNumberOfTuples(0);
-    output->AddColumn(array);
-    return array;
-  };
-  auto scenarioId = column("Scenario", vtkSmartPointer<vtkIntArray>::New());
-  auto flowName = column("Flow", vtkSmartPointer<vtkStringArray>::New());
-  auto heartRate = column("HeartRate", vtkSmartPointer<vtkDoubleArray>::New());
-  auto period = column("TrackingPeriod", vtkSmartPointer<vtkDoubleArray>::New());
-  auto seed = column("NoiseSeed", vtkSmartPointer<vtkIntArray>::New());
-  auto radius = column("SphereRadius", vtkSmartPointer<vtkDoubleArray>::New());
-  auto gradient = column("MaxGradient", vtkSmartPointer<vtkDoubleArray>::New());
-  auto reached = column("Reached", vtkSmartPointer<vtkIntArray>::New());
-  auto reason = column("EndReason", vtkSmartPointer<vtkStringArray>::New());
-  auto timeToTarget = column("TimeToTarget", vtkSmartPointer<vtkDoubleArray>::New());
-  auto rms = column("RMSError", vtkSmartPointer<vtkDoubleArray>::New());
-  auto maxError = column("MaxError", vtkSmartPointer<vtkDoubleArray>::New());
-  auto contacts = column("WallContacts", vtkSmartPointer<vtkIntArray>::New());
-  auto violations = column("CorridorViolations", vtkSmartPointer<vtkIntArray>::New());
-  auto peakGradient = column("PeakGradient", vtkSmartPointer<vtkDoubleArray>::New());
-  auto peakSlew = column("PeakSlewRate", vtkSmartPointer<vtkDoubleArray>::New());
-  auto peakDbDt = column("PeakDbDt", vtkSmartPointer<vtkDoubleArray>::New());
-  auto margin = column("WorstMarginNormal", vtkSmartPointer<vtkDoubleArray>::New());
-  auto compliant = column("CompliantNormal", vtkSmartPointer<vtkIntArray>::New());
-  auto ofNominal = column("Nominal", vtkSmartPointer<vtkIntArray>::New());
-  auto meanFlow = column("MeanFlowRate", vtkSmartPointer<vtkDoubleArray>::New());
-  auto magnetization = column("MagnetizationScale", vtkSmartPointer<vtkDoubleArray>::New());
-  auto radiusOffset = column("LumenRadiusOffset", vtkSmartPointer<vtkDoubleArray>::New());
-  auto releasePhase = column("ReleasePhase", vtkSmartPointer<vtkDoubleArray>::New());
-  std::vector<std::array<std::size_t, 4>> classes(
-    nominal.size(), { 0, 0, 0, 0 }); // runs, clean, contact, not reached
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const mrnav::Scenario& s = scenarios[i];
-    const auto o = mrnav::ScenarioOutcome::FromValues(&all[i * width]);
-    scenarioId->InsertNextValue(static_cast<int>(i));
-    flowName->InsertNextValue(FlowNames[static_cast<int>(s.Flow)]);
-    heartRate->InsertNextValue(mrnav::EffectiveHeartRate(s.Flow, s.HeartRate));
-    period->InsertNextValue(s.TrackingPeriod);
-    seed->InsertNextValue(static_cast<int>(s.NoiseSeed));
-    const mrnav::NavigationOptions used = mrnav::ScenarioOptions(base, s);
-    radius->InsertNextValue(used.Sphere.Radius * 1e3);
-    gradient->InsertNextValue(used.MaxGradient.maxCoeff() * 1e3);
-    reached->InsertNextValue(o.Reached ? 1 : 0);
-    reason->InsertNextValue(mrnav::EndReasonName(o.Reason));
-    timeToTarget->InsertNextValue(o.TimeToTarget);
-    rms->InsertNextValue(o.RMSError * 1e3);
-    maxError->InsertNextValue(o.MaxError * 1e3);
-    contacts->InsertNextValue(static_cast<int>(o.WallContacts));
-    violations->InsertNextValue(static_cast<int>(o.CorridorViolations));
-    peakGradient->InsertNextValue(o.PeakGradient * 1e3);
-    peakSlew->InsertNextValue(o.PeakSlewRate);
-    peakDbDt->InsertNextValue(o.PeakDbDt);
-    margin->InsertNextValue(o.WorstMarginNormal);
-    compliant->InsertNextValue(o.CompliantNormal ? 1 : 0);
-    ofNominal->InsertNextValue(static_cast<int>(nominal.empty() ? i : s.Nominal));
-    meanFlow->InsertNextValue(
-      s.Flow == mrnav::FlowPreset::Table ? flowTable->Mean() : this->MeanFlowRate * s.MeanFlowScale);
-    magnetization->InsertNextValue(s.MagnetizationScale);
-    radiusOffset->InsertNextValue(s.RadiusOffset * 1e3);
-    releasePhase->InsertNextValue(used.ReleasePhase);
-    if (!nominal.empty())
-    {
-      auto& c = classes[s.Nominal];
-      ++c[0];
-      ++c[o.Clean() ? 1 : o.Reached ? 2 : 3];
-    }
-  }
-  for (std::size_t i = 0; i < nominal.size(); ++i) // the Uncertainty mode's probabilities
-  {
-    const mrnav::Scenario& s = nominal[i];
-    const mrnav::Proportion clean = mrnav::WilsonInterval(classes[i][1], classes[i][0]);
-    const mrnav::NavigationOptions used = mrnav::ScenarioOptions(base, s);
-    const std::pair<const char*, double> values[] = { { "Scenario", static_cast<double>(i) },
-      { "HeartRate", mrnav::EffectiveHeartRate(s.Flow, s.HeartRate) }, { "TrackingPeriod", s.TrackingPeriod },
-      { "SphereRadius", used.Sphere.Radius * 1e3 }, { "MaxGradient", used.MaxGradient.maxCoeff() * 1e3 },
-      { "Runs", static_cast<double>(classes[i][0]) }, { "Clean", static_cast<double>(classes[i][1]) },
-      { "WallContact", static_cast<double>(classes[i][2]) },
-      { "NotReached", static_cast<double>(classes[i][3]) }, { "CleanProbability", clean.Estimate },
-      { "CleanIntervalLow", clean.Low }, { "CleanIntervalHigh", clean.High } };
-    if (i == 0)
-    {
-      vtkNew<vtkStringArray> flows;
-      flows->SetName("Flow");
-      summary->AddColumn(flows);
-      for (const auto& [name, value] : values)
-      {
-        vtkNew<vtkDoubleArray> array;
-        array->SetName(name);
-        summary->AddColumn(array);
-      }
-    }
-    vtkStringArray::SafeDownCast(summary->GetColumnByName("Flow"))
-      ->InsertNextValue(FlowNames[static_cast<int>(s.Flow)]);
-    for (const auto& [name, value] : values)
-    {
-      vtkDoubleArray::SafeDownCast(summary->GetColumnByName(name))->InsertNextValue(value);
-    }
-  }
-  mrnav::AddFieldValue(output->GetFieldData(), "Runs", static_cast<double>(n));
+  const auto classes =
+    WriteRuns(output, scenarios, nominal.size(), base, rows, flowTable->Mean(), this->MeanFlowRate);
+  WriteSummary(summary, nominal, base, classes);
+  mrnav::AddFieldValue(output->GetFieldData(), "Runs", static_cast<double>(scenarios.size()));
   mrnav::AddFieldValue(output->GetFieldData(), "Processes", processes);
   return 1;
 }

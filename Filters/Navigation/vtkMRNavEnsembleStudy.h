@@ -33,6 +33,13 @@
 
 class vtkMultiProcessController;
 
+namespace mrnav
+{
+struct Scenario; // the core's EnsembleStudy.h
+class PeriodicFlow;
+class NavigationPath;
+}
+
 class MRNAVNAVIGATION_EXPORT vtkMRNavEnsembleStudy : public vtkMRNavMRbotNavigationSimulator
 {
 public:
@@ -115,6 +122,14 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   double FlowDuration() const;
   int ThreadsToUse(int processes) const;
+  /// The runs the properties ask for and, in the Uncertainty mode, the combinations they are
+  /// draws of (`nominal`); throws std::invalid_argument with the sentence to show.
+  std::vector<mrnav::Scenario> MakeScenarios(std::vector<mrnav::Scenario>& nominal, bool flowInput) const;
+  /// Every run's values (this process's share on its threads, summed over the processes); throws
+  /// std::runtime_error with the first failure.
+  std::vector<double> RunScenarios(const std::vector<mrnav::Scenario>& scenarios,
+    const mrnav::NavigationOptions& base, const mrnav::NavigationPath& path,
+    const mrnav::PeriodicFlow& flowTable, int processes, int rank);
 
   std::vector<int> Flows{ 0, 1, 2 };
   std::vector<double> HeartRates{ 0.0 }, TrackingPeriods{ 0.1, 0.2 };

@@ -177,29 +177,13 @@ bool vtkMRNavMRbotNavigationSimulator::Simulate(vtkInformationVector** inputVect
   return true;
 }
 
-int vtkMRNavMRbotNavigationSimulator::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* trajectory = vtkPolyData::GetData(outputVector, 0);
-  vtkTable* table = vtkTable::GetData(outputVector, 1);
-  vtkPolyData* sphere = vtkPolyData::GetData(outputVector, 2);
-  vtkTable* waveform = vtkTable::GetData(outputVector, 3);
-  trajectory->Initialize();
-  table->Initialize();
-  sphere->Initialize();
-  waveform->Initialize();
-  if (mrnav::EmptyPieceOfMany(outputVector, vtkPolyData::GetData(inputVector[0], 0)))
-  {
-    return 1;
-  }
-  if (!this->Simulate(inputVector))
-  {
-    return 1; // the error is reported; the outputs stay empty
-  }
-  const mrnav::NavigationResult& r = *this->Result;
+// Port 0: the trajectory (the seed's red path) with every series as point arrays and the run's
+// outcome as field data; port 1: the same series and outcome for line charts.
+void WriteTrajectory(vtkPolyData* trajectory, vtkTable* table, const mrnav::NavigationResult& r)
+{
   const vtkIdType n = static_cast<vtkIdType>(r.Samples.size());
-
-  // Port 0: the trajectory (the seed's red path) with every series as point arrays.
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
@@ -227,7 +211,6 @@ int vtkMRNavMRbotNavigationSimulator::RequestData(
     trajectory->GetPointData()->AddArray(array);
     table->AddColumn(array); // port 1: the same series for line charts
   }
-
   vtkFieldData* fd = trajectory->GetFieldData();
   mrnav::AddFieldValue(fd, "Reached", r.Reached ? 1 : 0);
   mrnav::AddFieldText(fd, "EndReason", mrnav::EndReasonName(r.Reason));
@@ -250,8 +233,11 @@ int vtkMRNavMRbotNavigationSimulator::RequestData(
   mrnav::AddFieldValue(fd, "PeakGradient", r.PeakGradient * 1e3);
   mrnav::AddFieldValue(fd, "PeakSlewRate", r.PeakSlewRate);
   table->GetFieldData()->ShallowCopy(fd);
+}
 
-  // Port 3: the gradient waveform's breakpoints, mT/m.
+// Port 3: the gradient waveform's breakpoints, mT/m.
+void WriteWaveform(vtkTable* waveform, const mrnav::NavigationResult& r)
+{
   vtkNew<vtkDoubleArray> breakTimes, breakGradients;
   breakTimes->SetName("Time");
   breakGradients->SetName("Gradient");
@@ -264,14 +250,11 @@ int vtkMRNavMRbotNavigationSimulator::RequestData(
   }
   waveform->AddColumn(breakTimes);
   waveform->AddColumn(breakGradients);
+}
 
-  // Port 2: the sphere at the requested time (the last recorded sample at or before it).
-  vtkInformation* info = outputVector->GetInformationObject(2);
-  double time = 0.0;
-  if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    time = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
+// Port 2: the sphere at the requested time (the last recorded sample at or before it).
+void WriteSphere(vtkPolyData* sphere, const mrnav::NavigationResult& r, double time, double sphereRadius)
+{
   const auto after = std::upper_bound(
     r.Samples.begin(), r.Samples.end(), time, [](double t, const NavigationSample& s) { return t < s.Time; });
   const NavigationSample& now = after == r.Samples.begin() ? r.Samples.front() : *(after - 1);
@@ -294,9 +277,40 @@ int vtkMRNavMRbotNavigationSimulator::RequestData(
   }
   vtkNew<vtkDoubleArray> radius;
   radius->SetName("SphereRadius");
-  radius->InsertNextValue(this->SphereRadius);
+  radius->InsertNextValue(sphereRadius);
   sphere->GetPointData()->AddArray(radius);
   sphere->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), time);
+}
+} // namespace
+
+int vtkMRNavMRbotNavigationSimulator::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* trajectory = vtkPolyData::GetData(outputVector, 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 1);
+  vtkPolyData* sphere = vtkPolyData::GetData(outputVector, 2);
+  vtkTable* waveform = vtkTable::GetData(outputVector, 3);
+  trajectory->Initialize();
+  table->Initialize();
+  sphere->Initialize();
+  waveform->Initialize();
+  if (mrnav::EmptyPieceOfMany(outputVector, vtkPolyData::GetData(inputVector[0], 0)))
+  {
+    return 1;
+  }
+  if (!this->Simulate(inputVector))
+  {
+    return 1; // the error is reported; the outputs stay empty
+  }
+  WriteTrajectory(trajectory, table, *this->Result);
+  WriteWaveform(waveform, *this->Result);
+  vtkInformation* info = outputVector->GetInformationObject(2);
+  double time = 0.0;
+  if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    time = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  WriteSphere(sphere, *this->Result, time, this->SphereRadius);
   return 1;
 }
 

@@ -19,45 +19,13 @@
 
 vtkStandardNewMacro(vtkMRNavNavigabilityMap);
 
-int vtkMRNavNavigabilityMap::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->Initialize();
-  if (mrnav::EmptyPieceOfMany(outputVector, vtkPolyData::GetData(inputVector[0], 0)))
-  {
-    return 1;
-  }
-  mrnav::NavigationOptions o;
-  std::vector<mrnav::NavigabilityPoint> map;
-  mrnav::NavigabilityRequirements needs;
-  try
-  {
-    this->FillModelOptions(o);
-    const mrnav::NavigationPath path =
-      mrnav::ReadNavigationPath(this, vtkPolyData::GetData(inputVector[0], 0), this->PathIndex);
-    const mrnav::PeriodicFlow flow =
-      mrnav::ReadFlow(vtkTable::GetData(inputVector[1], 0), this->MeanFlowRate);
-    map = mrnav::AssessNavigability(path, flow, o);
-    needs = mrnav::AssessRequirements(path, flow, o); // what it would take
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    vtkNew<vtkCellArray> line;
-    line->InsertNextCell(static_cast<vtkIdType>(map.size()));
-    for (std::size_t i = 0; i < map.size(); ++i)
-    {
-      const mrnav::Vector3 p = path.PointAt(i) * 1e3;
-      line->InsertCellPoint(points->InsertNextPoint(p.data()));
-    }
-    output->SetPoints(points);
-    output->SetLines(line);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("NavigabilityMap: " << e.what());
-    return 1;
-  }
-
+// Per point of the path: what eq (3) plans, what the flow does, the gradient each part of the
+// task needs, the margin and whether the point is navigable.
+void WritePointArrays(vtkPolyData* output, const std::vector<mrnav::NavigabilityPoint>& map,
+  const mrnav::NavigabilityRequirements& needs, double& worst, double& worstAt, double& blocked)
+{
   using Point = mrnav::NavigabilityPoint;
   const std::pair<const char*, std::function<double(const Point&)>> scalars[] = {
     { "Abscissa", [](const Point& p) { return p.Abscissa * 1e3; } },
@@ -100,7 +68,9 @@ int vtkMRNavNavigabilityMap::RequestData(
   vtkNew<vtkIntArray> navigable;
   navigable->SetName("Navigable");
   navigable->SetNumberOfTuples(n);
-  double worst = map.front().Margin, worstAt = map.front().Abscissa, blocked = 0.0;
+  worst = map.front().Margin;
+  worstAt = map.front().Abscissa;
+  blocked = 0.0;
   for (vtkIdType i = 0; i < n; ++i)
   {
     const mrnav::Vector3 g = map[i].RequiredGradient * 1e3;
@@ -118,7 +88,13 @@ int vtkMRNavNavigabilityMap::RequestData(
   }
   pd->AddArray(required);
   pd->AddArray(navigable);
+}
 
+// The path's verdict and the scanner's and the task's requirements as field data.
+void WriteVerdict(vtkPolyData* output, const std::vector<mrnav::NavigabilityPoint>& map,
+  const mrnav::NavigabilityRequirements& needs, const mrnav::NavigationOptions& o, double worst,
+  double worstAt, double blocked)
+{
   vtkFieldData* fd = output->GetFieldData();
   auto add = [fd](const char* name, double value) { mrnav::AddFieldValue(fd, name, value); };
   const bool everywhere =
@@ -134,5 +110,50 @@ int vtkMRNavNavigabilityMap::RequestData(
   add("RequiredMaxGradient", needs.RequiredMaxGradient * 1e3);
   add("LargestSphereRadius", needs.LargestSphereRadius * 1e3);
   add("RequiredFlowFraction", needs.RequiredFlowFraction);
+}
+} // namespace
+
+int vtkMRNavNavigabilityMap::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+  if (mrnav::EmptyPieceOfMany(outputVector, vtkPolyData::GetData(inputVector[0], 0)))
+  {
+    return 1;
+  }
+  mrnav::NavigationOptions o;
+  std::vector<mrnav::NavigabilityPoint> map;
+  mrnav::NavigabilityRequirements needs;
+  try
+  {
+    this->FillModelOptions(o);
+    const mrnav::NavigationPath path =
+      mrnav::ReadNavigationPath(this, vtkPolyData::GetData(inputVector[0], 0), this->PathIndex);
+    const mrnav::PeriodicFlow flow =
+      mrnav::ReadFlow(vtkTable::GetData(inputVector[1], 0), this->MeanFlowRate);
+    map = mrnav::AssessNavigability(path, flow, o);
+    needs = mrnav::AssessRequirements(path, flow, o); // what it would take
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> line;
+    line->InsertNextCell(static_cast<vtkIdType>(map.size()));
+    for (std::size_t i = 0; i < map.size(); ++i)
+    {
+      const mrnav::Vector3 p = path.PointAt(i) * 1e3;
+      line->InsertCellPoint(points->InsertNextPoint(p.data()));
+    }
+    output->SetPoints(points);
+    output->SetLines(line);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("NavigabilityMap: " << e.what());
+    return 1;
+  }
+
+  double worst = 0.0, worstAt = 0.0, blocked = 0.0;
+  WritePointArrays(output, map, needs, worst, worstAt, blocked);
+  WriteVerdict(output, map, needs, o, worst, worstAt, blocked);
   return 1;
 }

@@ -60,6 +60,66 @@ int vtkMRNavNavigationPredictor::RequestInformation(
   return 1; // a prediction per line: no time steps
 }
 
+namespace
+{
+// The lines (and their points), each with its prediction and the features it was made from.
+void WritePredictions(vtkPolyData* output, vtkPolyData* input,
+  const std::vector<std::vector<double>>& features,
+  const std::vector<mrnav::NavigationPrediction>& predictions)
+{
+  const vtkIdType lines = input->GetNumberOfLines();
+  output->SetPoints(input->GetPoints());
+  output->GetPointData()->PassData(input->GetPointData());
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType line = 0; line < lines; ++line)
+  {
+    input->GetLines()->GetCellAtId(line, ids);
+    cells->InsertNextCell(ids);
+  }
+  output->SetLines(cells);
+  const std::vector<std::string>& names = mrnav::NavigationFeatureNames();
+  auto add = [&](const char* name, int components) -> vtkDoubleArray*
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(components);
+    a->SetNumberOfTuples(lines);
+    output->GetCellData()->AddArray(a);
+    return a;
+  };
+  vtkDoubleArray* probability = add("CleanArrivalProbability", 1);
+  vtkDoubleArray* time = add("PredictedTimeToTarget", 1);
+  vtkDoubleArray* timeRange = add("PredictedTimeToTargetRange", 2);
+  vtkDoubleArray* rms = add("PredictedRMSError", 1);
+  vtkDoubleArray* rmsRange = add("PredictedRMSErrorRange", 2);
+  vtkDoubleArray* contributions = add("CleanArrivalContributions", static_cast<int>(names.size() + 1));
+  vtkDoubleArray* inputs = add("NavigationFeatures", static_cast<int>(names.size()));
+  for (std::size_t k = 0; k < names.size(); ++k)
+  {
+    contributions->SetComponentName(k, names[k].c_str());
+    inputs->SetComponentName(k, names[k].c_str());
+  }
+  contributions->SetComponentName(names.size(), "Bias");
+  vtkNew<vtkStringArray> limit;
+  limit->SetName("LimitedMostBy");
+  limit->SetNumberOfValues(lines);
+  output->GetCellData()->AddArray(limit);
+  for (vtkIdType line = 0; line < lines; ++line)
+  {
+    const mrnav::NavigationPrediction& p = predictions[line];
+    probability->SetValue(line, p.CleanArrivalProbability);
+    time->SetValue(line, p.TimeToTarget);
+    timeRange->SetTuple2(line, p.TimeToTarget / p.TimeToTargetSpread, p.TimeToTarget * p.TimeToTargetSpread);
+    rms->SetValue(line, p.RMSError);
+    rmsRange->SetTuple2(line, p.RMSError / p.RMSErrorSpread, p.RMSError * p.RMSErrorSpread);
+    contributions->SetTypedTuple(line, p.Contributions.data());
+    limit->SetValue(line, p.LimitedMostBy);
+    inputs->SetTypedTuple(line, features[line].data());
+  }
+}
+} // namespace
+
 int vtkMRNavNavigationPredictor::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -119,56 +179,7 @@ int vtkMRNavNavigationPredictor::RequestData(
     return 1;
   }
 
-  // The lines (and their points), each with its prediction.
-  output->SetPoints(input->GetPoints());
-  output->GetPointData()->PassData(input->GetPointData());
-  vtkNew<vtkCellArray> cells;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType line = 0; line < lines; ++line)
-  {
-    input->GetLines()->GetCellAtId(line, ids);
-    cells->InsertNextCell(ids);
-  }
-  output->SetLines(cells);
-  const std::vector<std::string>& names = mrnav::NavigationFeatureNames();
-  auto add = [&](const char* name, int components) -> vtkDoubleArray*
-  {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfComponents(components);
-    a->SetNumberOfTuples(lines);
-    output->GetCellData()->AddArray(a);
-    return a;
-  };
-  vtkDoubleArray* probability = add("CleanArrivalProbability", 1);
-  vtkDoubleArray* time = add("PredictedTimeToTarget", 1);
-  vtkDoubleArray* timeRange = add("PredictedTimeToTargetRange", 2);
-  vtkDoubleArray* rms = add("PredictedRMSError", 1);
-  vtkDoubleArray* rmsRange = add("PredictedRMSErrorRange", 2);
-  vtkDoubleArray* contributions = add("CleanArrivalContributions", static_cast<int>(names.size() + 1));
-  vtkDoubleArray* inputs = add("NavigationFeatures", static_cast<int>(names.size()));
-  for (std::size_t k = 0; k < names.size(); ++k)
-  {
-    contributions->SetComponentName(k, names[k].c_str());
-    inputs->SetComponentName(k, names[k].c_str());
-  }
-  contributions->SetComponentName(names.size(), "Bias");
-  vtkNew<vtkStringArray> limit;
-  limit->SetName("LimitedMostBy");
-  limit->SetNumberOfValues(lines);
-  output->GetCellData()->AddArray(limit);
-  for (vtkIdType line = 0; line < lines; ++line)
-  {
-    const mrnav::NavigationPrediction& p = predictions[line];
-    probability->SetValue(line, p.CleanArrivalProbability);
-    time->SetValue(line, p.TimeToTarget);
-    timeRange->SetTuple2(line, p.TimeToTarget / p.TimeToTargetSpread, p.TimeToTarget * p.TimeToTargetSpread);
-    rms->SetValue(line, p.RMSError);
-    rmsRange->SetTuple2(line, p.RMSError / p.RMSErrorSpread, p.RMSError * p.RMSErrorSpread);
-    contributions->SetTypedTuple(line, p.Contributions.data());
-    limit->SetValue(line, p.LimitedMostBy);
-    inputs->SetTypedTuple(line, features[line].data());
-  }
+  WritePredictions(output, input, features, predictions);
   mrnav::AddFieldText(output->GetFieldData(), "ModelDirectory", directory);
   this->UpdateProgress(1.0);
   return 1;

@@ -19,6 +19,8 @@
 #include "vtkDataObject.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <string>
+
 class MRNAVNAVIGATION_EXPORT vtkMRNavVirtualFixtureTube : public vtkPolyDataAlgorithm
 {
 public:
@@ -56,6 +58,8 @@ protected:
   ~vtkMRNavVirtualFixtureTube() override = default;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The sentence refusing a bad setting for this input, empty when they are good.
+  std::string SettingsProblem(vtkPolyData* input) const;
 
   double SphereRadius = 0.3, SafetyMargin = 0.1;
   int NumberOfSides = 24;

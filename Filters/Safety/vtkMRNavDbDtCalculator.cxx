@@ -49,6 +49,63 @@ vtkDataArray* Find(
 }
 } // namespace
 
+namespace
+{
+// The dB/dt of each ramp of the waveform (`n` times, gradients in mT/m) as the output's rows,
+// and its peaks, margins and compliance as field data; throws std::invalid_argument for a
+// waveform the analysis refuses.
+void WriteAnalysis(vtkTable* output, const double* time, const double* gradient, vtkIdType n, double distance,
+  double patientRadius)
+{
+  const vtkIdType rows = n > 0 ? n - 1 : 0;
+  vtkNew<vtkTable> result;
+  auto start = Column<vtkDoubleArray>(result, "Time", 1, rows);
+  auto slew = Column<vtkDoubleArray>(result, "SlewRate", 3, rows);
+  auto dbdt = Column<vtkDoubleArray>(result, "DbDt", 3, rows);
+  auto magnitude = Column<vtkDoubleArray>(result, "DbDtMagnitude", 1, rows);
+  auto patient = Column<vtkDoubleArray>(result, "DbDtAtPatient", 1, rows);
+  auto ramp = Column<vtkDoubleArray>(result, "RampDuration", 1, rows);
+  auto normal = Column<vtkDoubleArray>(result, "LimitNormal", 1, rows);
+  auto first = Column<vtkDoubleArray>(result, "LimitFirstLevel", 1, rows);
+  auto cardiac = Column<vtkDoubleArray>(result, "LimitCardiac", 1, rows);
+  auto okNormal = Column<vtkSignedCharArray>(result, "CompliantNormal", 1, rows);
+  auto okFirst = Column<vtkSignedCharArray>(result, "CompliantFirstLevel", 1, rows);
+  mrnav::DbDtOptions options;
+  options.Distance = distance;
+  options.PatientRadius = patientRadius;
+  options.GradientScale = 1e-3;    // mT/m in, T/m inside
+  options.RampDurationScale = 1e3; // ms out
+  mrnav::DbDtArrays out;
+  out.SlewRate = slew->GetPointer(0);
+  out.DbDt = dbdt->GetPointer(0);
+  out.DbDtMagnitude = magnitude->GetPointer(0);
+  out.DbDtAtPatient = patient->GetPointer(0);
+  out.RampDuration = ramp->GetPointer(0);
+  out.LimitNormal = normal->GetPointer(0);
+  out.LimitFirstLevel = first->GetPointer(0);
+  out.LimitCardiac = cardiac->GetPointer(0);
+  out.CompliantNormal = okNormal->GetPointer(0);
+  out.CompliantFirstLevel = okFirst->GetPointer(0);
+  const mrnav::DbDtSummary summary =
+    mrnav::AnalyzeDbDt(time, gradient, static_cast<std::size_t>(n), options, out);
+  std::copy(time, time + rows, start->GetPointer(0));
+  output->ShallowCopy(result);
+
+  vtkFieldData* fd = output->GetFieldData();
+  auto add = [fd](const char* name, double value) { mrnav::AddFieldValue(fd, name, value); };
+  add("PeakDbDt", summary.PeakDbDt);
+  add("PeakDbDtAtPatient", summary.PeakDbDtAtPatient);
+  add("PeakSlewRate", summary.PeakSlewRate);
+  add("WorstMarginNormal", summary.WorstMarginNormal);
+  add("WorstMarginFirstLevel", summary.WorstMarginFirstLevel);
+  add("WorstRampTime", summary.WorstTime);
+  add("CompliantNormal", summary.CompliantNormal ? 1 : 0);
+  add("CompliantFirstLevel", summary.CompliantFirstLevel ? 1 : 0);
+  add("Ramps", static_cast<double>(summary.Ramps));
+  add("Distance", distance);
+}
+} // namespace
+
 int vtkMRNavDbDtCalculator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -113,60 +170,15 @@ int vtkMRNavDbDtCalculator::RequestData(
     return 1;
   }
 
-  const vtkIdType rows = n > 0 ? n - 1 : 0;
-  vtkNew<vtkTable> result;
-  auto start = Column<vtkDoubleArray>(result, "Time", 1, rows);
-  auto slew = Column<vtkDoubleArray>(result, "SlewRate", 3, rows);
-  auto dbdt = Column<vtkDoubleArray>(result, "DbDt", 3, rows);
-  auto magnitude = Column<vtkDoubleArray>(result, "DbDtMagnitude", 1, rows);
-  auto patient = Column<vtkDoubleArray>(result, "DbDtAtPatient", 1, rows);
-  auto ramp = Column<vtkDoubleArray>(result, "RampDuration", 1, rows);
-  auto normal = Column<vtkDoubleArray>(result, "LimitNormal", 1, rows);
-  auto first = Column<vtkDoubleArray>(result, "LimitFirstLevel", 1, rows);
-  auto cardiac = Column<vtkDoubleArray>(result, "LimitCardiac", 1, rows);
-  auto okNormal = Column<vtkSignedCharArray>(result, "CompliantNormal", 1, rows);
-  auto okFirst = Column<vtkSignedCharArray>(result, "CompliantFirstLevel", 1, rows);
-  mrnav::DbDtOptions options;
-  options.Distance = this->Distance;
-  options.PatientRadius = this->PatientRadius;
-  options.GradientScale = 1e-3;    // mT/m in, T/m inside
-  options.RampDurationScale = 1e3; // ms out
-  mrnav::DbDtArrays out;
-  out.SlewRate = slew->GetPointer(0);
-  out.DbDt = dbdt->GetPointer(0);
-  out.DbDtMagnitude = magnitude->GetPointer(0);
-  out.DbDtAtPatient = patient->GetPointer(0);
-  out.RampDuration = ramp->GetPointer(0);
-  out.LimitNormal = normal->GetPointer(0);
-  out.LimitFirstLevel = first->GetPointer(0);
-  out.LimitCardiac = cardiac->GetPointer(0);
-  out.CompliantNormal = okNormal->GetPointer(0);
-  out.CompliantFirstLevel = okFirst->GetPointer(0);
-  mrnav::DbDtSummary summary;
   try
   {
-    summary = mrnav::AnalyzeDbDt(time, gradient, static_cast<std::size_t>(n), options, out);
+    WriteAnalysis(output, time, gradient, n, this->Distance, this->PatientRadius);
   }
   catch (const std::exception& e)
   {
+    output->Initialize();
     vtkErrorMacro("DbDtCalculator: " << e.what());
-    return 1;
   }
-  std::copy(time, time + rows, start->GetPointer(0));
-  output->ShallowCopy(result);
-
-  vtkFieldData* fd = output->GetFieldData();
-  auto add = [fd](const char* name, double value) { mrnav::AddFieldValue(fd, name, value); };
-  add("PeakDbDt", summary.PeakDbDt);
-  add("PeakDbDtAtPatient", summary.PeakDbDtAtPatient);
-  add("PeakSlewRate", summary.PeakSlewRate);
-  add("WorstMarginNormal", summary.WorstMarginNormal);
-  add("WorstMarginFirstLevel", summary.WorstMarginFirstLevel);
-  add("WorstRampTime", summary.WorstTime);
-  add("CompliantNormal", summary.CompliantNormal ? 1 : 0);
-  add("CompliantFirstLevel", summary.CompliantFirstLevel ? 1 : 0);
-  add("Ramps", static_cast<double>(summary.Ramps));
-  add("Distance", this->Distance);
   return 1;
 }
 
