@@ -89,9 +89,9 @@ for name, make in (("simulator", simple.MRbotNavigationSimulator), ("Navigabilit
 expect_error("a PredictionHorizon longer than MaxTime",
              simple.MRbotNavigationSimulator(Path=path, PredictionHorizon=2.0, MaxTime=1.0), "is longer than MaxTime")
 
-from mrnav import figures, pipeline  # noqa: E402
+from mrnav import pipeline  # noqa: E402
 try:
-    figures.run_scenarios(path, pipeline.StudyConfig(flows=("Steady",), tracking_periods=(0.1,), sphere_radius=5.0))
+    pipeline.run_scenarios(path, pipeline.StudyConfig(flows=("Steady",), tracking_periods=(0.1,), sphere_radius=5.0))
     mt.check(False, "a sphere larger than the lumen in the figures' scenarios is refused")
 except mrnav.PipelineError as error:
     mt.check("the navigation of line 0, Steady flow, Tp 0.1 s" in str(error) and "larger than the lumen" in str(error),

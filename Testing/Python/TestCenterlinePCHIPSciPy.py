@@ -31,7 +31,7 @@ reader = simple.XMLPolyDataReader(FileName=[mt.write_vtp(source)])
 for step in (0.1, 0.0, 0.37):
     for method in ("Smooth", "SeedPCHIP"):
         resampled = simple.CenterlinePCHIP(Input=reader, StepLength=step, CurvatureMethod=method,
-                                                   RadiusArrayName="Radius")
+                                           RadiusArrayName="Radius")
         out = simple.servermanager.Fetch(resampled)
         ids = mt.line_ids(out)
         mt.check(len(ids) == 2, "two lines out")

@@ -21,7 +21,7 @@ from paraview import simple  # noqa: E402
 
 
 path = simple.CenterlinePCHIP(Input=simple.XMLPolyDataReader(FileName=[mrnav.sample_path("seed-path.vtp")]),
-                                      StepLength=0.1)
+                              StepLength=0.1)
 for tp in (0.1, 0.2):
     run = simple.servermanager.Fetch(simple.MRbotNavigationSimulator(Path=path, Gravity=[0, 0, 0], TrackingPeriod=tp))
     mt.check(mt.field(run, "EndReason") == "Reached", f"Tp {tp}: reaches the end ({mt.field(run, 'EndExplanation')})")

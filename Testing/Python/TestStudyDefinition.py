@@ -38,7 +38,7 @@ for config, what in ((original, "the study's defaults"), (changed, "one place's 
     options = study_options.parse_arguments(["--centerline", line])
     mt.check(study_options.study_config(options) == config, f"{what}: mrnav.study's options are the defaults")
     # The figures' scenarios.
-    results, waveforms = figures.run_scenarios(path)
+    results, waveforms = pipeline.run_scenarios(path)
     expected = {(f, tp) for f in config.flows for tp in config.tracking_periods}
     mt.check(set(results) == expected, f"{what}: the figures run {sorted(expected)} ({sorted(results)})")
     if config == original:  # the figures' summary is the Ensemble Study's table, column for column

@@ -46,35 +46,6 @@ def write_csv(path, header, rows):
             writer.writerow([f"{v:.12g}" if isinstance(v, float) else v for v in row])
 
 
-def run_scenarios(path_source, config=None, path_index=0, scanner_profile="Custom", only=None):
-    """Runs every flow x tracking period of `config` (the study's defaults when None), or those of
-    the set `only`, on line `path_index` on a scanner profile (Custom: the simulator's 40 mT/m,
-    200 T/m/s); returns {(flow, tp): dict of fetched outputs} and the waveforms of the flows run.
-    The proxies it makes are deleted again."""
-    from paraview import simple
-    config = pipeline.current(config)
-    results, waveforms = {}, {}
-    for flow in config.flows:
-        periods = [tp for tp in config.tracking_periods if only is None or (flow, tp) in only]
-        if not periods:
-            continue
-        waveform = pipeline.waveform(flow, config)
-        waveforms[flow] = simple.servermanager.Fetch(waveform)
-        for tp in periods:
-            run = pipeline.navigate(path_source, waveform, config, tp, path_index, ScannerProfile=scanner_profile)
-            where = f"the navigation of line {path_index}, {flow} flow, Tp {tp:g} s"
-            mrnav.update_or_raise(run, where)  # a refused input says so, not a traceback later
-            dbdt = simple.DbDtCalculator(Input=simple.OutputPort(run, 3))
-            mrnav.update_or_raise(dbdt, f"dB/dt of {where}")
-            results[(flow, tp)] = {"trajectory": simple.servermanager.Fetch(run),
-                                   "series": simple.servermanager.Fetch(run, idx=1),
-                                   "dbdt": simple.servermanager.Fetch(dbdt)}
-            simple.Delete(dbdt)
-            simple.Delete(run)
-        simple.Delete(waveform)
-    return results, waveforms
-
-
 def write_figures(folder, path_data, results, waveforms, safety_mode="None", path_index=0):
     import matplotlib
     matplotlib.use("Agg")
@@ -188,10 +159,10 @@ def main(argv=None):
         return 2
     mrnav.load_plugin()
     from paraview import simple
-    path = simple.CenterlinePCHIP(Input=simple.XMLPolyDataReader(FileName=[options.centerline]))
+    path = pipeline.resample(pipeline.read_centerline(options.centerline))
     try:
         seed = pipeline.seed_conditions().with_options(safety_mode=options.safety_mode)
-        results, waveforms = run_scenarios(path, seed)
+        results, waveforms = pipeline.run_scenarios(path, seed)
     except mrnav.PipelineError as error:
         print(f"mrnav.figures: {error}", file=sys.stderr)
         return 2

@@ -341,8 +341,9 @@ def check_inputs(options):
     _count(options.runs, "--runs")
     _count(options.most_runs, "--most-runs")
     _count(options.ensemble_seed, "--ensemble-seed")
+    options.config = study_config(options)  # once: the stages read it from here
     try:
-        verdict.check_uncertainty(options.uncertainty, study_config(options))
+        verdict.check_uncertainty(options.uncertainty, options.config)
     except ValueError as error:
         raise StudyError(str(error))
     for what, given, choices in (("flow preset", _list(options.flows, "--flows", _text), pipeline.FLOWS),

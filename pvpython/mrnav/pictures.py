@@ -5,7 +5,6 @@ reachability atlas, the screening's predictions against the simulations, and the
 import os
 
 from mrnav import pipeline
-from mrnav.options import study_config
 from mrnav.screening import RANGE, simulated_and_predicted
 
 
@@ -146,7 +145,7 @@ def show_state(folder, path, surface, options, line_count):
     view.UseColorPaletteForBackground = 0
     view.Background = [0.1, 0.1, 0.15]
     simple.SetActiveView(view)
-    config = study_config(options)
+    config = options.config
     corridor = pipeline.corridor(path, config, name="Corridor")
     flow = config.animated_flow
     waveform = pipeline.waveform(flow, config, name=f"{flow}Flow")

@@ -66,6 +66,20 @@ def seed_conditions(config=None):
     return current(config).with_options(gravity=(0.0, 0.0, 0.0), safety_mode="None")
 
 
+def read_centerline(file_name, name=None):
+    """A centerline file (.vtp, as VMTK writes them)."""
+    import os
+    from paraview import simple
+    return simple.XMLPolyDataReader(registrationName=name, FileName=[os.path.abspath(file_name)])
+
+
+def read_image(file_name, name=None):
+    """The Medical Image Reader on an angiogram or label (NIfTI, NRRD, MetaImage, DICOM)."""
+    import os
+    from paraview import simple
+    return simple.MedicalImageReader(registrationName=name, FileName=os.path.abspath(file_name))
+
+
 def waveform(flow, config=None, name=None):
     """A Blood Flow Waveform preset at the study's mean flow, long enough for a whole navigation."""
     config = current(config)
@@ -104,11 +118,17 @@ def resample(centerline, config=None, radius="Automatic", name=None):
     config = current(config)
     from paraview import simple
     return simple.CenterlinePCHIP(registrationName=name, Input=centerline, StepLength=config.step_length,
-                                          CurvatureMethod=config.curvature_method,
-                                          SmoothingMethod=config.smoothing_method,
-                                          SplineTolerance=config.spline_tolerance,
-                                          SmoothingIterations=config.smoothing_iterations,
-                                          RadiusArrayName=radius)
+                                  CurvatureMethod=config.curvature_method,
+                                  SmoothingMethod=config.smoothing_method,
+                                  SplineTolerance=config.spline_tolerance,
+                                  SmoothingIterations=config.smoothing_iterations,
+                                  RadiusArrayName=radius)
+
+
+def branches(path, radius="Automatic", name=None):
+    """The Centerline Branches: the path split at its bifurcations, with VMTK's group arrays."""
+    from paraview import simple
+    return simple.CenterlineBranches(registrationName=name, Input=path, RadiusArrayName=radius)
 
 
 def corridor(path, config=None, name=None):
@@ -138,6 +158,60 @@ def predict(path, flow, config=None, tracking_period=None, name=None, **settings
     from paraview import simple
     return simple.NavigationPredictor(registrationName=name, **_conditions(path, flow, current(config),
                                                                            tracking_period), **settings)
+
+
+def navigability(path, index=0, profile="Clinical", config=None, name=None):
+    """The Navigability Map of line `index` on a scanner profile, for the study's sphere and gravity."""
+    config = current(config)
+    from paraview import simple
+    return simple.NavigabilityMap(registrationName=name, Path=path, PathIndex=index, SphereRadius=config.sphere_radius,
+                                  Gravity=list(config.gravity), ScannerProfile=profile)
+
+
+def uncertainty_ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_radius, first=0, runs=None):
+    """The Ensemble Study of line `index` on `profile` under every flow x Tp given, `runs`
+    (config.runs) draws each over the procedure's `uncertainty` (mrnav.verdict's keys), from draw
+    `first` of the seed's sequence."""
+    from paraview import simple
+    return simple.EnsembleStudy(
+        Path=path, PathIndex=index, Flows=list(flows), TrackingPeriods=list(periods), MeanFlowRate=config.mean_flow_rate,
+        MaxTime=config.waveform_duration, SphereRadius=config.sphere_radius, Gravity=list(config.gravity),
+        SafetyMode=config.safety_mode, ScannerProfile=profile, TrackingNoise=uncertainty["tracking_noise_mm"],
+        SamplingMode="Uncertainty", NumberOfSamples=runs or config.runs, FirstSample=first,
+        RandomSeed=config.ensemble_seed,
+        MeanFlowUncertainty=uncertainty["mean_flow"], HeartRateUncertainty=uncertainty["heart_rate"],
+        MagnetizationUncertainty=uncertainty["magnetization"], LumenRadiusUncertainty=lumen_radius,
+        ReleasePhaseUncertainty=int(uncertainty["release_phase"]))
+
+
+def run_scenarios(path_source, config=None, path_index=0, scanner_profile="Custom", only=None):
+    """Runs every flow x tracking period of `config` (the study's defaults when None), or those of
+    the set `only`, on line `path_index` on a scanner profile (Custom: the simulator's 40 mT/m,
+    200 T/m/s), each with its dB/dt; returns {(flow, tp): {"trajectory", "series", "dbdt"}} of
+    fetched outputs and the waveforms of the flows run. The proxies it makes are deleted again."""
+    import mrnav
+    from paraview import simple
+    config = current(config)
+    results, waveforms = {}, {}
+    for flow in config.flows:
+        periods = [tp for tp in config.tracking_periods if only is None or (flow, tp) in only]
+        if not periods:
+            continue
+        flow_proxy = waveform(flow, config)
+        waveforms[flow] = simple.servermanager.Fetch(flow_proxy)
+        for tp in periods:
+            run = navigate(path_source, flow_proxy, config, tp, path_index, ScannerProfile=scanner_profile)
+            where = f"the navigation of line {path_index}, {flow} flow, Tp {tp:g} s"
+            mrnav.update_or_raise(run, where)  # a refused input says so, not a traceback later
+            dbdt = simple.DbDtCalculator(Input=simple.OutputPort(run, 3))
+            mrnav.update_or_raise(dbdt, f"dB/dt of {where}")
+            results[(flow, tp)] = {"trajectory": simple.servermanager.Fetch(run),
+                                   "series": simple.servermanager.Fetch(run, idx=1),
+                                   "dbdt": simple.servermanager.Fetch(dbdt)}
+            simple.Delete(dbdt)
+            simple.Delete(run)
+        simple.Delete(flow_proxy)
+    return results, waveforms
 
 
 def show_solid(port, view, colour, opacity=1.0, line_width=1.0, lit=True):

@@ -5,7 +5,6 @@ import statistics
 
 import mrnav
 from mrnav import pipeline
-from mrnav.options import study_config
 
 
 PREDICTED = ("CleanArrivalProbability", "PredictedTimeToTarget", "PredictedRMSError")
@@ -21,7 +20,7 @@ def screen(path, line_count, options):
     refused ones are; the others are answered by the prediction."""
     from paraview import simple
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    config = study_config(options)
+    config = options.config
     records = []
     for flow in options.flows:
         waveform = pipeline.waveform(flow, config)

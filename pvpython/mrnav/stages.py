@@ -7,7 +7,7 @@ import os
 
 import mrnav
 from mrnav import pipeline
-from mrnav.options import StudyError, study_config
+from mrnav.options import StudyError
 from mrnav.pictures import plot_curvature
 
 
@@ -42,14 +42,13 @@ def plan_path(options, steps):
     from paraview import simple
     if options.centerline:
         progress(1, steps, f"reading {options.centerline}")
-        centerline = simple.XMLPolyDataReader(registrationName="Centerline",
-                                              FileName=[os.path.abspath(options.centerline)])
+        centerline = pipeline.read_centerline(options.centerline, name="Centerline")
         update(centerline, f"cannot read {options.centerline}")
         surface = None
         options.voxel_mm = 0.0  # a centerline's lumen has no voxel to be uncertain by
     else:
         progress(1, steps, f"reading {options.image}")
-        reader = simple.MedicalImageReader(registrationName="Image", FileName=os.path.abspath(options.image))
+        reader = pipeline.read_image(options.image, name="Image")
         image = update(reader, f"cannot read the image {options.image}")
         options.voxel_mm = sum(image.GetSpacing()) / 3.0
         extent = reader.GetDataInformation().GetExtent()  # the whole image's, on every server process
@@ -57,7 +56,7 @@ def plan_path(options, steps):
         for k, target in enumerate(options.target):
             check_point_in_image(image, extent, target, f"target {k + 1}")
         progress(2, steps, "segmenting the vessel that holds the start point")
-        vessel = pipeline.segment(reader, options.start, study_config(options), name="Vessel")
+        vessel = pipeline.segment(reader, options.start, options.config, name="Vessel")
         field = update(vessel, "the segmentation of the start point's vessel").GetFieldData()
         used = {n: field.GetArray(n).GetValue(0) for n in ("InputIsLabel", "SigmaMinimumUsed", "SigmaMaximumUsed",
                                                            "NumberOfSigmaStepsUsed") if field.GetArray(n)}
@@ -70,14 +69,13 @@ def plan_path(options, steps):
         centerline = pipeline.extract_centerline(vessel, options.start, options.target, name="Centerline")
         update(centerline, "no path through the vessel")
     progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
-    arrays = centerline.PointData.keys()
-    # the filters' own order (mrnavRadiusArray.h): Radius, else MaximumInscribedSphereRadius
-    radius_name = next((n for n in ("Radius", "MaximumInscribedSphereRadius") if n in arrays), "None")
-    path = pipeline.resample(centerline, study_config(options), radius_name, name="Path")
+    path = pipeline.resample(centerline, options.config, name="Path")
     data = update(path, "the centerline cannot be resampled")
     if data.GetNumberOfPoints() == 0:
         raise StudyError("the centerline holds no usable line; check that it has polylines of two distinct points.")
-    return path, data, surface, radius_name
+    # The radius the filter chose (mrnavRadiusArray.h) is the path's point scalars.
+    scalars = data.GetPointData().GetScalars()
+    return path, data, surface, scalars.GetName() if scalars is not None else "None"
 
 
 def write_geometry(folder, data, radius_name):
@@ -123,11 +121,9 @@ def write_geometry(folder, data, radius_name):
 def branch_geometry(path, radius_name):
     """The path split at its bifurcations (Centerline Branches): per branch group, the lines
     through it, whether it is a bifurcation, its length and its curvature and radius."""
-    from paraview import simple
     from vtkmodules.util.numpy_support import vtk_to_numpy
     import numpy as np
-    branches = simple.CenterlineBranches(registrationName="Branches", Input=path,
-                                         RadiusArrayName=radius_name)
+    branches = pipeline.branches(path, radius_name, name="Branches")
     data = update(branches, "the branches of the path")
     cells = data.GetCellData()
     group, line, blanked, length = (vtk_to_numpy(cells.GetArray(n)) for n in ("GroupIds", "CenterlineIds", "Blanking",
@@ -155,9 +151,7 @@ def navigability(path, index, options, profile):
     from paraview import simple
     from mrnav.figures import _field
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    proxy = simple.NavigabilityMap(registrationName=f"Navigability{index}-{profile}", Path=path, PathIndex=index,
-                                   SphereRadius=options.sphere_radius,
-                                   Gravity=list(options.gravity), ScannerProfile=profile)
+    proxy = pipeline.navigability(path, index, profile, options.config, name=f"Navigability{index}-{profile}")
     data = update(proxy, f"the navigability map of line {index}")
     result = {name: _field(data, name) for name in ("Navigable", "CanLevitate", "WorstMargin", "WorstAbscissa",
                                                     "NonNavigableLength", "MaxGradient", "MaxSlewRate",
@@ -179,7 +173,7 @@ def confirm_requirement(path, index, options, estimate, ceiling):
     from paraview import simple
     from mrnav.figures import _column, _field
     # The hardest scenario: the flow with the highest peak among those asked for, the longest Tp.
-    config = study_config(options)
+    config = options.config
     waveforms = {flow: pipeline.waveform(flow, config) for flow in options.flows}
     peaks = {flow: _column(simple.servermanager.Fetch(w), "FlowRate").max() for flow, w in waveforms.items()}
     flow, tp = max(peaks, key=peaks.get), max(options.tracking_periods)

@@ -52,7 +52,7 @@ import mrnav
 from mrnav import pipeline, verdict
 from mrnav.display import ensure_display
 from mrnav.options import (BAD_INPUT, FAILED, NAVIGABLE_AND_SAFE, NOT_NAVIGABLE_OR_UNSAFE, StudyError, check_inputs,
-                           parse_arguments, study_config)
+                           parse_arguments)
 from mrnav.output import Output, OutputRefused
 from mrnav.pictures import plot_atlas, plot_requirements, plot_screening, show_state
 from mrnav.screening import compare_screen, reachability_atlas, screen, screen_agreement, scenario_key
@@ -116,7 +116,7 @@ def run(options, folder):
             only = {(f, tp) for (i, p, f, tp) in chosen if (i, p) == (index, profile)} if options.screen else None
             if only == set():
                 continue  # every scenario of this line and profile was answered by the predictor
-            results, waveforms = figures.run_scenarios(path, study_config(options), index, profile, only)
+            results, waveforms = pipeline.run_scenarios(path, options.config, index, profile, only)
             rows = figures.write_figures(os.path.join(folder, "figures", f"line-{index}", profile), data, results,
                                          waveforms, options.safety_mode, path_index=index)
             scenarios += [dict(zip(["Line", "ScannerProfile"] + figures.SUMMARY_COLUMNS, [index, profile] + row))
@@ -132,11 +132,11 @@ def run(options, folder):
                 continue
             flows = [f for f in pipeline.FLOWS if any(s["Flow"] == f for s in mine)]
             periods = sorted({s["TrackingPeriod"] for s in mine})
-            drawn = verdict.ensemble(path, index, profile, study_config(options), flows, periods,
+            drawn = verdict.ensemble(path, index, profile, options.config, flows, periods,
                                      options.uncertainty, lumen)
             for s in mine:
                 s.update(drawn[(s["Flow"], s["TrackingPeriod"])])
-                verdict.decide(path, s, study_config(options), options.uncertainty, lumen)
+                verdict.decide(path, s, options.config, options.uncertainty, lumen)
     if options.screen:
         compare_screen(screened, scenarios)
         plot_screening(folder, screened)
@@ -170,7 +170,7 @@ def run(options, folder):
                    "grow_to_edge": options.grow_to_edge, "maximum_growth_mm": options.maximum_growth,
                    "runs": options.runs, "most_runs": options.most_runs,
                    "probability_level": options.probability_level,
-                   "flow_scale": options.flow_scale, "mean_flow_rate_ml_per_s": study_config(options).mean_flow_rate,
+                   "flow_scale": options.flow_scale, "mean_flow_rate_ml_per_s": options.config.mean_flow_rate,
                    "ensemble_seed": options.ensemble_seed, "uncertainty": options.uncertainty,
                    "lumen_radius_uncertainty_mm": lumen,
                    "segmentation_used": getattr(options, "segmentation_used", None)},

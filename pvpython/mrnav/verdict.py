@@ -61,17 +61,11 @@ def ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_ra
     clean, wall_contact, not_reached, clean_probability, clean_interval}}. The runs are spread over
     the cores, and over the server's MPI processes."""
     import mrnav
+    from mrnav import pipeline
     from paraview import simple
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    proxy = simple.EnsembleStudy(
-        Path=path, PathIndex=index, Flows=list(flows), TrackingPeriods=list(periods), MeanFlowRate=config.mean_flow_rate,
-        MaxTime=config.waveform_duration, SphereRadius=config.sphere_radius, Gravity=list(config.gravity),
-        SafetyMode=config.safety_mode, ScannerProfile=profile, TrackingNoise=uncertainty["tracking_noise_mm"],
-        SamplingMode="Uncertainty", NumberOfSamples=runs or config.runs, FirstSample=first,
-        RandomSeed=config.ensemble_seed,
-        MeanFlowUncertainty=uncertainty["mean_flow"], HeartRateUncertainty=uncertainty["heart_rate"],
-        MagnetizationUncertainty=uncertainty["magnetization"], LumenRadiusUncertainty=lumen_radius,
-        ReleasePhaseUncertainty=int(uncertainty["release_phase"]))
+    proxy = pipeline.uncertainty_ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_radius,
+                                          first, runs)
     mrnav.update_or_raise(proxy, f"the uncertainty ensemble of line {index} on {profile}")
     summary = simple.servermanager.Fetch(proxy, idx=1)
     simple.Delete(proxy)
