@@ -108,14 +108,20 @@ void CopyExtent(ImageT* image, const int imageExtent[6], const int extent[6], Ar
   }
 }
 
+/// Asks an input for an extent, as piece `piece` of `pieces`, without ghost levels.
+inline void RequestInputExtent(vtkInformation* input, const int extent[6], int piece = 0, int pieces = 1)
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  input->Set(Pipeline::UPDATE_EXTENT(), extent, 6);
+  input->Set(Pipeline::UPDATE_PIECE_NUMBER(), piece);
+  input->Set(Pipeline::UPDATE_NUMBER_OF_PIECES(), pieces);
+  input->Set(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
 /// Asks an input for the whole image in one piece (what global operations need on every process).
 inline void RequestWholeInput(vtkInformation* input)
 {
-  using Pipeline = vtkStreamingDemandDrivenPipeline;
-  input->Set(Pipeline::UPDATE_EXTENT(), input->Get(Pipeline::WHOLE_EXTENT()), 6);
-  input->Set(Pipeline::UPDATE_PIECE_NUMBER(), 0);
-  input->Set(Pipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-  input->Set(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  RequestInputExtent(input, input->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
 }
 
 /// The extent an output is asked for: its piece of `whole` when the request is by pieces (as

@@ -66,10 +66,8 @@ int vtkMRNavCenterlineExtraction::RequestUpdateExtent(
     int whole[6], piece[6];
     input->Get(Pipeline::WHOLE_EXTENT(), whole);
     mrnav::RequestedPiece(output, whole, piece);
-    input->Set(Pipeline::UPDATE_EXTENT(), piece, 6);
-    input->Set(Pipeline::UPDATE_PIECE_NUMBER(), output->Get(Pipeline::UPDATE_PIECE_NUMBER()));
-    input->Set(Pipeline::UPDATE_NUMBER_OF_PIECES(), output->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()));
-    input->Set(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    mrnav::RequestInputExtent(input, piece, output->Get(Pipeline::UPDATE_PIECE_NUMBER()),
+      output->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()));
   }
   else
   {

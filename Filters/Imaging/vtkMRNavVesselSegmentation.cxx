@@ -92,16 +92,12 @@ bool vtkMRNavVesselSegmentation::SpreadExtent(
 int vtkMRNavVesselSegmentation::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  using Pipeline = vtkStreamingDemandDrivenPipeline;
   vtkInformation* input = inputVector[0]->GetInformationObject(0);
   int extent[6];
   if (this->SpreadExtent(input, outputVector->GetInformationObject(0), extent))
   {
     // An extent, not a piece: else the input's executive makes its own piece of the image.
-    input->Set(Pipeline::UPDATE_EXTENT(), extent, 6);
-    input->Set(Pipeline::UPDATE_PIECE_NUMBER(), 0);
-    input->Set(Pipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-    input->Set(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    mrnav::RequestInputExtent(input, extent);
   }
   else
   {
