@@ -131,6 +131,14 @@ def branches(path, radius="Automatic", name=None):
     return simple.CenterlineBranches(registrationName=name, Input=path, RadiusArrayName=radius)
 
 
+def path_from_image(image, start=None, targets=(), config=None):
+    """The stages from an angiogram or label to the planned path, as the study and the toolbar
+    name them: (vessel, centerline, path)."""
+    vessel = segment(image, start, config, name="Vessel")
+    centerline = extract_centerline(vessel, start, targets, name="Centerline")
+    return vessel, centerline, resample(centerline, config, name="Path")
+
+
 def corridor(path, config=None, name=None):
     """The Virtual Fixture Tube: where the sphere's centre may go."""
     config = current(config)
@@ -258,9 +266,7 @@ def build_gui_study(image=None, config=None):
     image = image or simple.GetActiveSource()
     if image is None:
         raise ValueError("select an image (an angiogram) in the Pipeline Browser first.")
-    vessel = segment(image, config=config, name="Vessel")
-    centerline = extract_centerline(vessel, name="Centerline")
-    path = resample(centerline, config, name="Path")
+    vessel, centerline, path = path_from_image(image, config=config)
     tube = corridor(path, config, name="Corridor")
     flow = waveform(config.animated_flow, config, name=f"{config.animated_flow}Flow")
     run = navigate(path, flow, config, name="Navigation")

@@ -37,12 +37,14 @@ def check_point_in_image(image, extent, point, name):
 
 
 def plan_path(options, steps):
-    """The stages up to the resampled path; returns the path proxy, its data, the vessel surface
-    (None from a centerline) and the name of the radius array."""
+    """The stages up to the resampled path (made by mrnav.pipeline, then updated one by one with
+    what each failure means); returns the path proxy, its data, the vessel surface (None from a
+    centerline) and the name of the radius array."""
     from paraview import simple
     if options.centerline:
         progress(1, steps, f"reading {options.centerline}")
         centerline = pipeline.read_centerline(options.centerline, name="Centerline")
+        path = pipeline.resample(centerline, options.config, name="Path")
         update(centerline, f"cannot read {options.centerline}")
         surface = None
         options.voxel_mm = 0.0  # a centerline's lumen has no voxel to be uncertain by
@@ -55,8 +57,8 @@ def plan_path(options, steps):
         check_point_in_image(image, extent, options.start, "start point")
         for k, target in enumerate(options.target):
             check_point_in_image(image, extent, target, f"target {k + 1}")
+        vessel, centerline, path = pipeline.path_from_image(reader, options.start, options.target, options.config)
         progress(2, steps, "segmenting the vessel that holds the start point")
-        vessel = pipeline.segment(reader, options.start, options.config, name="Vessel")
         field = update(vessel, "the segmentation of the start point's vessel").GetFieldData()
         used = {n: field.GetArray(n).GetValue(0) for n in ("InputIsLabel", "SigmaMinimumUsed", "SigmaMaximumUsed",
                                                            "NumberOfSigmaStepsUsed") if field.GetArray(n)}
@@ -66,10 +68,8 @@ def plan_path(options, steps):
         surface = simple.OutputPort(vessel, 1)
         progress(3, steps, f"extracting the centerline from the start to {len(options.target)} target(s)"
                  if options.target else "extracting the centerline from the start to every outlet")
-        centerline = pipeline.extract_centerline(vessel, options.start, options.target, name="Centerline")
         update(centerline, "no path through the vessel")
     progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
-    path = pipeline.resample(centerline, options.config, name="Path")
     data = update(path, "the centerline cannot be resampled")
     if data.GetNumberOfPoints() == 0:
         raise StudyError("the centerline holds no usable line; check that it has polylines of two distinct points.")

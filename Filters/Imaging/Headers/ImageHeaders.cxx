@@ -611,7 +611,7 @@ void CheckMemoryBudget(double voxels, int componentBytes, double compressedBytes
   }
 }
 
-// The checks of the files themselves, as the reader makes them before ITK opens a file.
+// The checks of whole files (ImageHeaders.h says what each does).
 
 bool EndsWith(const std::string& name, const char* tail)
 {
@@ -621,10 +621,7 @@ bool EndsWith(const std::string& name, const char* tail)
     lower.compare(lower.size() - std::strlen(tail), std::string::npos, tail) == 0;
 }
 
-// MetaImage's reader reports a short or damaged data block only on the console and returns what
-// it read: so the header is checked, and the block's length (LOCAL or a raw file) and, when
-// compressed, what it inflates to, against the `expected` bytes. Returns the bytes of compressed
-// data (0 when uncompressed), which MetaIO holds while it inflates them.
+// The data block's length: after the header in a LOCAL file, else the raw file's.
 unsigned long long CheckMetaImageFile(const std::string& name, unsigned long long expected)
 {
   std::ifstream stream(name, std::ios::binary);
@@ -668,7 +665,6 @@ unsigned long long CheckMetaImageFile(const std::string& name, unsigned long lon
   return 0;
 }
 
-// The first 348 bytes of a NIfTI-1 header (.nii, .nii.gz, .hdr), checked; other files pass.
 NiftiLayout CheckNiftiFile(const std::string& name)
 {
   if (!(EndsWith(name, ".nii") || EndsWith(name, ".nii.gz") || EndsWith(name, ".hdr")))
@@ -687,7 +683,6 @@ NiftiLayout CheckNiftiFile(const std::string& name)
   return layout;
 }
 
-// The text headers of NRRD and MetaImage files, checked; other files pass.
 void CheckTextHeaderFile(const std::string& name)
 {
   std::ifstream stream(name, std::ios::binary);
@@ -701,8 +696,6 @@ void CheckTextHeaderFile(const std::string& name)
   }
 }
 
-// ITK's NIfTI reader (nifti1_io) sets NaN and infinite float voxels to 0 without a word: they are
-// counted here from the file itself, so that the reader can say so.
 std::size_t CountNonFiniteNiftiFileVoxels(const std::string& name)
 {
   const NiftiLayout layout = CheckNiftiFile(name);
