@@ -47,7 +47,8 @@ std::vector<std::unique_ptr<mrnav::CenterlineResampler>> FitLines(
   vtkAlgorithm* self, vtkPolyData* input, vtkDataArray* radius, mrnav::ResampleOptions options)
 {
   const mrnav::Polylines lines = mrnav::ReadPolylines(input, radius);
-  const std::vector<std::vector<double>>&xyz = lines.Points, &radii = lines.Radii;
+  const auto& xyz = lines.Points;
+  const auto& radii = lines.Radii;
   const auto numberOfLines = static_cast<vtkIdType>(xyz.size());
   std::vector<std::unique_ptr<mrnav::CenterlineResampler>> fitted;
   auto fit = [&](vtkIdType i)
