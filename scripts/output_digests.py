@@ -7,7 +7,8 @@ changes no behaviour gives the same file on the builds before and after it:
     pvpython scripts/output_digests.py after.json      # on the build after it
     diff before.json after.json
 
-The inputs are the bundled phantom angiogram and seed path, and, from MRNAV_DATA_DIR (default
+The inputs are the bundled phantom angiogram and seed path, six seeded synthetic angiograms
+(voxels of 0.3-0.8 mm, noise 20-120, radii x0.6-1.6), and, from MRNAV_DATA_DIR (default
 ../shared/data beside the checkout), the VMTK aorta image, the Lausanne TOF-MRA label and a
 carotid inflow waveform; every
 filter runs with its defaults but for the few settings named below.
@@ -68,6 +69,15 @@ def main(target):
         record(f"{name} MedicalImageReader", reader)
         record(f"{name} VesselSegmentation", vessel, 2)
         record(f"{name} CenterlineExtraction", centerlines[name])
+    # A seeded family of synthetic angiograms: other voxel sizes, noise levels and vessel radii,
+    # each through the same chain.
+    for seed, spacing, noise, scale in ((5001, 0.4, 20.0, 1.0), (5002, 0.6, 60.0, 0.7), (5003, 0.35, 90.0, 1.3),
+                                        (5004, 0.8, 40.0, 1.6), (5005, 0.5, 120.0, 0.9), (5006, 0.3, 50.0, 0.6)):
+        angiogram = simple.SyntheticAngiogram(Seed=seed, Spacing=spacing, Noise=noise, RadiusScale=scale)
+        vessel = simple.VesselSegmentation(Input=angiogram)
+        centerlines[f"synthetic {seed}"] = simple.CenterlineExtraction(Input=vessel)
+        record(f"synthetic {seed} VesselSegmentation", vessel, 2)
+        record(f"synthetic {seed} CenterlineExtraction", centerlines[f"synthetic {seed}"])
     path = None
     for name, centerline in centerlines.items():
         resampled = simple.CenterlinePCHIP(Input=centerline, StepLength=0.5)
