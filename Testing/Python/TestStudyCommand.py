@@ -59,6 +59,7 @@ for column, values in (("Abscissa_mm", mt.point_array(path, "Abscissa")),
 # through the same resampling), not the image's.
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
+from mrnav.verdict import wilson  # noqa: E402
 truth = simple.CenterlinePCHIP(
     Input=simple.XMLPolyDataReader(FileName=[mrnav.sample_path("phantom-centerline.vtp")]), StepLength=0.1)
 true_curvature = np.median(mt.point_array(simple.servermanager.Fetch(truth), "Curvature"))
@@ -120,15 +121,26 @@ for line in result["lines"]:
     runs = confirmation["runs"]
     mt.check(runs and runs[0]["max_gradient_mT_per_m"] == needs["RequiredMaxGradient"],
              "the simulator is tried at the map's estimate first")
+    # At the probability level: each limit's ensemble meets it when its interval's lower bound does.
+    level = confirmation["probability_level"]
+    mt.check(level == result["inputs"]["probability_level"] and
+             all(r["runs"] == result["inputs"]["runs"] and (r["clean_interval"][0] >= level) == r["meets_level"] and
+                 np.allclose(r["clean_interval"], wilson(r["clean"], r["runs"]), atol=1e-9) for r in runs),
+             f"each limit tried is an ensemble of the study's runs, judged at its probability level ({runs})")
     found = confirmation["required_max_gradient_mT_per_m"]
-    if found is not None:  # bracketed: clean at the answer, and not clean just below it (2 %)
+    if found is not None:  # bracketed: the level met at the answer, and not just below it (2 %)
         below = [r for r in runs if r["max_gradient_mT_per_m"] < found]
-        mt.check(any(r["clean"] and r["max_gradient_mT_per_m"] == found for r in runs) and
+        mt.check(any(r["meets_level"] and r["max_gradient_mT_per_m"] == found for r in runs) and
                  (found == needs["RequiredMaxGradient"] or
-                  any(not r["clean"] and r["max_gradient_mT_per_m"] >= found / 1.021 for r in below)),
+                  any(not r["meets_level"] and r["max_gradient_mT_per_m"] >= found / 1.021 for r in below)),
                  f"the confirmed requirement is bracketed by the runs ({runs})")
     else:
-        mt.check(not any(r["clean"] for r in runs), "no requirement found only when no run was clean")
+        mt.check(not any(r["meets_level"] for r in runs), "no requirement found only when no limit met the level")
+        # ... and a scenario that more runs never decide says that a stronger gradient alone does not.
+        for answer in verdict["profiles"].values():
+            for told in (u for u in answer["undecided"] if u.startswith(f"line {result['lines'].index(line)},")
+                         and "more runs never decide" in u):
+                mt.check("a stronger gradient alone does not" in told, f"the undecided say what the gradient does ({told})")
     print(f"line requirement: map {needs['RequiredMaxGradient']:.0f} mT/m, simulator {found} mT/m "
           f"({confirmation['flow']} flow, Tp {confirmation['tracking_period_s']} s)")
 

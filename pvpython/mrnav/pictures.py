@@ -76,13 +76,18 @@ def plot_requirements(folder, index, line, profiles):
     for profile, colour in zip(profiles, ("tab:blue", "tab:red", "tab:green")):
         limit = line["navigability"][profile]["MaxGradient"]
         axes.axhline(limit, color=colour, linestyle="--", label=f"{profile} limit {limit:.0f} mT/m")
-    confirmed = line["requirements"]["confirmation"]["required_max_gradient_mT_per_m"]
+    confirmation = line["requirements"]["confirmation"]
+    confirmed, level = confirmation["required_max_gradient_mT_per_m"], confirmation["probability_level"]
+    title = f"line {index}: the gradient it takes, against each scanner"
     if confirmed:
         axes.axhline(confirmed, color="tab:orange", linestyle=":",
-                     label=f"simulator: arrives cleanly from {confirmed:.0f} mT/m")
+                     label=f"simulator: clean with probability >= {level:g} from {confirmed:.0f} mT/m")
+    elif confirmation["runs"]:
+        strongest = max(r["max_gradient_mT_per_m"] for r in confirmation["runs"])
+        title += f"\n(simulator: no limit up to {strongest:.0f} mT/m is clean with probability >= {level:g})"
     axes.set_xlabel("abscissa along the path (mm)")
     axes.set_ylabel("gradient per axis (mT/m)")
-    axes.set_title(f"line {index}: the gradient it takes, against each scanner")
+    axes.set_title(title, fontsize=9)
     axes.legend(loc="best", fontsize=8)
     figure.tight_layout()
     os.makedirs(folder, exist_ok=True)

@@ -176,12 +176,13 @@ def navigability(path, index=0, profile="Clinical", config=None, name=None):
                                   Gravity=list(config.gravity), ScannerProfile=profile)
 
 
-def uncertainty_ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_radius, first=0, runs=None):
+def uncertainty_ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_radius, first=0, runs=None,
+                         max_gradient=None):
     """The Ensemble Study of line `index` on `profile` under every flow x Tp given, `runs`
     (config.runs) draws each over the procedure's `uncertainty` (mrnav.verdict's keys), from draw
-    `first` of the seed's sequence."""
+    `first` of the seed's sequence; with `max_gradient` (mT/m, every axis), at that limit."""
     from paraview import simple
-    return simple.EnsembleStudy(
+    return simple.EnsembleStudy(MaxGradients=[max_gradient or 0.0],
         Path=path, PathIndex=index, Flows=list(flows), TrackingPeriods=list(periods), MeanFlowRate=config.mean_flow_rate,
         MaxTime=config.waveform_duration, SphereRadius=config.sphere_radius, Gravity=list(config.gravity),
         SafetyMode=config.safety_mode, ScannerProfile=profile, TrackingNoise=uncertainty["tracking_noise_mm"],

@@ -166,39 +166,49 @@ def navigability(path, index, options, profile):
     return result, along
 
 
+def lumen_radius_uncertainty(options):
+    """The lumen radius's uncertainty (mm, +-): so many of the image's mean voxel."""
+    return options.uncertainty["lumen_radius_voxels"] * options.voxel_mm
+
+
 def confirm_requirement(path, index, options, estimate, ceiling):
     """The smallest per-axis gradient limit at which the simulator, in the hardest scenario, brings
-    the sphere to the target without touching the wall: from the map's estimate up to `ceiling`
-    (the strongest profile), by bisection on a log scale to 2 %. None when even the ceiling fails."""
+    the sphere to the target without touching the wall at the study's probability level: the
+    clean-arrival interval's lower bound of options.runs runs over the procedure's uncertainty
+    (the same draws at every limit) at least options.probability_level. From the map's estimate
+    up to `ceiling` (the strongest profile), by bisection on a log scale to 2 %. None when even
+    the ceiling falls short."""
     from paraview import simple
-    from mrnav.figures import _column, _field
+    from mrnav import verdict
+    from mrnav.figures import _column
     # The hardest scenario: the flow with the highest peak among those asked for, the longest Tp.
     config = options.config
     waveforms = {flow: pipeline.waveform(flow, config) for flow in options.flows}
     peaks = {flow: _column(simple.servermanager.Fetch(w), "FlowRate").max() for flow, w in waveforms.items()}
+    for w in waveforms.values():
+        simple.Delete(w)
     flow, tp = max(peaks, key=peaks.get), max(options.tracking_periods)
-    waveform = waveforms[flow]
     runs = []
 
-    def clean(limit):
-        run = pipeline.navigate(path, waveform, config, tp, index, ScannerProfile="Custom", MaxGradient=[limit] * 3)
-        data = simple.servermanager.Fetch(run)
-        ok = bool(_field(data, "Reached")) and int(_field(data, "WallContacts")) == 0
-        simple.Delete(run)
-        runs.append({"max_gradient_mT_per_m": limit, "clean": ok})
+    def meets_level(limit):
+        drawn = verdict.ensemble(path, index, "Custom", config, [flow], [tp], options.uncertainty,
+                                 lumen_radius_uncertainty(options), max_gradient=limit)[(flow, tp)]
+        ok = drawn["clean_interval"][0] >= options.probability_level
+        runs.append({"max_gradient_mT_per_m": limit, "meets_level": ok, "runs": drawn["runs"],
+                     "clean": drawn["clean"], "clean_probability": drawn["clean_probability"],
+                     "clean_interval": drawn["clean_interval"]})
         return ok
 
     found = None
     if math.isfinite(estimate) and estimate <= ceiling:
-        if clean(estimate):
+        if meets_level(estimate):
             found = estimate
-        elif clean(ceiling):
+        elif meets_level(ceiling):
             low, high = estimate, ceiling
             while high / low > 1.02:
                 middle = math.sqrt(low * high)
-                (low, high) = (low, middle) if clean(middle) else (middle, high)
+                (low, high) = (low, middle) if meets_level(middle) else (middle, high)
             found = high
-    for w in waveforms.values():
-        simple.Delete(w)
-    return {"flow": flow, "tracking_period_s": tp, "required_max_gradient_mT_per_m": found, "runs": runs}
+    return {"flow": flow, "tracking_period_s": tp, "probability_level": options.probability_level,
+            "required_max_gradient_mT_per_m": found, "runs": runs}
 

@@ -36,8 +36,8 @@ new or empty --output is written, one that holds an earlier study gets a numbere
 it (or, with --force, the earlier study's own files replaced), anything else is refused (see
 mrnav/output.py). Each line is answered per scanner profile (--scanner-profiles: Clinical, 40 mT/m;
 HighGradientInsert, 443 mT/m), with what it would take: the per-axis gradient (the Navigability
-Map's estimate, confirmed by simulating the hardest scenario at it and bisecting up to the
-strongest profile), the largest sphere, and the share of the flow an occlusion must leave. Each simulated scenario is also run over the procedure's uncertainty (mrnav.verdict), and a line
+Map's estimate, confirmed at the probability level by an ensemble of the hardest scenario at it,
+bisecting up to the strongest profile), the largest sphere, and the share of the flow an occlusion must leave. Each simulated scenario is also run over the procedure's uncertainty (mrnav.verdict), and a line
 is navigable when its clean-arrival probability's 95 % interval is at least --probability-level
 (0.9) in every scenario. Exit
 status: 0 navigable and safe on at least one profile, 1 on none (the reasons are in study.json
@@ -56,7 +56,8 @@ from mrnav.options import (BAD_INPUT, FAILED, NAVIGABLE_AND_SAFE, NOT_NAVIGABLE_
 from mrnav.output import Output, OutputRefused
 from mrnav.pictures import plot_atlas, plot_requirements, plot_screening, show_state
 from mrnav.screening import compare_screen, reachability_atlas, screen, screen_agreement, scenario_key
-from mrnav.stages import branch_geometry, confirm_requirement, navigability, plan_path, progress, write_geometry
+from mrnav.stages import (branch_geometry, confirm_requirement, lumen_radius_uncertainty, navigability, plan_path, progress,
+                          write_geometry)
 from mrnav.version import VERSION
 
 
@@ -88,7 +89,8 @@ def run(options, folder):
             line["navigability"][profile], line["along"][profile] = navigability(path, index, options, profile)
 
     ceiling = max(line["navigability"][p]["MaxGradient"] for line in lines for p in profiles)
-    progress(7, steps, f"confirming what it would take by simulation (up to {ceiling:.0f} mT/m)")
+    progress(7, steps, f"confirming what it would take by simulation (up to {ceiling:.0f} mT/m, {options.runs} runs "
+                       f"a limit, clean with probability at least {options.probability_level:g})")
     for index, line in enumerate(lines):
         nav = line["navigability"][profiles[0]]
         line["requirements"] = {"RequiredMaxGradient": nav["RequiredMaxGradient"],
@@ -124,7 +126,7 @@ def run(options, folder):
     step += 1
     progress(step, steps, f"the verdict as a probability: each of the {len(scenarios)} scenarios {options.runs} times "
                           f"over the procedure's uncertainty (up to {options.most_runs} until decided)")
-    lumen = options.uncertainty["lumen_radius_voxels"] * options.voxel_mm
+    lumen = lumen_radius_uncertainty(options)
     for index in range(len(lines)):
         for profile in profiles:
             mine = [s for s in scenarios if (s["Line"], s["ScannerProfile"]) == (index, profile)]

@@ -55,17 +55,18 @@ def runs_to_decide(probability, level, most=ENSEMBLE_BUDGET):
     return high if high <= most else None
 
 
-def ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_radius, first=0, runs=None):
-    """Line `index` on `profile` under every flow x Tp given, `runs` (config.runs) times each over
-    the procedure's uncertainty, from draw `first` of the seed's sequence: {(flow, tp): {runs,
-    clean, wall_contact, not_reached, clean_probability, clean_interval}}. The runs are spread over
-    the cores, and over the server's MPI processes."""
+def ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_radius, first=0, runs=None,
+             max_gradient=None):
+    """Line `index` on `profile` (with `max_gradient`, mT/m, at that limit) under every flow x Tp
+    given, `runs` (config.runs) times each over the procedure's uncertainty, from draw `first` of
+    the seed's sequence: {(flow, tp): {runs, clean, wall_contact, not_reached, clean_probability,
+    clean_interval}}. The runs are spread over the cores, and over the server's MPI processes."""
     import mrnav
     from mrnav import pipeline
     from paraview import simple
     from vtkmodules.util.numpy_support import vtk_to_numpy
     proxy = pipeline.uncertainty_ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_radius,
-                                          first, runs)
+                                          first, runs, max_gradient)
     mrnav.update_or_raise(proxy, f"the uncertainty ensemble of line {index} on {profile}")
     summary = simple.servermanager.Fetch(proxy, idx=1)
     simple.Delete(proxy)
@@ -118,6 +119,20 @@ def _map_reasons(index, nav):
     return reasons
 
 
+def _what_gradient_does(line):
+    """What the simulator's confirmation at the probability level says a stronger gradient would do."""
+    confirmation = line.get("requirements", {}).get("confirmation")
+    if not confirmation or not confirmation["runs"]:
+        return "a stronger gradient or a slower plan might make it navigable"
+    found = confirmation["required_max_gradient_mT_per_m"]
+    if found is not None:
+        return f"a gradient of {found:.0f} mT/m per axis makes its hardest scenario clean at that level"
+    best = max(confirmation["runs"], key=lambda r: r["clean_probability"])
+    strongest = max(r["max_gradient_mT_per_m"] for r in confirmation["runs"])
+    return (f"a stronger gradient alone does not: up to {strongest:.0f} mT/m its hardest scenario is clean in at most "
+            f"{best['clean']} of {best['runs']} runs; a slower plan or faster tracking might")
+
+
 def _combined(answers):
     """True when every answer is, False when any is, else "uncertain"."""
     return False if False in answers else True if all(a is True for a in answers) else "uncertain"
@@ -151,8 +166,8 @@ def verdict(lines, scenarios, safety_mode, profile, level, screened=()):
                 more = runs_to_decide(p, level)
                 undecided.append(told + (
                     f": about {more} runs in all would decide it, if its share holds" if more else
-                    f": its share lies between one half and {level:g}, which more runs never decide; a stronger "
-                    "gradient or a slower plan might make it navigable"))
+                    f": its share lies between one half and {level:g}, which more runs never decide; "
+                    + _what_gradient_does(line)))
         for r in (r for r in screened if r["ScannerProfile"] == profile and r["Line"] == index and not r["Simulated"]):
             if r["Screen"].startswith("predicted not clean"):
                 answers.append(False)
