@@ -182,7 +182,7 @@ def uncertainty_ensemble(path, index, profile, config, flows, periods, uncertain
     (config.runs) draws each over the procedure's `uncertainty` (mrnav.verdict's keys), from draw
     `first` of the seed's sequence; with `max_gradient` (mT/m, every axis), at that limit."""
     from paraview import simple
-    return simple.EnsembleStudy(MaxGradients=[max_gradient or 0.0],
+    return simple.EnsembleStudy(
         Path=path, PathIndex=index, Flows=list(flows), TrackingPeriods=list(periods), MeanFlowRate=config.mean_flow_rate,
         MaxTime=config.waveform_duration, SphereRadius=config.sphere_radius, Gravity=list(config.gravity),
         SafetyMode=config.safety_mode, ScannerProfile=profile, TrackingNoise=uncertainty["tracking_noise_mm"],
@@ -190,7 +190,7 @@ def uncertainty_ensemble(path, index, profile, config, flows, periods, uncertain
         RandomSeed=config.ensemble_seed,
         MeanFlowUncertainty=uncertainty["mean_flow"], HeartRateUncertainty=uncertainty["heart_rate"],
         MagnetizationUncertainty=uncertainty["magnetization"], LumenRadiusUncertainty=lumen_radius,
-        ReleasePhaseUncertainty=int(uncertainty["release_phase"]))
+        ReleasePhaseUncertainty=int(uncertainty["release_phase"]), MaxGradients=[max_gradient or 0.0])
 
 
 def run_scenarios(path_source, config=None, path_index=0, scanner_profile="Custom", only=None):
