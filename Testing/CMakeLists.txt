@@ -52,6 +52,7 @@ mrnav_add_pvpython_test(Python.SeedFigures Python/TestSeedFigures.py LABELS pyth
 mrnav_add_pvpython_test(Python.ImageToCorridorPhantom Python/TestImageToCorridorPhantom.py LABELS python)
 mrnav_add_pvpython_test(Python.StudyCommand Python/TestStudyCommand.py LABELS python)
 mrnav_add_pvpython_test(Python.StudyScreen Python/TestStudyScreen.py LABELS python)
+mrnav_add_pvpython_test(Python.RequirementConfirmation Python/TestRequirementConfirmation.py LABELS python)
 mrnav_add_pvpython_test(Python.SyntheticAngiogram Python/TestSyntheticAngiogram.py LABELS python)
 mrnav_add_pvpython_test(Python.GeometryFamilies Python/TestGeometryFamilies.py LABELS python)
 mrnav_add_pvpython_test(Python.CenterlineBranches Python/TestCenterlineBranches.py LABELS python)

@@ -25,7 +25,7 @@ output = os.path.join(work, "out")
 run = study("--output", output)
 # On failure show the start of stderr (VTK's message), not only the backtrace that ends it.
 mt.check(run.returncode in (0, 1), f"the study completes (got {run.returncode}): {run.stderr[:1500]} ... {run.stderr[-500:]}")
-mt.check("[11/11]" in run.stdout, "progress is shown")
+mt.check("[12/12]" in run.stdout, "progress is shown")
 expected = [".mrnav-output.json", "atlas.png", "centerline-geometry.csv", "curvature.png", "figures", "path.vtp", "study.json",
             "study.pvsm", "view.png"]
 mt.check(sorted(os.listdir(output)) == expected if os.path.isdir(output) else False, f"files {expected}")
@@ -143,6 +143,28 @@ for line in result["lines"]:
                 mt.check("a stronger gradient alone does not" in told, f"the undecided say what the gradient does ({told})")
     print(f"line requirement: map {needs['RequiredMaxGradient']:.0f} mT/m, simulator {found} mT/m "
           f"({confirmation['flow']} flow, Tp {confirmation['tracking_period_s']} s)")
+    # The flow cut at the probability level, on each profile where the line is not navigable as it is
+    # (here both): the full flow first, down by halves, the first that meets the level refined to
+    # 10 % towards the one above; the verdict's notes quote it.
+    index = result["lines"].index(line)
+    cuts = needs["flow_fraction_confirmation"]
+    mt.check(sorted(cuts) == sorted(verdict["profiles"]), f"a flow cut confirmed on every profile ({sorted(cuts)})")
+    for profile, cut in cuts.items():
+        fractions = [r["flow_fraction"] for r in cut["runs"]]
+        fraction = cut["required_flow_fraction"]
+        mt.check(fractions[0] == 1.0 and not cut["runs"][0]["meets_level"] and
+                 all((r["clean_interval"][0] >= level) == r["meets_level"] for r in cut["runs"]),
+                 f"{profile}: the full flow first, each fraction judged at the level ({cut['runs']})")
+        if fraction is not None:
+            above = [f for f, r in zip(fractions, cut["runs"]) if f > fraction and not r["meets_level"]]
+            mt.check(any(r["meets_level"] and f == fraction for f, r in zip(fractions, cut["runs"])) and
+                     min(above) <= 1.1 * fraction * 1.0001,
+                     f"{profile}: the confirmed flow cut is bracketed to 10 % ({fraction}, {fractions})")
+            said = [n for n in verdict["profiles"][profile]["notes"] if n.startswith(f"line {index},")]
+            mt.check(said and f"{100 * fraction:.0f} %" in said[0], f"{profile}: the notes say the cut ({said})")
+        else:
+            mt.check(not any(r["meets_level"] for r in cut["runs"]), f"{profile}: none found only when none met it")
+        print(f"line {index} on {profile}: a flow cut to {fraction} at the level ({len(fractions)} fractions tried)")
 
 # The state reopens the pipeline (with the plugin loaded first, as in the GUI).
 simple.LoadState(os.path.join(output, "study.pvsm"))

@@ -40,7 +40,7 @@ def key(record):
 
 
 run, output, study = run_study("phantom")
-mt.check("[12/12]" in run.stdout and "screening: the Navigation Predictor on all 24 scenarios" in run.stdout,
+mt.check("[13/13]" in run.stdout and "screening: the Navigation Predictor on all 24 scenarios" in run.stdout,
          "progress shows the screening step")
 screening = study["screening"]
 records = screening["scenarios"]

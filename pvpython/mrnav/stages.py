@@ -171,44 +171,103 @@ def lumen_radius_uncertainty(options):
     return options.uncertainty["lumen_radius_voxels"] * options.voxel_mm
 
 
-def confirm_requirement(path, index, options, estimate, ceiling):
-    """The smallest per-axis gradient limit at which the simulator, in the hardest scenario, brings
+def hardest_scenario(options):
+    """The scenario the confirmations simulate: the flow with the highest peak among those asked
+    for, at the longest Tp."""
+    from paraview import simple
+    from mrnav.figures import _column
+    waveforms = {flow: pipeline.waveform(flow, options.config) for flow in options.flows}
+    peaks = {flow: _column(simple.servermanager.Fetch(w), "FlowRate").max() for flow, w in waveforms.items()}
+    for w in waveforms.values():
+        simple.Delete(w)
+    return max(peaks, key=peaks.get), max(options.tracking_periods)
+
+
+def _level_test(path, index, options, scenario, profile, record):
+    """A test of one setting at the study's probability level: called with the setting's record
+    (what it is, e.g. {"flow_fraction": 0.5}) and the config and gradient limit it runs at, it runs
+    options.runs draws of `scenario` over the procedure's uncertainty (the same draws every call),
+    appends the record with the ensemble's counts to `record` and returns whether the clean-arrival
+    interval's lower bound reaches the level."""
+    from mrnav import verdict
+    flow, tp = scenario
+
+    def meets_level(setting, config, limit=None):
+        drawn = verdict.ensemble(path, index, profile, config, [flow], [tp], options.uncertainty,
+                                 lumen_radius_uncertainty(options), max_gradient=limit)[(flow, tp)]
+        record.append(_judged(setting, drawn, options.probability_level))
+        return record[-1]["meets_level"]
+    return meets_level
+
+
+def _judged(setting, counts, level):
+    """A setting's record: its ensemble's counts and whether their interval's lower bound reaches
+    the level."""
+    return {**setting, "meets_level": counts["clean_interval"][0] >= level,
+            **{key: counts[key] for key in ("runs", "clean", "clean_probability", "clean_interval")}}
+
+
+def _bisect_log(meets, failing, passing, ratio):
+    """The setting nearest `failing` that meets the level, to within `ratio`, by bisection on a log
+    scale between a failing and a passing setting (on either side)."""
+    while max(failing, passing) / min(failing, passing) > ratio:
+        middle = math.sqrt(failing * passing)
+        (failing, passing) = (failing, middle) if meets(middle) else (middle, passing)
+    return passing
+
+
+def confirm_requirement(path, index, options, estimate, ceiling, scenario):
+    """The smallest per-axis gradient limit at which the simulator, in the hardest `scenario`, brings
     the sphere to the target without touching the wall at the study's probability level: the
     clean-arrival interval's lower bound of options.runs runs over the procedure's uncertainty
     (the same draws at every limit) at least options.probability_level. From the map's estimate
     up to `ceiling` (the strongest profile), by bisection on a log scale to 2 %. None when even
     the ceiling falls short."""
-    from paraview import simple
-    from mrnav import verdict
-    from mrnav.figures import _column
-    # The hardest scenario: the flow with the highest peak among those asked for, the longest Tp.
-    config = options.config
-    waveforms = {flow: pipeline.waveform(flow, config) for flow in options.flows}
-    peaks = {flow: _column(simple.servermanager.Fetch(w), "FlowRate").max() for flow, w in waveforms.items()}
-    for w in waveforms.values():
-        simple.Delete(w)
-    flow, tp = max(peaks, key=peaks.get), max(options.tracking_periods)
     runs = []
+    test = _level_test(path, index, options, scenario, "Custom", runs)
 
-    def meets_level(limit):
-        drawn = verdict.ensemble(path, index, "Custom", config, [flow], [tp], options.uncertainty,
-                                 lumen_radius_uncertainty(options), max_gradient=limit)[(flow, tp)]
-        ok = drawn["clean_interval"][0] >= options.probability_level
-        runs.append({"max_gradient_mT_per_m": limit, "meets_level": ok, "runs": drawn["runs"],
-                     "clean": drawn["clean"], "clean_probability": drawn["clean_probability"],
-                     "clean_interval": drawn["clean_interval"]})
-        return ok
+    def meets(limit):
+        return test({"max_gradient_mT_per_m": limit}, options.config, limit)
 
     found = None
     if math.isfinite(estimate) and estimate <= ceiling:
-        if meets_level(estimate):
+        if meets(estimate):
             found = estimate
-        elif meets_level(ceiling):
-            low, high = estimate, ceiling
-            while high / low > 1.02:
-                middle = math.sqrt(low * high)
-                (low, high) = (low, middle) if meets_level(middle) else (middle, high)
-            found = high
-    return {"flow": flow, "tracking_period_s": tp, "probability_level": options.probability_level,
+        elif meets(ceiling):
+            found = _bisect_log(meets, estimate, ceiling, 1.02)
+    return {"flow": scenario[0], "tracking_period_s": scenario[1], "probability_level": options.probability_level,
             "required_max_gradient_mT_per_m": found, "runs": runs}
+
+
+# The flow fractions tried, from the full flow down by halves: less flow is not always easier (the
+# sphere also drags against still blood, and waits for a slower plan), so the first that meets the
+# level is looked for from the top, then refined towards the one above it.
+FLOW_FRACTIONS = (1.0, 0.5, 0.25, 0.125, 0.0625, 0.03125)
+
+
+def confirm_flow_fraction(path, index, options, profile, scenario, full=None):
+    """The largest fraction of the flow (what a balloon occlusion upstream would leave) at which
+    the simulator, in the hardest `scenario` on `profile`, arrives cleanly at the study's
+    probability level, as confirm_requirement judges it: the first of FLOW_FRACTIONS that meets
+    the level, refined by bisection on a log scale to 10 % towards the fraction above it. None
+    when none down to the last meets it. `full`: the scenario's record at the full flow when the
+    verdict has run it (its draws are the same), so it is not run again."""
+    runs = []
+    test = _level_test(path, index, options, scenario, profile, runs)
+
+    def meets(fraction):
+        if fraction == 1.0 and full is not None:
+            runs.append(_judged({"flow_fraction": 1.0}, full, options.probability_level))
+            return runs[-1]["meets_level"]
+        config = options.config.with_options(mean_flow_rate=options.config.mean_flow_rate * fraction)
+        return test({"flow_fraction": fraction}, config)
+
+    found = None
+    for above, fraction in zip((None,) + FLOW_FRACTIONS, FLOW_FRACTIONS):
+        if meets(fraction):
+            found = fraction if above is None else _bisect_log(meets, above, fraction, 1.1)
+            break
+    return {"profile": profile, "flow": scenario[0], "tracking_period_s": scenario[1],
+            "probability_level": options.probability_level, "required_flow_fraction": found, "runs": runs}
+
 

@@ -56,8 +56,8 @@ from mrnav.options import (BAD_INPUT, FAILED, NAVIGABLE_AND_SAFE, NOT_NAVIGABLE_
 from mrnav.output import Output, OutputRefused
 from mrnav.pictures import plot_atlas, plot_requirements, plot_screening, show_state
 from mrnav.screening import compare_screen, reachability_atlas, screen, screen_agreement, scenario_key
-from mrnav.stages import (branch_geometry, confirm_requirement, lumen_radius_uncertainty, navigability, plan_path, progress,
-                          write_geometry)
+from mrnav.stages import (branch_geometry, confirm_flow_fraction, confirm_requirement, hardest_scenario,
+                          lumen_radius_uncertainty, navigability, plan_path, progress, write_geometry)
 from mrnav.version import VERSION
 
 
@@ -74,7 +74,7 @@ def run(options, folder):
     from paraview import servermanager
     from mrnav import figures
 
-    steps = 12 if options.screen else 11
+    steps = 13 if options.screen else 12
     profiles = options.scanner_profiles
     path, data, surface, radius_name = plan_path(options, steps)
     progress(5, steps, "writing path.vtp, centerline-geometry.csv and curvature.png")
@@ -91,6 +91,7 @@ def run(options, folder):
     ceiling = max(line["navigability"][p]["MaxGradient"] for line in lines for p in profiles)
     progress(7, steps, f"confirming what it would take by simulation (up to {ceiling:.0f} mT/m, {options.runs} runs "
                        f"a limit, clean with probability at least {options.probability_level:g})")
+    hardest = hardest_scenario(options)
     for index, line in enumerate(lines):
         nav = line["navigability"][profiles[0]]
         line["requirements"] = {"RequiredMaxGradient": nav["RequiredMaxGradient"],
@@ -98,7 +99,7 @@ def run(options, folder):
                                 "RequiredFlowFraction": {p: line["navigability"][p]["RequiredFlowFraction"]
                                                          for p in profiles},
                                 "confirmation": confirm_requirement(path, index, options,
-                                                                    nav["RequiredMaxGradient"], ceiling)}
+                                                                    nav["RequiredMaxGradient"], ceiling, hardest)}
         plot_requirements(os.path.join(folder, "figures", f"line-{index}"), index, line, profiles)
 
     step = 8
@@ -139,6 +140,17 @@ def run(options, folder):
             for s in mine:
                 s.update(drawn[(s["Flow"], s["TrackingPeriod"])])
                 verdict.decide(path, s, options.config, options.uncertainty, lumen)
+    progress(step + 1, steps, "confirming the flow cut that would make each line not navigable as it is clean at "
+                              f"the probability level ({options.runs} runs a fraction)")
+    as_it_is = {p: verdict.verdict(lines, scenarios, options.safety_mode, p, options.probability_level, screened)
+                for p in profiles}
+    for index, line in enumerate(lines):
+        line["requirements"]["flow_fraction_confirmation"] = cuts = {}
+        for profile in (p for p in profiles if as_it_is[p]["lines_navigable"][index] is not True):
+            full = next((s for s in scenarios if (s["Line"], s["ScannerProfile"], s["Flow"], s["TrackingPeriod"]) ==
+                         (index, profile) + hardest), None)
+            cuts[profile] = confirm_flow_fraction(path, index, options, profile, hardest, full)
+    step += 1
     if options.screen:
         compare_screen(screened, scenarios)
         plot_screening(folder, screened)

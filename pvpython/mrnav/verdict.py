@@ -133,6 +133,23 @@ def _what_gradient_does(line):
             f"{best['clean']} of {best['runs']} runs; a slower plan or faster tracking might")
 
 
+def _what_a_flow_cut_does(index, line, profile):
+    """What the simulator's flow-cut confirmation at the probability level says of a line that is not
+    navigable on `profile` as it is (None when it was not run)."""
+    cut = line.get("requirements", {}).get("flow_fraction_confirmation", {}).get(profile)
+    if not cut or not cut["runs"]:
+        return None
+    where = f"line {index}, {cut['flow']} flow, Tp {cut['tracking_period_s']:g} s"
+    found = cut["required_flow_fraction"]
+    if found is None:
+        lowest = min(r["flow_fraction"] for r in cut["runs"])
+        return f"{where}: no cut of the flow down to {100 * lowest:.0f} % upstream makes it clean at that level"
+    if found < 1.0:
+        return (f"{where}: a cut of the flow upstream to {100 * found:.0f} % (a balloon occlusion) makes it clean at "
+                "that level")
+    return None
+
+
 def _combined(answers):
     """True when every answer is, False when any is, else "uncertain"."""
     return False if False in answers else True if all(a is True for a in answers) else "uncertain"
@@ -175,6 +192,9 @@ def verdict(lines, scenarios, safety_mode, profile, level, screened=()):
                                    f"to arrive cleanly (probability {r['CleanArrivalProbability']:.2f}, limited most "
                                    f"by {r['LimitedMostBy']}; not simulated)")
         per_line.append(_combined(answers))
+        cut = _what_a_flow_cut_does(index, line, profile) if per_line[-1] is not True else None
+        if cut:
+            notes.append(cut)
     for s in (s for s in scenarios if s["ScannerProfile"] == profile):
         if s[f"Compliant{mode}"] != "yes":
             unsafe.append(f"{_where(s)}: dB/dt exceeds the IEC {mode} limit (margin {s[f'WorstMargin{mode}']:.1f} T/s)")
