@@ -64,7 +64,8 @@ def plot_screening(folder, screened):
 
 def plot_requirements(folder, index, line, profiles):
     """required-gradient.png: the per-axis gradient the line needs along its length, beside each
-    profile's limit and the simulator's confirmed requirement."""
+    profile's limit and the simulator's confirmed requirement (and, in the title, the flow cut it
+    confirmed on each profile where the line is not navigable as it is)."""
     import matplotlib
     matplotlib.use("Agg")
     from matplotlib import pyplot
@@ -85,6 +86,10 @@ def plot_requirements(folder, index, line, profiles):
     elif confirmation["runs"]:
         strongest = max(r["max_gradient_mT_per_m"] for r in confirmation["runs"])
         title += f"\n(simulator: no limit up to {strongest:.0f} mT/m is clean with probability >= {level:g})"
+    cuts = [f"{profile}: {_flow_cut_text(cut)}" for profile, cut in
+            line["requirements"].get("flow_fraction_confirmation", {}).items()]
+    if cuts:
+        title += "\nthe flow cut that makes it clean at that level (simulator): " + "; ".join(cuts)
     axes.set_xlabel("abscissa along the path (mm)")
     axes.set_ylabel("gradient per axis (mT/m)")
     axes.set_title(title, fontsize=9)
@@ -93,6 +98,14 @@ def plot_requirements(folder, index, line, profiles):
     os.makedirs(folder, exist_ok=True)
     figure.savefig(os.path.join(folder, "required-gradient.png"), dpi=80)
     pyplot.close(figure)
+
+
+def _flow_cut_text(cut):
+    """A flow-cut confirmation in a few words: the share of the flow left, or none found."""
+    found = cut["required_flow_fraction"]
+    if found is None:
+        return f"none down to {100 * min(r['flow_fraction'] for r in cut['runs']):.0f} %"
+    return "none needed" if found == 1.0 else f"to {100 * found:.0f} %"
 
 
 def plot_atlas(folder, lines, atlas, profile):

@@ -100,7 +100,6 @@ def run(options, folder):
                                                          for p in profiles},
                                 "confirmation": confirm_requirement(path, index, options,
                                                                     nav["RequiredMaxGradient"], ceiling, hardest)}
-        plot_requirements(os.path.join(folder, "figures", f"line-{index}"), index, line, profiles)
 
     step = 8
     total = len(lines) * len(options.flows) * len(options.tracking_periods) * len(profiles)
@@ -150,6 +149,7 @@ def run(options, folder):
             full = next((s for s in scenarios if (s["Line"], s["ScannerProfile"], s["Flow"], s["TrackingPeriod"]) ==
                          (index, profile) + hardest), None)
             cuts[profile] = confirm_flow_fraction(path, index, options, profile, hardest, full)
+        plot_requirements(os.path.join(folder, "figures", f"line-{index}"), index, line, profiles)
     step += 1
     if options.screen:
         compare_screen(screened, scenarios)
