@@ -247,7 +247,7 @@ FLOW_FRACTIONS = (1.0, 0.5, 0.25, 0.125, 0.0625, 0.03125)
 
 def confirm_flow_fraction(path, index, options, profile, scenario, full=None):
     """The largest fraction of the flow (what a balloon occlusion upstream would leave) at which
-    the simulator, in the hardest `scenario` on `profile`, arrives cleanly at the study's
+    the simulator, in `scenario` (flow, Tp) on `profile`, arrives cleanly at the study's
     probability level, as confirm_requirement judges it: the first of FLOW_FRACTIONS that meets
     the level, refined by bisection on a log scale to 10 % towards the fraction above it. None
     when none down to the last meets it. `full`: the scenario's record at the full flow when the

@@ -146,9 +146,11 @@ def run(options, folder):
     for index, line in enumerate(lines):
         line["requirements"]["flow_fraction_confirmation"] = cuts = {}
         for profile in (p for p in profiles if as_it_is[p]["lines_navigable"][index] is not True):
-            full = next((s for s in scenarios if (s["Line"], s["ScannerProfile"], s["Flow"], s["TrackingPeriod"]) ==
-                         (index, profile) + hardest), None)
-            cuts[profile] = confirm_flow_fraction(path, index, options, profile, hardest, full)
+            # The line's least clean scenario on the profile (the hardest asked for, if none was simulated).
+            worst = min((s for s in scenarios if (s["Line"], s["ScannerProfile"]) == (index, profile)),
+                        key=lambda s: s["clean_probability"], default=None)
+            scenario = (worst["Flow"], worst["TrackingPeriod"]) if worst else hardest
+            cuts[profile] = confirm_flow_fraction(path, index, options, profile, scenario, worst)
         plot_requirements(os.path.join(folder, "figures", f"line-{index}"), index, line, profiles)
     step += 1
     if options.screen:

@@ -135,7 +135,7 @@ def _what_gradient_does(line):
 
 def _what_a_flow_cut_does(index, line, profile):
     """What the simulator's flow-cut confirmation at the probability level says of a line that is not
-    navigable on `profile` as it is (None when it was not run)."""
+    navigable on `profile` as it is, in its least clean scenario (None when it was not run)."""
     cut = line.get("requirements", {}).get("flow_fraction_confirmation", {}).get(profile)
     if not cut or not cut["runs"]:
         return None
@@ -147,7 +147,8 @@ def _what_a_flow_cut_does(index, line, profile):
     if found < 1.0:
         return (f"{where}: a cut of the flow upstream to {100 * found:.0f} % (a balloon occlusion) makes it clean at "
                 "that level")
-    return None
+    return (f"{where}, its least clean simulated scenario, is clean at that level with the full flow: no cut is "
+            "needed there")
 
 
 def _combined(answers):
