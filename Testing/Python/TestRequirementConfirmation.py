@@ -7,7 +7,8 @@ gradient G reaches (rho_s - rho) g / (M m) for its draw's magnetisation scale m 
 bisection from the map's estimate (G_lev itself) must land within its 2 % above that, give or take
 the simulator's 1 % at the threshold (Requirements.TheLevitationClosedForm...). The flow-cut
 confirmation on the clinical scanner, whose 40 mT/m hold every draw, finds the full flow enough at
-once; each setting tried is an ensemble judged by its own interval."""
+once; each setting tried is an ensemble judged by its own interval. Over a small family: four
+ensemble seeds, spheres of 0.3-0.5 mm, gravity along either axis across the path."""
 import os
 import tempfile
 
@@ -42,44 +43,54 @@ writer.SetFileName(line)
 writer.SetInputData(data)
 writer.Write()
 
-options = study_options.parse_arguments(["--centerline", line, "--flows", "Steady", "--tracking-periods", "0.1",
-                                         "--flow-scale", "0.001", "--gravity=0,-9.81,0"])
-study_options.check_inputs(options)
-options.voxel_mm = 0.0
-path = pipeline.resample(pipeline.read_centerline(line), options.config)
-mrnav.update_or_raise(path, "the straight tube")
-estimate = stages.navigability(path, 0, options, "Clinical")[0]["RequiredMaxGradient"]
-mt.check(abs(estimate / LEVITATION - 1.0) < 0.01, f"the map's estimate is the levitation gradient ({estimate:.2f} "
-         f"against {LEVITATION:.2f} mT/m)")
+# A family: other draws (ensemble seeds), spheres of 0.3-0.5 mm (the drag changes, the levitation
+# gradient does not) and gravity across the path along either axis. Below 0.3 mm the premise fails:
+# for 0.25 and 0.2 mm the map asks 1.45 and 2.1 times the levitation gradient in the study's
+# settings, and the simulator confirms it at once (docs/results.md).
+CASES = [(1, 0.3, "0,-9.81,0"), (2, 0.4, "0,0,-9.81"), (3, 0.5, "0,-9.81,0"), (4, 0.35, "0,0,9.81")]
+print("| ensemble seed | sphere (mm) | gravity | weakest draw | closed form (mT/m) | confirmed (mT/m) | ratio |")
+print("|---|---|---|---|---|---|---|")
+for seed, sphere, gravity in CASES:
+    case = f"seed {seed}, sphere {sphere} mm, gravity {gravity}"
+    options = study_options.parse_arguments(["--centerline", line, "--flows", "Steady", "--tracking-periods", "0.1",
+                                             "--flow-scale", "0.001", f"--gravity={gravity}",
+                                             f"--sphere-radius={sphere}", f"--ensemble-seed={seed}"])
+    study_options.check_inputs(options)
+    options.voxel_mm = 0.0
+    path = pipeline.resample(pipeline.read_centerline(line), options.config)
+    mrnav.update_or_raise(path, "the straight tube")
+    estimate = stages.navigability(path, 0, options, "Clinical")[0]["RequiredMaxGradient"]
+    mt.check(abs(estimate / LEVITATION - 1.0) < 0.01, f"{case}: the map's estimate is the levitation gradient "
+             f"({estimate:.2f} against {LEVITATION:.2f} mT/m)")
 
-# The draws' magnetisation scales: the same ensemble's first runs (common random numbers).
-proxy = pipeline.uncertainty_ensemble(path, 0, "Custom", options.config, ["Steady"], [0.1], options.uncertainty,
-                                      0.0, max_gradient=LEVITATION)
-scales = vtk_to_numpy(simple.servermanager.Fetch(proxy).GetColumnByName("MagnetizationScale"))
-simple.Delete(proxy)
-mt.check(len(scales) == options.runs and 0.95 <= scales.min() < 1.0, f"{options.runs} draws within +-5 % "
-         f"({scales.min():.4f}-{scales.max():.4f})")
-needed = LEVITATION / scales.min()
+    # The draws' magnetisation scales: the same ensemble's first runs (common random numbers).
+    proxy = pipeline.uncertainty_ensemble(path, 0, "Custom", options.config, ["Steady"], [0.1], options.uncertainty,
+                                          0.0, max_gradient=LEVITATION)
+    scales = vtk_to_numpy(simple.servermanager.Fetch(proxy).GetColumnByName("MagnetizationScale"))
+    simple.Delete(proxy)
+    mt.check(len(scales) == options.runs and 0.95 <= scales.min() < 1.0, f"{case}: {options.runs} draws within +-5 % "
+             f"({scales.min():.4f}-{scales.max():.4f})")
+    needed = LEVITATION / scales.min()
 
-scenario = stages.hardest_scenario(options)
-mt.check(scenario == ("Steady", 0.1), f"the hardest scenario of one flow and one Tp is that one ({scenario})")
-found = stages.confirm_requirement(path, 0, options, estimate, 443.0, scenario)
-runs, answer = found["runs"], found["required_max_gradient_mT_per_m"]
-tried = ", ".join(f"{r['max_gradient_mT_per_m']:.2f} ({r['clean']} clean)" for r in runs)
-print(f"levitation {LEVITATION:.2f} mT/m, weakest draw {scales.min():.4f}: all {options.runs} held from "
-      f"{needed:.2f} mT/m; the confirmation: {answer} mT/m after {tried}")
-mt.check(answer is not None and 0.99 * needed <= answer <= 1.02 * 1.01 * needed,
-         f"the confirmed requirement is the closed form's G_lev / min(m) within the bisection's 2 % "
-         f"({answer} against {needed:.2f} mT/m)")
-mt.check(runs[0]["max_gradient_mT_per_m"] == estimate and not runs[0]["meets_level"] and runs[1]["meets_level"],
-         "tried at the map's estimate first (too weak for the weaker draws), then at the ceiling")
-mt.check(all((r["clean_interval"][0] >= options.probability_level) == r["meets_level"] and r["runs"] == options.runs
-             and abs(r["clean_interval"][0] - wilson(r["clean"], r["runs"])[0]) < 1e-9 for r in runs),
-         "each limit is an ensemble of the study's runs, judged by its Wilson interval")
-held = [r["clean"] for r in runs if r["max_gradient_mT_per_m"] < 0.99 * needed]
-mt.check(held and all(c < options.runs for c in held), f"below the closed form some draw falls ({held})")
+    scenario = stages.hardest_scenario(options)
+    mt.check(scenario == ("Steady", 0.1), f"the hardest scenario of one flow and one Tp is that one ({scenario})")
+    found = stages.confirm_requirement(path, 0, options, estimate, 443.0, scenario)
+    runs, answer = found["runs"], found["required_max_gradient_mT_per_m"]
+    print(f"| {seed} | {sphere} | {gravity} | {scales.min():.4f} | {needed:.2f} | {answer or 0:.2f} | "
+          f"{(answer or 0) / needed:.4f} |")
+    mt.check(answer is not None and 0.99 * needed <= answer <= 1.02 * 1.01 * needed,
+             f"{case}: the confirmed requirement is the closed form's G_lev / min(m) within the bisection's 2 % "
+             f"({answer} against {needed:.2f} mT/m)")
+    mt.check(runs[0]["max_gradient_mT_per_m"] == estimate and not runs[0]["meets_level"] and runs[1]["meets_level"],
+             f"{case}: tried at the map's estimate first (too weak for the weaker draws), then at the ceiling")
+    mt.check(all((r["clean_interval"][0] >= options.probability_level) == r["meets_level"] and
+                 r["runs"] == options.runs and abs(r["clean_interval"][0] - wilson(r["clean"], r["runs"])[0]) < 1e-9
+                 for r in runs), f"{case}: each limit is an ensemble of the study's runs, judged by its Wilson interval")
+    held = [r["clean"] for r in runs if r["max_gradient_mT_per_m"] < 0.99 * needed]
+    mt.check(held and all(c < options.runs for c in held), f"{case}: below the closed form some draw falls ({held})")
 
-cut = stages.confirm_flow_fraction(path, 0, options, "Clinical", scenario)
-mt.check(cut["required_flow_fraction"] == 1.0 and len(cut["runs"]) == 1 and cut["runs"][0]["clean"] == options.runs,
-         f"at 40 mT/m, above every draw's levitation, no cut of the flow is needed ({cut})")
+    cut = stages.confirm_flow_fraction(path, 0, options, "Clinical", scenario)
+    mt.check(cut["required_flow_fraction"] == 1.0 and len(cut["runs"]) == 1 and
+             cut["runs"][0]["clean"] == options.runs,
+             f"{case}: at 40 mT/m, above every draw's levitation, no cut of the flow is needed ({cut})")
 mt.finish()
