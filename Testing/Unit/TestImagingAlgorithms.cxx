@@ -179,6 +179,36 @@ TEST(ImagingAlgorithms, FrontDescentAndCentringAlongACylinder)
 // beyond the wall. From a source at one end: the far end and the branch's tip (the farthest in
 // arrival time first, whichever it is), the bulge passed over; a longer minimum length or a wider
 // minimum radius keeps none.
+// A vessel the image cuts lengthwise, its axis half a millimetre outside the y = 0 face: the
+// distance map climbs towards the face, and the centred line stays on the image's voxels.
+TEST(ImagingAlgorithms, ACentredLineStaysInsideTheImage)
+{
+  auto label = Grid<MaskImage>();
+  for (itk::ImageRegionIteratorWithIndex<MaskImage> it(label, label->GetLargestPossibleRegion());
+       !it.IsAtEnd(); ++it)
+  {
+    MaskImage::PointType p;
+    label->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+    it.Set(std::hypot(p[1] + 0.5, p[2] - 6.0) < Radius && p[0] > 1.0 && p[0] < 28.0);
+  }
+  auto map = DistanceMap(label);
+  const FloatImage* distance = map->GetOutput();
+  const double start[3] = { 3.0, 0.0, 6.0 }, end[3] = { 26.0, 0.0, 6.0 };
+  const auto time = mrnav::March(Speed(distance), mrnav::Snap(distance, start, "source point"));
+  const auto centred =
+    mrnav::Centre(distance, mrnav::Descend(time, mrnav::Snap(distance, end, "target point")));
+  ASSERT_GT(centred.size(), 40u);
+  const auto size = label->GetLargestPossibleRegion().GetSize();
+  for (const auto& p : centred)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_GE(p[c], 0.0) << c;
+      EXPECT_LE(p[c], (size[c] - 1) * Spacing) << c;
+    }
+  }
+}
+
 TEST(ImagingAlgorithms, EveryOutletOfATreeAndNoBulge)
 {
   auto label = MaskImage::New();

@@ -329,6 +329,7 @@ std::vector<std::array<double, 3>> Centre(const FloatImage* distance, const std:
   const auto& spacing = distance->GetSpacing();
   const double voxel = std::min({ spacing[0], spacing[1], spacing[2] });
   const auto n = path.size();
+  const auto size = distance->GetLargestPossibleRegion().GetSize();
   std::vector<std::array<double, 3>> centred(n);
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -380,6 +381,8 @@ std::vector<std::array<double, 3>> Centre(const FloatImage* distance, const std:
       {
         // a quarter of a voxel per step at the wall's unit slope, less near the ridge
         next[c] += 0.25 * voxel * (gradient[c] - along * tangent[c]) / spacing[c];
+        // a vessel cut by the image's edge: its axis ends on the last voxels, not beyond them
+        next[c] = std::clamp(next[c], 0.0, static_cast<double>(size[c] - 1));
         moved += (next[c] - start[c]) * (next[c] - start[c]) * spacing[c] * spacing[c];
       }
       const double there = interpolate->EvaluateAtContinuousIndex(next);
