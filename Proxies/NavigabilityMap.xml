@@ -13,7 +13,9 @@
         RequiredGradient (vector, mT/m), PointRequiredMaxGradient (the per-axis limit at which
         the point becomes navigable, to 5 %), Navigable
         and GradientMargin against MaxGradient, CorridorRadius and MaxSphereRadius (mm). Field
-        data: Navigable, CanLevitate, WorstMargin, WorstAbscissa, NonNavigableLength; the
+        data: Navigable, CanLevitate, WorstMargin, WorstAbscissa, NonNavigableLength (mm) and
+        SweptLength (the part of it where the flow sweeps the sphere on however hard the
+        scanner brakes); the
         scanner's MaxGradient and MaxSlewRate after its Scanner Profile; and what it would take:
         RequiredMaxGradient (mT/m per axis), LargestSphereRadius (mm) and RequiredFlowFraction
         (the share of the flow an occlusion upstream must leave for the path to be navigable at

@@ -24,7 +24,8 @@ namespace
 // Per point of the path: what eq (3) plans, what the flow does, the gradient each part of the
 // task needs, the margin and whether the point is navigable.
 void WritePointArrays(vtkPolyData* output, const std::vector<mrnav::NavigabilityPoint>& map,
-  const mrnav::NavigabilityRequirements& needs, double& worst, double& worstAt, double& blocked)
+  const mrnav::NavigabilityRequirements& needs, double& worst, double& worstAt, double& blocked,
+  double& swept)
 {
   using Point = mrnav::NavigabilityPoint;
   const std::pair<const char*, std::function<double(const Point&)>> scalars[] = {
@@ -70,7 +71,7 @@ void WritePointArrays(vtkPolyData* output, const std::vector<mrnav::Navigability
   navigable->SetNumberOfTuples(n);
   worst = map.front().Margin;
   worstAt = map.front().Abscissa;
-  blocked = 0.0;
+  blocked = swept = 0.0;
   for (vtkIdType i = 0; i < n; ++i)
   {
     const mrnav::Vector3 g = map[i].RequiredGradient * 1e3;
@@ -85,6 +86,10 @@ void WritePointArrays(vtkPolyData* output, const std::vector<mrnav::Navigability
     {
       blocked += map[i].Abscissa - map[i - 1].Abscissa;
     }
+    if (i > 0 && (map[i].Swept || map[i - 1].Swept))
+    {
+      swept += map[i].Abscissa - map[i - 1].Abscissa;
+    }
   }
   pd->AddArray(required);
   pd->AddArray(navigable);
@@ -93,7 +98,7 @@ void WritePointArrays(vtkPolyData* output, const std::vector<mrnav::Navigability
 // The path's verdict and the scanner's and the task's requirements as field data.
 void WriteVerdict(vtkPolyData* output, const std::vector<mrnav::NavigabilityPoint>& map,
   const mrnav::NavigabilityRequirements& needs, const mrnav::NavigationOptions& o, double worst,
-  double worstAt, double blocked)
+  double worstAt, double blocked, double swept)
 {
   vtkFieldData* fd = output->GetFieldData();
   auto add = [fd](const char* name, double value) { mrnav::AddFieldValue(fd, name, value); };
@@ -105,6 +110,7 @@ void WriteVerdict(vtkPolyData* output, const std::vector<mrnav::NavigabilityPoin
   add("WorstMargin", worst * 1e3);
   add("WorstAbscissa", worstAt * 1e3);
   add("NonNavigableLength", blocked * 1e3);
+  add("SweptLength", swept * 1e3); // of which the flow sweeps the sphere on, however hard it brakes
   add("MaxGradient", o.MaxGradient.maxCoeff() * 1e3); // the scanner's, after its profile
   add("MaxSlewRate", o.MaxSlewRate);
   add("RequiredMaxGradient", needs.RequiredMaxGradient * 1e3);
@@ -152,8 +158,8 @@ int vtkMRNavNavigabilityMap::RequestData(
     return 1;
   }
 
-  double worst = 0.0, worstAt = 0.0, blocked = 0.0;
-  WritePointArrays(output, map, needs, worst, worstAt, blocked);
-  WriteVerdict(output, map, needs, o, worst, worstAt, blocked);
+  double worst = 0.0, worstAt = 0.0, blocked = 0.0, swept = 0.0;
+  WritePointArrays(output, map, needs, worst, worstAt, blocked, swept);
+  WriteVerdict(output, map, needs, o, worst, worstAt, blocked, swept);
   return 1;
 }

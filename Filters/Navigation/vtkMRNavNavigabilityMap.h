@@ -9,7 +9,7 @@
  * three together (RequiredGradient, vector), PointRequiredMaxGradient (the per-axis limit at
  * which the point is navigable), Navigable and GradientMargin (mT/m) against MaxGradient,
  * CorridorRadius and MaxSphereRadius (mm). Field data: Navigable (every point), CanLevitate,
- * WorstMargin (mT/m), WorstAbscissa and NonNavigableLength (mm), MaxGradient and MaxSlewRate
+ * WorstMargin (mT/m), WorstAbscissa, NonNavigableLength and SweptLength (mm), MaxGradient and MaxSlewRate
  * after the Scanner Profile, and the requirements RequiredMaxGradient, LargestSphereRadius and
  * RequiredFlowFraction.
  * The numbers come from mrnav::AssessNavigability.

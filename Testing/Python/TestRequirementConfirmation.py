@@ -7,8 +7,8 @@ gradient G reaches (rho_s - rho) g / (M m) for its draw's magnetisation scale m 
 bisection from the map's estimate (G_lev itself) must land within its 2 % above that, give or take
 the simulator's 1 % at the threshold (Requirements.TheLevitationClosedForm...). The flow-cut
 confirmation on the clinical scanner, whose 40 mT/m hold every draw, finds the full flow enough at
-once; each setting tried is an ensemble judged by its own interval. Over a small family: four
-ensemble seeds, spheres of 0.3-0.5 mm, gravity along either axis across the path."""
+once; each setting tried is an ensemble judged by its own interval. Over a small family: six
+ensemble seeds, spheres of 0.2-0.5 mm, gravity along either axis across the path."""
 import os
 import tempfile
 
@@ -43,11 +43,10 @@ writer.SetFileName(line)
 writer.SetInputData(data)
 writer.Write()
 
-# A family: other draws (ensemble seeds), spheres of 0.3-0.5 mm (the drag changes, the levitation
-# gradient does not) and gravity across the path along either axis. Below 0.3 mm the premise fails:
-# for 0.25 and 0.2 mm the map asks 1.45 and 2.1 times the levitation gradient in the study's
-# settings, and the simulator confirms it at once (docs/results.md).
-CASES = [(1, 0.3, "0,-9.81,0"), (2, 0.4, "0,0,-9.81"), (3, 0.5, "0,-9.81,0"), (4, 0.35, "0,0,9.81")]
+# A family: other draws (ensemble seeds), spheres of 0.2-0.5 mm (the drag changes, the levitation
+# gradient does not) and gravity across the path along either axis.
+CASES = [(1, 0.3, "0,-9.81,0"), (2, 0.4, "0,0,-9.81"), (3, 0.5, "0,-9.81,0"), (4, 0.35, "0,0,9.81"),
+         (5, 0.2, "0,-9.81,0"), (6, 0.25, "0,0,-9.81")]
 print("| ensemble seed | sphere (mm) | gravity | weakest draw | closed form (mT/m) | confirmed (mT/m) | ratio |")
 print("|---|---|---|---|---|---|---|")
 for seed, sphere, gravity in CASES:
@@ -59,7 +58,7 @@ for seed, sphere, gravity in CASES:
     options.voxel_mm = 0.0
     path = pipeline.resample(pipeline.read_centerline(line), options.config)
     mrnav.update_or_raise(path, "the straight tube")
-    estimate = stages.navigability(path, 0, options, "Clinical")[0]["RequiredMaxGradient"]
+    estimate = stages.navigability(path, 0, options, "Clinical", "Steady")[0]["RequiredMaxGradient"]
     mt.check(abs(estimate / LEVITATION - 1.0) < 0.01, f"{case}: the map's estimate is the levitation gradient "
              f"({estimate:.2f} against {LEVITATION:.2f} mT/m)")
 

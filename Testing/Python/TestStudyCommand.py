@@ -94,33 +94,36 @@ mt.check(sorted(a["line"] for a in atlas) == [0, 1] and needs == sorted(needs) a
          f"the atlas: each outlet once, sorted by what it takes, with six predictions ({atlas})")
 print("atlas: " + "; ".join(f"line {a['line']} {a['required_max_gradient_mT_per_m']:.0f} mT/m, least p "
                               f"{a['least_clean_arrival_probability']}" for a in atlas))
-# At 1 ml/s the phantom's narrow branches need more than 40 mT/m to hold the sphere back.
+# At the peak of 1 ml/s in the Normal flow the phantom's narrow branches need more than 40 mT/m to hold
+# the sphere back: the flow sweeps it on.
 clinical = verdict["profiles"]["Clinical"]
-mt.check(not clinical["navigable"] and "need more than the maximum gradient" in clinical["reasons"][0],
+mt.check(not clinical["navigable"] and ("need more than the maximum gradient" in clinical["reasons"][0] or
+                                        "swept on by the flow" in clinical["reasons"][0]),
          f"the phantom is not navigable on a clinical scanner, and says why ({clinical['reasons'][:1]})")
 mt.check("it would take" in clinical["reasons"][0], "the reason says what it would take")
-# The phantom's verdict, asserted: navigable and safe on no profile, exit 1. On the insert the map
-# finds both lines navigable (about 190 and 245 of its 443 mT/m), and runs touch the wall in a
-# systole (the verdict issue's case): every reason is a scenario's clean-arrival probability, none the map's.
+# The phantom's verdict, asserted: navigable and safe on no profile, exit 1. On the insert the map, at
+# the peak of the Normal flow (the hardest asked for), asks more than its 443 mT/m on both lines (about
+# 620 and 685), and the simulator agrees: runs touch the wall in every scenario.
 insert = verdict["profiles"]["HighGradientInsert"]
 mt.check(verdict["navigable_and_safe_on"] == [] and run.returncode == 1 and
-         all(line["navigability"]["HighGradientInsert"]["Navigable"] for line in result["lines"]) and
-         insert["reasons"] and all(" Tp " in r for r in insert["reasons"]),
-         f"the phantom's verdict: navigable and safe on no profile, exit 1; on the insert for its runs alone "
-         f"({insert['reasons']})")
+         not any(line["navigability"]["HighGradientInsert"]["Navigable"] for line in result["lines"]) and
+         any(r.startswith(f"line {i}: ") for r in insert["reasons"] for i in (0, 1)) and
+         any(" Tp " in r for r in insert["reasons"]),
+         f"the phantom's verdict: navigable and safe on no profile, exit 1; on the insert the map and the runs "
+         f"agree ({insert['reasons']})")
 print(f"phantom verdict: navigable and safe on {verdict['navigable_and_safe_on']}; {clinical['reasons'][0]}")
-# ... and what it would take: a gradient beyond 40 mT/m but within the insert's 443, a sphere that
-# fits, a flow fraction; the map's estimate checked by simulation.
+# ... and what it would take: a gradient beyond the insert's 443 mT/m, a sphere that fits, a flow
+# fraction; the map's estimate checked by simulation at the insert's limit.
 for line in result["lines"]:
     needs, maps = line["requirements"], line["navigability"]
-    mt.check(40 < needs["RequiredMaxGradient"] < 443 and 0 < needs["LargestSphereRadius"] <= line["min_radius_mm"] and
-             0 <= needs["RequiredFlowFraction"]["Clinical"] < 1 and maps["HighGradientInsert"]["Navigable"] and
+    mt.check(needs["RequiredMaxGradient"] > 443 and 0 < needs["LargestSphereRadius"] <= line["min_radius_mm"] and
+             0 <= needs["RequiredFlowFraction"]["Clinical"] < 1 and not maps["HighGradientInsert"]["Navigable"] and
              maps["Clinical"]["MaxGradient"] == 40 and maps["HighGradientInsert"]["MaxGradient"] == 443,
              f"what it would take is in study.json ({needs})")
     confirmation = needs["confirmation"]
     runs = confirmation["runs"]
-    mt.check(runs and runs[0]["max_gradient_mT_per_m"] == needs["RequiredMaxGradient"],
-             "the simulator is tried at the map's estimate first")
+    mt.check(runs and runs[0]["max_gradient_mT_per_m"] == min(needs["RequiredMaxGradient"], 443),
+             "the simulator is tried at the map's estimate first, or at the strongest limit where the map asks more")
     # At the probability level: each limit's ensemble meets it when its interval's lower bound does.
     level = confirmation["probability_level"]
     mt.check(level == result["inputs"]["probability_level"] and
@@ -208,16 +211,24 @@ for scale in ("0.99", "1.01"):
     print(f"--flow-scale {scale}: " + "; ".join(f"{p} {a['navigable']} (lines {a['lines_navigable']})"
                                                   for p, a in scaled_study["verdict"]["profiles"].items()))
 
-# The seed's vessel without gravity: navigable and safe, exit 0.
+# The seed's vessel without gravity, in every flow: navigable and safe, exit 0. At the Normal flow's
+# peak the map asks more than the clinical 40 mT/m (about 63: the flow sweeps the sphere on there),
+# but the simulator's hardest scenario is clean at the level with far less, and the verdict says so.
 seed_output = os.path.join(work, "seed")
-run = study("--centerline", mrnav.sample_path("seed-path.vtp"), "--gravity=0,0,0", "--flows", "Steady",
-            "--output", seed_output)
+run = study("--centerline", mrnav.sample_path("seed-path.vtp"), "--gravity=0,0,0", "--output", seed_output)
 with open(os.path.join(seed_output, "study.json")) as stream:
-    seed_verdict = json.load(stream)["verdict"]
+    seed_study = json.load(stream)
+seed_verdict, seed_line = seed_study["verdict"], seed_study["lines"][0]
+mt.check_verdict(seed_study, run.returncode)
 mt.check(run.returncode == 0 and seed_verdict["navigable_and_safe_on"] == ["Clinical", "HighGradientInsert"] and
-         not seed_verdict["reasons"],
+         not any(a["reasons"] for a in seed_verdict["profiles"].values()),
          f"the seed vessel without gravity is navigable and safe on both scanners, exit 0 (got {run.returncode}, "
          f"{seed_verdict})")
+found = seed_line["requirements"]["confirmation"]["required_max_gradient_mT_per_m"]
+mt.check(not seed_line["navigability"]["Clinical"]["Navigable"] and found is not None and found <= 40 and
+         any(n.startswith("line 0: the map asks") for n in seed_verdict["profiles"]["Clinical"]["notes"]),
+         f"where the map is the more cautious, the simulator's confirmation decides and the notes say so "
+         f"({found}, {seed_verdict['profiles']['Clinical']['notes']})")
 
 # The output folder: an earlier study gets a numbered folder beside it, --force replaces it, and a
 # user's file survives every way of naming the output (the rule itself: TestStudyOutput.py).

@@ -145,16 +145,17 @@ def branch_geometry(path, radius_name):
     return result
 
 
-def navigability(path, index, options, profile):
-    """The Navigability Map of a line on a scanner profile: its field data, whether the sphere fits,
-    and the required per-axis gradient along the line (for the figure)."""
+def navigability(path, index, options, profile, flow):
+    """The Navigability Map of a line on a scanner profile under the waveform preset `flow` (the
+    hardest scenario's): its field data, whether the sphere fits, and the required per-axis
+    gradient along the line (for the figure)."""
     from paraview import simple
     from mrnav.figures import _field
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    proxy = pipeline.navigability(path, index, profile, options.config, name=f"Navigability{index}-{profile}")
+    proxy = pipeline.navigability(path, flow, index, profile, options.config, name=f"Navigability{index}-{profile}")
     data = update(proxy, f"the navigability map of line {index}")
     result = {name: _field(data, name) for name in ("Navigable", "CanLevitate", "WorstMargin", "WorstAbscissa",
-                                                    "NonNavigableLength", "MaxGradient", "MaxSlewRate",
+                                                    "NonNavigableLength", "SweptLength", "MaxGradient", "MaxSlewRate",
                                                     "RequiredMaxGradient", "LargestSphereRadius",
                                                     "RequiredFlowFraction")}
     fits = data.GetPointData().GetArray("CorridorRadius")
@@ -162,7 +163,9 @@ def navigability(path, index, options, profile):
     along = {name: vtk_to_numpy(data.GetPointData().GetArray(name)).tolist()
              for name in ("Abscissa", "PointRequiredMaxGradient")}
     if profile != options.scanner_profiles[0]:
+        waveform = proxy.Flow
         simple.Delete(proxy)  # the first profile's maps stay, for the state's atlas view
+        simple.Delete(waveform)
     return result, along
 
 
@@ -216,25 +219,38 @@ def _bisect_log(meets, failing, passing, ratio):
     return passing
 
 
+# mT/m: below this no search for a smaller limit goes on (a tenth of the levitation gradient of
+# a permendur sphere in blood).
+WEAKEST_LIMIT = 3.5
+
+
 def confirm_requirement(path, index, options, estimate, ceiling, scenario):
     """The smallest per-axis gradient limit at which the simulator, in the hardest `scenario`, brings
     the sphere to the target without touching the wall at the study's probability level: the
     clean-arrival interval's lower bound of options.runs runs over the procedure's uncertainty
-    (the same draws at every limit) at least options.probability_level. From the map's estimate
-    up to `ceiling` (the strongest profile), by bisection on a log scale to 2 %. None when even
-    the ceiling falls short."""
+    (the same draws at every limit) at least options.probability_level. Tried first at the map's
+    estimate (at `ceiling`, the strongest profile's limit, where the map asks more or nothing
+    suffices for it); from a limit that meets the level, halved while the half does too (the map's
+    force balance can ask more than the simulator needs), else from the estimate up to the
+    ceiling; then bisected on a log scale to 2 %. None when even the ceiling falls short."""
     runs = []
     test = _level_test(path, index, options, scenario, "Custom", runs)
 
     def meets(limit):
         return test({"max_gradient_mT_per_m": limit}, options.config, limit)
 
-    found = None
-    if math.isfinite(estimate) and estimate <= ceiling:
-        if meets(estimate):
-            found = estimate
-        elif meets(ceiling):
-            found = _bisect_log(meets, estimate, ceiling, 1.02)
+    first = estimate if math.isfinite(estimate) and estimate <= ceiling else ceiling
+    if meets(first):
+        passing = first
+        while passing / 2 >= WEAKEST_LIMIT and meets(passing / 2):
+            passing /= 2
+        return _requirement(scenario, options, runs,
+                            _bisect_log(meets, passing / 2, passing, 1.02) if passing / 2 >= WEAKEST_LIMIT else passing)
+    found = _bisect_log(meets, first, ceiling, 1.02) if first < ceiling and meets(ceiling) else None
+    return _requirement(scenario, options, runs, found)
+
+
+def _requirement(scenario, options, runs, found):
     return {"flow": scenario[0], "tracking_period_s": scenario[1], "probability_level": options.probability_level,
             "required_max_gradient_mT_per_m": found, "runs": runs}
 

@@ -82,16 +82,18 @@ def run(options, folder):
 
     branches = branch_geometry(path, radius_name)
 
-    progress(6, steps, f"mapping navigability (corridor, required gradient) along every line on {', '.join(profiles)}")
+    hardest = hardest_scenario(options)
+    progress(6, steps, f"mapping navigability (corridor, required gradient) along every line on {', '.join(profiles)}, "
+                       f"at the peak of the {hardest[0]} flow")
     for index, line in enumerate(lines):
         line["navigability"], line["along"] = {}, {}
         for profile in profiles:
-            line["navigability"][profile], line["along"][profile] = navigability(path, index, options, profile)
+            line["navigability"][profile], line["along"][profile] = navigability(path, index, options, profile,
+                                                                                 hardest[0])
 
     ceiling = max(line["navigability"][p]["MaxGradient"] for line in lines for p in profiles)
     progress(7, steps, f"confirming what it would take by simulation (up to {ceiling:.0f} mT/m, {options.runs} runs "
                        f"a limit, clean with probability at least {options.probability_level:g})")
-    hardest = hardest_scenario(options)
     for index, line in enumerate(lines):
         nav = line["navigability"][profiles[0]]
         line["requirements"] = {"RequiredMaxGradient": nav["RequiredMaxGradient"],

@@ -11,7 +11,8 @@ wall) comes with its Wilson 95 % interval; a scenario whose interval straddles i
 on, its draws doubled, until it is decided or has `most_runs`. A line is navigable on a profile
 when the interval's lower bound is at least the probability level in every one of its scenarios,
 not navigable when an upper bound is below one half (or the Navigability Map says it cannot be
-done), and "uncertain" in between, with what it would take to decide.
+done, and the simulator's confirmation does not find the profile's limit enough), and "uncertain"
+in between, with what it would take to decide.
 """
 import math
 
@@ -102,21 +103,37 @@ def _where(s):
     return f"line {s['Line']}, {s['Flow']} flow, Tp {s['TrackingPeriod']:g} s"
 
 
-def _map_reasons(index, nav):
-    """What the Navigability Map rules out, whatever the simulations say."""
+def _map_reasons(index, line, profile):
+    """What the Navigability Map rules out on `profile`, whatever the simulations say: the sphere
+    that does not fit, the weight the gradients cannot hold, and the gradient it lacks unless the
+    simulator's confirmation arrives cleanly within the profile's limit (the map's force balance at
+    the flow's peak can ask more than the simulator needs: then a note says so). (reasons, notes)"""
+    nav = line["navigability"][profile]
     reasons = []
     if not nav["Fits"]:
         reasons.append(f"line {index}: the sphere does not fit through the corridor everywhere")
+    found = line.get("requirements", {}).get("confirmation", {}).get("required_max_gradient_mT_per_m")
     if not nav["CanLevitate"]:
         reasons.append(f"line {index}: the gradients cannot hold the sphere against gravity")
+    elif not nav["Navigable"] and found is not None and found <= nav["MaxGradient"]:
+        return reasons, [f"line {index}: the map asks {nav['RequiredMaxGradient']:.0f} mT/m per axis, more than "
+                         f"{nav['MaxGradient']:.0f}, but the simulator's hardest scenario is clean at the probability "
+                         f"level with {found:.0f} mT/m: the map's force balance at the flow's peak is the more "
+                         "cautious here, and the scenarios decide"]
     elif not nav["Navigable"]:
         fraction = nav["RequiredFlowFraction"]
         flow = (f"or the flow cut to {100 * fraction:.0f} % upstream" if fraction > 0 else
                 "and no cut of the flow suffices")
-        reasons.append(f"line {index}: {nav['NonNavigableLength']:.1f} mm need more than the maximum "
-                       f"gradient (worst margin {nav['WorstMargin']:.1f} mT/m at {nav['WorstAbscissa']:.1f} mm); "
-                       f"it would take {nav['RequiredMaxGradient']:.0f} mT/m per axis, {flow}")
-    return reasons
+        swept = nav["SweptLength"]
+        where = []
+        if nav["NonNavigableLength"] > swept:
+            where.append(f"{nav['NonNavigableLength'] - swept:.1f} mm need more than the maximum gradient (worst "
+                         f"margin {nav['WorstMargin']:.1f} mT/m at {nav['WorstAbscissa']:.1f} mm)")
+        if swept > 0:
+            where.append(f"{swept:.1f} mm are swept on by the flow however hard the scanner brakes")
+        reasons.append(f"line {index}: {' and '.join(where)}; it would take {nav['RequiredMaxGradient']:.0f} mT/m "
+                       f"per axis, {flow}")
+    return reasons, []
 
 
 def _what_gradient_does(line):
@@ -166,9 +183,10 @@ def verdict(lines, scenarios, safety_mode, profile, level, screened=()):
     unnavigable, unsafe, undecided, notes, per_line = [], [], [], [], []
     mode = "FirstLevel" if safety_mode == "FirstLevel" else "Normal"
     for index, line in enumerate(lines):
-        hard = _map_reasons(index, line["navigability"][profile])
+        hard, told_by_map = _map_reasons(index, line, profile)
         answers = [False] if hard else []
         unnavigable += hard
+        notes += told_by_map
         for s in (s for s in scenarios if s["ScannerProfile"] == profile and s["Line"] == index):
             p, (low, high), runs = s["clean_probability"], s["clean_interval"], s["runs"]
             told = (f"{_where(s)}: clean in {s['clean']} of {runs} runs over the procedure's uncertainty "

@@ -129,6 +129,8 @@ double PresetPeriod(FlowPreset preset, double heartRate, double duration)
 PeriodicFlow::PeriodicFlow(double constantFlowRate)
   : Time{ 0.0, 1.0 }
   , Flow{ constantFlowRate, constantFlowRate }
+  , Largest(constantFlowRate)
+  , Smallest(constantFlowRate)
   , Constant(true)
 {
   if (!(constantFlowRate >= 0.0) || !std::isfinite(constantFlowRate))
@@ -166,6 +168,9 @@ PeriodicFlow::PeriodicFlow(const FlowWaveform& waveform, double period)
   }
   const double span = this->Time.back() - this->Time.front();
   this->CyclePeriod = period > 0.0 && period <= span ? period : span;
+  const auto [smallest, largest] = std::minmax_element(this->Flow.begin(), this->Flow.end());
+  this->Smallest = *smallest;
+  this->Largest = *largest;
 }
 
 double PeriodicFlow::At(double t) const
@@ -199,12 +204,12 @@ double PeriodicFlow::Mean() const
 
 double PeriodicFlow::Peak() const
 {
-  return *std::max_element(this->Flow.begin(), this->Flow.end());
+  return this->Largest;
 }
 
 bool PeriodicFlow::Steady() const
 {
-  return this->Constant || this->Peak() == *std::min_element(this->Flow.begin(), this->Flow.end());
+  return this->Constant || this->Largest == this->Smallest;
 }
 
 double PeriodicFlow::TimeAfterPeak(double phaseAfterPeak) const
@@ -234,6 +239,8 @@ PeriodicFlow PeriodicFlow::Scaled(double factor) const
   {
     q *= factor;
   }
+  scaled.Largest *= factor;
+  scaled.Smallest *= factor;
   return scaled;
 }
 

@@ -66,7 +66,8 @@ public:
 private:
   std::vector<double> Time, Flow;
   double CyclePeriod = 1.0;
-  bool Constant = false; ///< steady flow: At() skips the table
+  double Largest = 0.0, Smallest = 0.0; ///< of the samples: the planners ask for the peak per point
+  bool Constant = false;                ///< steady flow: At() skips the table
 };
 
 } // namespace mrnav

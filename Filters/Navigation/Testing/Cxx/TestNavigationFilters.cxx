@@ -192,6 +192,14 @@ void TestNavigabilityMap()
   MRNavCheck(Field(map->GetOutput()->GetFieldData(), "CanLevitate") == 1.0, "40 mT/m can levitate");
   MRNavCheck(
     Field(map->GetOutput()->GetFieldData(), "Navigable") == 1.0, "and navigate 1 ml/s in a 3 mm vessel");
+  MRNavCheck(Field(map->GetOutput()->GetFieldData(), "SweptLength") == 0.0, "nowhere swept on by the flow");
+  // 20 ml/s: faster than 40 mT/m can brake once the weight is held, all along the vessel.
+  map->SetMeanFlowRate(20.0);
+  map->Update();
+  vtkFieldData* fast = map->GetOutput()->GetFieldData();
+  MRNavCheck(Field(fast, "Navigable") == 0.0 && Field(fast, "SweptLength") > 0.0 &&
+      std::abs(Field(fast, "SweptLength") - Field(fast, "NonNavigableLength")) < 1e-9,
+    "at 20 ml/s the flow sweeps the sphere on wherever it is not navigable");
 }
 void TestVirtualFixtureTube()
 {
