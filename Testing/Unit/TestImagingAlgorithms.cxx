@@ -53,8 +53,9 @@ FloatImage::Pointer Angiogram()
   return image;
 }
 
-// Voxels within `radius` of the axis, between x = 1 and 28 mm.
-MaskImage::Pointer Label(double radius)
+// The voxels whose centre (mm) `inside` holds.
+template <class Inside>
+MaskImage::Pointer LabelWhere(const Inside& inside)
 {
   auto label = Grid<MaskImage>();
   for (itk::ImageRegionIteratorWithIndex<MaskImage> it(label, label->GetLargestPossibleRegion());
@@ -62,9 +63,16 @@ MaskImage::Pointer Label(double radius)
   {
     MaskImage::PointType p;
     label->TransformIndexToPhysicalPoint(it.GetIndex(), p);
-    it.Set(AxisDistance(p) < radius && p[0] > 1.0 && p[0] < 28.0);
+    it.Set(inside(p));
   }
   return label;
+}
+
+// Voxels within `radius` of the axis, between x = 1 and 28 mm.
+MaskImage::Pointer Label(double radius)
+{
+  return LabelWhere([radius](const MaskImage::PointType& p)
+    { return AxisDistance(p) < radius && p[0] > 1.0 && p[0] < 28.0; });
 }
 
 using DistanceFilter = itk::DanielssonDistanceMapImageFilter<MaskImage, FloatImage>;
@@ -174,23 +182,12 @@ TEST(ImagingAlgorithms, FrontDescentAndCentringAlongACylinder)
   EXPECT_GT(distance->GetPixel(across.back()), Spacing * 1.01f);
 }
 
-// The tree's outlets: the cylinder along x (radius 2 mm, x 1-28 mm) with a branch of radius 1 mm
-// up y from its middle to y = 16 mm (8 mm beyond the wall) and a bulge of 0.75 mm down y, 1.5 mm
-// beyond the wall. From a source at one end: the far end and the branch's tip (the farthest in
-// arrival time first, whichever it is), the bulge passed over; a longer minimum length or a wider
-// minimum radius keeps none.
 // A vessel the image cuts lengthwise, its axis half a millimetre outside the y = 0 face: the
 // distance map climbs towards the face, and the centred line stays on the image's voxels.
 TEST(ImagingAlgorithms, ACentredLineStaysInsideTheImage)
 {
-  auto label = Grid<MaskImage>();
-  for (itk::ImageRegionIteratorWithIndex<MaskImage> it(label, label->GetLargestPossibleRegion());
-       !it.IsAtEnd(); ++it)
-  {
-    MaskImage::PointType p;
-    label->TransformIndexToPhysicalPoint(it.GetIndex(), p);
-    it.Set(std::hypot(p[1] + 0.5, p[2] - 6.0) < Radius && p[0] > 1.0 && p[0] < 28.0);
-  }
+  auto label = LabelWhere([](const MaskImage::PointType& p)
+    { return std::hypot(p[1] + 0.5, p[2] - 6.0) < Radius && p[0] > 1.0 && p[0] < 28.0; });
   auto map = DistanceMap(label);
   const FloatImage* distance = map->GetOutput();
   const double start[3] = { 3.0, 0.0, 6.0 }, end[3] = { 26.0, 0.0, 6.0 };
@@ -209,6 +206,11 @@ TEST(ImagingAlgorithms, ACentredLineStaysInsideTheImage)
   }
 }
 
+// The tree's outlets: the cylinder along x (radius 2 mm, x 1-28 mm) with a branch of radius 1 mm
+// up y from its middle to y = 16 mm (8 mm beyond the wall) and a bulge of 0.75 mm down y, 1.5 mm
+// beyond the wall. From a source at one end: the far end and the branch's tip (the farthest in
+// arrival time first, whichever it is), the bulge passed over; a longer minimum length or a wider
+// minimum radius keeps none.
 TEST(ImagingAlgorithms, EveryOutletOfATreeAndNoBulge)
 {
   auto label = MaskImage::New();
@@ -264,14 +266,8 @@ TEST(ImagingAlgorithms, EveryOutletOfATreeAndNoBulge)
 // branches off a line.
 TEST(ImagingAlgorithms, AStubbyVesselWithoutTargetsIsOneLine)
 {
-  auto label = Grid<MaskImage>();
-  for (itk::ImageRegionIteratorWithIndex<MaskImage> it(label, label->GetLargestPossibleRegion());
-       !it.IsAtEnd(); ++it)
-  {
-    MaskImage::PointType p;
-    label->TransformIndexToPhysicalPoint(it.GetIndex(), p);
-    it.Set(AxisDistance(p) < 4.0 && p[0] > 1.0 && p[0] < 11.0);
-  }
+  auto label = LabelWhere(
+    [](const MaskImage::PointType& p) { return AxisDistance(p) < 4.0 && p[0] > 1.0 && p[0] < 11.0; });
   auto map = DistanceMap(label);
   const FloatImage* distance = map->GetOutput();
   const double start[3] = { 1.5, 6.0, 6.0 };
