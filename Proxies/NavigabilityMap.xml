@@ -21,6 +21,13 @@
         (the share of the flow an occlusion upstream must leave for the path to be navigable at
         MaxGradient; 1 when none is needed, 0 when no cut suffices).
       </Documentation>
+      <DoubleVectorProperty name="TrackingPeriod" label="Tracking Period" command="SetTrackingPeriod" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>(s) Time between tracked positions, as the simulator's: the plan slows in a bend so that the sphere stays within half the corridor over one tracking delay (seed: 0.1 and 0.2 s).</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Tracking">
+        <Property name="TrackingPeriod"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="MRNav"/>
       </Hints>

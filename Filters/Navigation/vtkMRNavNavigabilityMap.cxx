@@ -19,6 +19,12 @@
 
 vtkStandardNewMacro(vtkMRNavNavigabilityMap);
 
+void vtkMRNavNavigabilityMap::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TrackingPeriod: " << this->TrackingPeriod << " s\n";
+}
+
 namespace
 {
 // Per point of the path: what eq (3) plans, what the flow does, the gradient each part of the
@@ -134,6 +140,7 @@ int vtkMRNavNavigabilityMap::RequestData(
   try
   {
     this->FillModelOptions(o);
+    o.TrackingPeriod = this->TrackingPeriod;
     const mrnav::NavigationPath path =
       mrnav::ReadNavigationPath(this, vtkPolyData::GetData(inputVector[0], 0), this->PathIndex);
     const mrnav::PeriodicFlow flow =

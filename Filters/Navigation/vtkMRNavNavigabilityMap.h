@@ -24,11 +24,19 @@ class MRNAVNAVIGATION_EXPORT vtkMRNavNavigabilityMap : public vtkMRNavSphereMode
 public:
   static vtkMRNavNavigabilityMap* New();
   vtkTypeMacro(vtkMRNavNavigabilityMap, vtkMRNavSphereModel);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// s between tracked positions: the plan's delay, over which the sphere must stay near the axis
+  /// in a bend (the simulator's TrackingPeriod).
+  vtkSetMacro(TrackingPeriod, double);
+  vtkGetMacro(TrackingPeriod, double);
 
 protected:
   vtkMRNavNavigabilityMap() = default;
   ~vtkMRNavNavigabilityMap() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double TrackingPeriod = 0.1;
 
 private:
   vtkMRNavNavigabilityMap(const vtkMRNavNavigabilityMap&) = delete;

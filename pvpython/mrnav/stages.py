@@ -145,14 +145,15 @@ def branch_geometry(path, radius_name):
     return result
 
 
-def navigability(path, index, options, profile, flow):
-    """The Navigability Map of a line on a scanner profile under the waveform preset `flow` (the
-    hardest scenario's): its field data, whether the sphere fits, and the required per-axis
+def navigability(path, index, options, profile, scenario):
+    """The Navigability Map of a line on a scanner profile in `scenario` (flow preset, Tp: the
+    hardest asked for): its field data, whether the sphere fits, and the required per-axis
     gradient along the line (for the figure)."""
     from paraview import simple
     from mrnav.figures import _field
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    proxy = pipeline.navigability(path, flow, index, profile, options.config, name=f"Navigability{index}-{profile}")
+    proxy = pipeline.navigability(path, *scenario, index, profile, options.config,
+                                  name=f"Navigability{index}-{profile}")
     data = update(proxy, f"the navigability map of line {index}")
     result = {name: _field(data, name) for name in ("Navigable", "CanLevitate", "WorstMargin", "WorstAbscissa",
                                                     "NonNavigableLength", "SweptLength", "MaxGradient", "MaxSlewRate",

@@ -84,12 +84,11 @@ def run(options, folder):
 
     hardest = hardest_scenario(options)
     progress(6, steps, f"mapping navigability (corridor, required gradient) along every line on {', '.join(profiles)}, "
-                       f"at the peak of the {hardest[0]} flow")
+                       f"at the peak of the {hardest[0]} flow, Tp {hardest[1]:g} s")
     for index, line in enumerate(lines):
         line["navigability"], line["along"] = {}, {}
         for profile in profiles:
-            line["navigability"][profile], line["along"][profile] = navigability(path, index, options, profile,
-                                                                                 hardest[0])
+            line["navigability"][profile], line["along"][profile] = navigability(path, index, options, profile, hardest)
 
     ceiling = max(line["navigability"][p]["MaxGradient"] for line in lines for p in profiles)
     progress(7, steps, f"confirming what it would take by simulation (up to {ceiling:.0f} mT/m, {options.runs} runs "
