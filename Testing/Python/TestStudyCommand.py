@@ -116,6 +116,9 @@ print(f"phantom verdict: navigable and safe on {verdict['navigable_and_safe_on']
 # fraction; the map's estimate checked by simulation at the insert's limit.
 for line in result["lines"]:
     needs, maps = line["requirements"], line["navigability"]
+    simulated = (needs["confirmation"]["flow"], needs["confirmation"]["tracking_period_s"])
+    mt.check(all((m["flow"], m["tracking_period_s"]) == simulated == ("Normal", 0.2) for m in maps.values()),
+             f"the map is taken in the scenario the confirmation simulates, the hardest ({simulated}, {maps})")
     mt.check(needs["RequiredMaxGradient"] > 443 and 0 < needs["LargestSphereRadius"] <= line["min_radius_mm"] and
              0 <= needs["RequiredFlowFraction"]["Clinical"] < 1 and not maps["HighGradientInsert"]["Navigable"] and
              maps["Clinical"]["MaxGradient"] == 40 and maps["HighGradientInsert"]["MaxGradient"] == 443,

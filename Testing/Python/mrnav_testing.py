@@ -217,7 +217,8 @@ def require_ranks(simple, ranks):
 def check_verdict(study, returncode):
     """A study.json's verdict against its own lines and scenarios, recounted here per scanner
     profile and line: not navigable when the map rules the line out (its gradient short only where
-    the simulator's confirmation does not arrive cleanly within the limit) or a scenario's clean-arrival
+    the simulator's confirmation does not arrive cleanly within the limit and not every scenario is
+    simulated clean at the level) or a scenario's clean-arrival
     interval lies below one half (with --screen: or a scenario is predicted not clean and not
     simulated), navigable when every scenario's lower bound reaches the probability level, else
     uncertain; one reason per line the map rules out, per scenario below one half and per run
@@ -237,12 +238,16 @@ def check_verdict(study, returncode):
         per_line = []
         for index, line in enumerate(lines):
             m = line["navigability"][profile]
-            # the gradient the map finds short does not rule the line out where the simulator's
-            # confirmation arrives cleanly within the profile's limit
-            found = line.get("requirements", {}).get("confirmation", {}).get("required_max_gradient_mT_per_m")
-            overruled = m["CanLevitate"] and found is not None and found <= m["MaxGradient"]
-            ruled_out = (not m["Fits"]) + (not m["CanLevitate"] or (not m["Navigable"] and not overruled))
             mine = [r for r in runs if r["Line"] == index]
+            # the gradient the map finds short does not rule the line out where the simulator's
+            # confirmation arrives cleanly within the profile's limit, or every scenario was
+            # simulated clean at the level
+            found = line.get("requirements", {}).get("confirmation", {}).get("required_max_gradient_mT_per_m")
+            unsimulated = any(r["ScannerProfile"] == profile and r["Line"] == index and not r["Simulated"]
+                              for r in screened)
+            all_clean = bool(mine) and not unsimulated and all(r["clean_interval"][0] >= level for r in mine)
+            overruled = m["CanLevitate"] and ((found is not None and found <= m["MaxGradient"]) or all_clean)
+            ruled_out = (not m["Fits"]) + (not m["CanLevitate"] or (not m["Navigable"] and not overruled))
             below = sum(r["clean_interval"][1] < 0.5 for r in mine)
             predicted = sum(1 for r in screened if r["ScannerProfile"] == profile and r["Line"] == index and
                             not r["Simulated"] and r["Screen"].startswith("predicted not clean"))

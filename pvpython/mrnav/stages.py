@@ -161,6 +161,7 @@ def navigability(path, index, options, profile, scenario):
                                                     "RequiredFlowFraction")}
     fits = data.GetPointData().GetArray("CorridorRadius")
     result["Fits"] = int(fits is None or fits.GetRange()[0] > 0)
+    result["flow"], result["tracking_period_s"] = scenario
     along = {name: vtk_to_numpy(data.GetPointData().GetArray(name)).tolist()
              for name in ("Abscissa", "PointRequiredMaxGradient")}
     if profile != options.scanner_profiles[0]:

@@ -11,8 +11,8 @@ wall) comes with its Wilson 95 % interval; a scenario whose interval straddles i
 on, its draws doubled, until it is decided or has `most_runs`. A line is navigable on a profile
 when the interval's lower bound is at least the probability level in every one of its scenarios,
 not navigable when an upper bound is below one half (or the Navigability Map says it cannot be
-done, and the simulator's confirmation does not find the profile's limit enough), and "uncertain"
-in between, with what it would take to decide.
+done, and neither the simulator's confirmation nor the scenarios themselves find the profile's
+limit enough), and "uncertain" in between, with what it would take to decide.
 """
 import math
 
@@ -103,23 +103,26 @@ def _where(s):
     return f"line {s['Line']}, {s['Flow']} flow, Tp {s['TrackingPeriod']:g} s"
 
 
-def _map_reasons(index, line, profile):
-    """What the Navigability Map rules out on `profile`, whatever the simulations say: the sphere
-    that does not fit, the weight the gradients cannot hold, and the gradient it lacks unless the
-    simulator's confirmation arrives cleanly within the profile's limit (the map's force balance at
-    the flow's peak can ask more than the simulator needs: then a note says so). (reasons, notes)"""
+def _map_reasons(index, line, profile, simulated_clean):
+    """What the Navigability Map rules out on `profile`: the sphere that does not fit, the weight the
+    gradients cannot hold, and the gradient it lacks unless the simulator says otherwise — its
+    confirmation arrives cleanly within the profile's limit, or every scenario of the line was
+    simulated clean at the level (`simulated_clean`): the map's force balance at the flow's peak can
+    ask more than the simulator needs, and a note then says so. (reasons, notes)"""
     nav = line["navigability"][profile]
     reasons = []
     if not nav["Fits"]:
         reasons.append(f"line {index}: the sphere does not fit through the corridor everywhere")
     found = line.get("requirements", {}).get("confirmation", {}).get("required_max_gradient_mT_per_m")
+    confirmed = found is not None and found <= nav["MaxGradient"]
     if not nav["CanLevitate"]:
         reasons.append(f"line {index}: the gradients cannot hold the sphere against gravity")
-    elif not nav["Navigable"] and found is not None and found <= nav["MaxGradient"]:
+    elif not nav["Navigable"] and (confirmed or simulated_clean):
+        simulator = (f"the simulator's hardest scenario is clean at the probability level with {found:.0f} mT/m"
+                     if confirmed else "every scenario simulated is clean at the probability level")
         return reasons, [f"line {index}: the map asks {nav['RequiredMaxGradient']:.0f} mT/m per axis, more than "
-                         f"{nav['MaxGradient']:.0f}, but the simulator's hardest scenario is clean at the probability "
-                         f"level with {found:.0f} mT/m: the map's force balance at the flow's peak is the more "
-                         "cautious here, and the scenarios decide"]
+                         f"{nav['MaxGradient']:.0f}, but {simulator}: the map's force balance at the flow's peak is "
+                         "the more cautious here, and the scenarios decide"]
     elif not nav["Navigable"]:
         fraction = nav["RequiredFlowFraction"]
         flow = (f"or the flow cut to {100 * fraction:.0f} % upstream" if fraction > 0 else
@@ -183,11 +186,15 @@ def verdict(lines, scenarios, safety_mode, profile, level, screened=()):
     unnavigable, unsafe, undecided, notes, per_line = [], [], [], [], []
     mode = "FirstLevel" if safety_mode == "FirstLevel" else "Normal"
     for index, line in enumerate(lines):
-        hard, told_by_map = _map_reasons(index, line, profile)
+        mine = [s for s in scenarios if s["ScannerProfile"] == profile and s["Line"] == index]
+        unsimulated = any(r["ScannerProfile"] == profile and r["Line"] == index and not r["Simulated"]
+                          for r in screened)
+        simulated_clean = bool(mine) and not unsimulated and all(s["clean_interval"][0] >= level for s in mine)
+        hard, told_by_map = _map_reasons(index, line, profile, simulated_clean)
         answers = [False] if hard else []
         unnavigable += hard
         notes += told_by_map
-        for s in (s for s in scenarios if s["ScannerProfile"] == profile and s["Line"] == index):
+        for s in mine:
             p, (low, high), runs = s["clean_probability"], s["clean_interval"], s["runs"]
             told = (f"{_where(s)}: clean in {s['clean']} of {runs} runs over the procedure's uncertainty "
                     f"(p = {p:.2f}, 95 % interval {low:.2f}-{high:.2f}; {s['wall_contact']} touched the wall, "
