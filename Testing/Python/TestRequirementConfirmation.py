@@ -8,7 +8,8 @@ bisection from the map's estimate (G_lev itself) must land within its 2 % above 
 the simulator's 1 % at the threshold (Requirements.TheLevitationClosedForm...). The flow-cut
 confirmation on the clinical scanner, whose 40 mT/m hold every draw, finds the full flow enough at
 once; each setting tried is an ensemble judged by its own interval. Over a small family: six
-ensemble seeds, spheres of 0.2-0.5 mm, gravity along either axis across the path."""
+ensemble seeds, spheres of 0.2-0.5 mm, gravity along either axis across the path; and from an
+estimate four times too high, the search down by halves lands on the same closed form."""
 import os
 import tempfile
 
@@ -87,6 +88,15 @@ for seed, sphere, gravity in CASES:
                  for r in runs), f"{case}: each limit is an ensemble of the study's runs, judged by its Wilson interval")
     held = [r["clean"] for r in runs if r["max_gradient_mT_per_m"] < 0.99 * needed]
     mt.check(held and all(c < options.runs for c in held), f"{case}: below the closed form some draw falls ({held})")
+    # From above: an estimate four times the levitation gradient (a map more cautious than the
+    # simulator) is halved until a limit fails, then bisected to the same closed form.
+    above = stages.confirm_requirement(path, 0, options, 4 * LEVITATION, 443.0, scenario)
+    down = above["required_max_gradient_mT_per_m"]
+    print(f"  from {4 * LEVITATION:.1f} mT/m down: {down} mT/m after {len(above['runs'])} limits")
+    mt.check(down is not None and 0.99 * needed <= down <= 1.02 * 1.01 * needed and
+             above["runs"][0]["meets_level"] and not above["runs"][2]["meets_level"],
+             f"{case}: from above, halved to a failing limit and bisected to G_lev / min(m) within 2 % "
+             f"({down} against {needed:.2f} mT/m, {[(r['max_gradient_mT_per_m'], r['clean']) for r in above['runs']]})")
 
     cut = stages.confirm_flow_fraction(path, 0, options, "Clinical", scenario)
     mt.check(cut["required_flow_fraction"] == 1.0 and len(cut["runs"]) == 1 and
