@@ -10,8 +10,9 @@
         the arrival time, so the lines share their trunk. Points snap to the nearest lumen voxel;
         without targets every outlet of the tree reached from the source is one (the longest
         line first, then each branch of at least Minimum Branch Length and Minimum Branch Radius,
-        twice as long as it is wide); automatic ends are moved in from the vessel's tips to where
-        the lumen is half the median radius of the line (at an outlet, of its own branch). Point array
+        twice as long as it is wide); automatic ends are moved in from the vessel's tips, off the
+        wall and across the tip's cap, to within half the local radius (over four radii from the
+        tip), so a tapering vessel keeps its thin end. Point array
         MaximumInscribedSphereRadius (mm), cell array Length (mm). Feeds CenterlinePCHIP.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">

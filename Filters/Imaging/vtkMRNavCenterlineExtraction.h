@@ -16,8 +16,8 @@
  * longest), then each end whose branch runs at least MinimumBranchLength beyond the lumen the
  * lines before it claim, twice as long as it is wide, with a median radius of at least
  * MinimumBranchRadius; field data OutletsPassedOver counts the ends passed over. Automatic ends
- * are moved in from the vessel's tip to where the lumen is half the median radius of the line (at
- * an outlet, of its own branch; the farthest voxels lie on the tips' walls). Each point is then centred: it
+ * (the farthest voxels, on the tips' walls) are moved in off the wall and across the tip's cap, to
+ * within half the local radius (mrnav::TrimAutomaticEnds). Each point is then centred: it
  * climbs the trilinear D across the vessel (within the plane normal to the path) by at most a voxel. Point
  * array MaximumInscribedSphereRadius (mm): D there less half the largest voxel spacing, because D reaches the
  * first background voxel's centre and the lumen's surface lies up to half a voxel nearer. Cell array Length

@@ -12,15 +12,17 @@ Seeds 2001-2008 only: the sub-tree's constants were tried on seeds 1-8 (Testing/
 aims are the real-anatomy issue's: axis mean within 0.5 mm and half a voxel, median radius within
 10 %, median curvature within 15 % and its 95th percentile error within 0.05 /mm; without targets,
 the tree from the start finds every outlet (a line ending within four end radii of each).
-Measured on 2001-2008: the axis aim met by all 8 (asserted for each); the radius aim by 6 (2003
-and 2005 miss, +19 % and +21 %), the curvature aims by 5 (every median within 15 %; the 95th
-percentile misses in 2001, 2003 and 2005, 0.065-0.19 /mm) and every outlet found in 5 (2003,
-2005 and 2006 end 4.4-8 end radii short of one or two). The misses are grey cases: 2003 and 2005
-have their narrowest radius at 1.2 voxels and a contrast-to-noise ratio under 1 (the
-segmentation's warning; 2008's too, which meets every aim), and their trees without targets have
-20 and 60 lines for 2 and 4 outlets; 2001 (its 95th percentile) and 2006 (one outlet) are at
-scales over 2. Those three aims are held by floors one under the measured counts (FLOORS), named as
-floors; the extra lines are reported, not asserted."""
+Measured on 2001-2008 (2026-12-24, since the automatic ends keep a tapering vessel's thin end;
+the sub-trees are cut from the extracted TOF tree, so they moved with it): the axis aim met by all
+8 (asserted for each); the radius aim by 5 (2001, 2003 and 2005 miss, +10 %, +20 % and +18 %), the
+curvature aims by 5 (every median within 15 %; the 95th percentile misses in 2001, 2003 and 2005,
+0.08-0.14 /mm) and every outlet found in 6 (2003 and 2005 end 4.0-8.2 end radii short of one or
+three). The misses are grey cases: 2003 and 2005 have their narrowest radius near 1.2 voxels and a
+contrast-to-noise ratio under 1 (the segmentation's warning), and their trees without targets have
+14 and 74 lines for 2 and 4 outlets. The aims are held by floors (FLOORS), named as floors: one
+under the measured count for the curvature and the outlets, and the radius floor kept at 5, which
+is now the count itself (it was 6 before the change), not lowered. The extra lines are reported,
+not asserted."""
 import sys
 import tempfile
 
@@ -36,8 +38,8 @@ lines = ma.tof_lines(mrnav.data_dir())
 RESERVED = range(2001, 2009)
 # Seeds on the command line (e.g. the tuning seeds 1-8) print the table only.
 seeds = [int(a) for a in sys.argv[1:]] or list(RESERVED)
-# Regression floors, one under what was measured on 2001-2008 (6, 5 and 5 of 8): not aims.
-FLOORS = dict(radius=5, curvature=4, outlets=4)
+# Regression floors under what was measured on 2001-2008 (5, 5 and 6 of 8): not aims.
+FLOORS = dict(radius=5, curvature=4, outlets=5)
 work = tempfile.mkdtemp()
 met = dict(axis=0, radius=0, curvature=0, outlets=0)
 extra = 0

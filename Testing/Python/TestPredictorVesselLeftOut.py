@@ -21,6 +21,8 @@ import subprocess
 import sys
 import tempfile
 
+import numpy as np
+
 import mrnav_real_vessels  # puts Testing/Predictor on the path
 import mrnav_testing as mt
 import train_predictor
@@ -45,7 +47,9 @@ for part, seeds in (("training", ("1", "500")), ("validation", ("1001", "1030"))
 # 0.987 and 0.138 (96 runs), the aorta 0.013 (24 runs, all clean: no AUC). The floors sit 0.05
 # under the AUC and the ceilings a quarter over the time error: regression guards, not aims. The
 # aims are missed on the TOF-MRA left out: the 10 % on the time, and the 0.95 AUC held on
-# a family left out (Python.PredictorModel).
+# a family left out (Python.PredictorModel). Since the automatic ends keep a tapering vessel's thin
+# end (2026-12-24), the aorta's line is 4 mm longer and its windows moved: the aorta left out has
+# every one of its 48 predicted runs clean, so no AUC; its check is then that the model says so.
 FLOORS = {"TOF-MRA": (0.89, 0.35), "aorta": (0.95, 0.04)}
 PREDICTED_RUNS = 36  # three windows under the 12 conditions: fewer and the figures say little
 measured = {}
@@ -65,7 +69,14 @@ for vessel, (auc_floor, time_ceiling) in FLOORS.items():
         mrnav_real_vessels.blocks(held_out=True), vessels=(vessel,))[:4])
     measured[vessel] = (trained, len(clean), len(refused), auc, relative) + bundled
     mt.check(len(clean) >= PREDICTED_RUNS, f"{vessel} left out: {len(clean)} runs predicted >= {PREDICTED_RUNS}")
-    mt.check(auc >= auc_floor, f"{vessel} left out: AUC {auc:.3f} >= {auc_floor} (a floor)")
+    if np.isnan(auc):  # the runs all arrive cleanly, or none does: no ranking to score, so their class
+        everyone = bool(clean[0])
+        mean = float(np.mean(runs[0]))
+        mt.check(mean >= 0.9 if everyone else mean <= 0.1,
+                 f"{vessel} left out: {'every' if everyone else 'no'} run arrives cleanly (no AUC), and the mean "
+                 f"probability {mean:.3f} says so ({'>= 0.9' if everyone else '<= 0.1'})")
+    else:
+        mt.check(auc >= auc_floor, f"{vessel} left out: AUC {auc:.3f} >= {auc_floor} (a floor)")
     mt.check(relative <= time_ceiling,
              f"{vessel} left out: median relative error of the time {relative:.3f} <= {time_ceiling} (a ceiling)")
 print("| vessel left out | runs trained on | runs predicted | windows refused | AUC | time error "

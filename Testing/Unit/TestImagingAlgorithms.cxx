@@ -247,10 +247,6 @@ TEST(ImagingAlgorithms, EveryOutletOfATreeAndNoBulge)
   EXPECT_NEAR(tip[0], 14.0, 1.0);
   EXPECT_GE(tree.Rejected, 1u) << "the bulge";
   EXPECT_FALSE(tree.Truncated);
-  ASSERT_EQ(tree.BranchVoxels.size(), 2u);
-  EXPECT_EQ(tree.BranchVoxels[0], mrnav::Descend(time, tree.Ends[0]).size()) << "the first's whole line";
-  EXPECT_LT(tree.BranchVoxels[1] + 10, mrnav::Descend(time, tree.Ends[1]).size())
-    << "the second's own voxels, not its trunk's";
   mrnav::OutletOptions longer;
   longer.MinimumBranchLength = 50.0;
   EXPECT_TRUE(mrnav::Outlets(time, distance, longer).Ends.empty());
@@ -260,6 +256,40 @@ TEST(ImagingAlgorithms, EveryOutletOfATreeAndNoBulge)
   mrnav::OutletOptions few;
   few.MaximumOutlets = 1;
   EXPECT_TRUE(mrnav::Outlets(time, distance, few).Truncated);
+}
+
+// The automatic end of a tapering vessel (radius 4.5 mm at x = 1 to 0.5 mm, a voxel, at its flat
+// tip, x = 28 mm) steps in past the tip only: it keeps the taper to where the vessel is three
+// voxels across (x = 26.3 mm), not to where it is half its median radius (x = 24.6 mm). A vessel
+// the image's face cuts (x up to the last voxel) keeps its line to within a radius of the face
+// (its end, the farthest voxel, is on the face's rim). Either end is on the axis.
+TEST(ImagingAlgorithms, AnAutomaticEndStepsInPastTheTipOnly)
+{
+  for (const bool cut : { false, true })
+  {
+    auto label = LabelWhere(
+      [cut](const MaskImage::PointType& p)
+      {
+        const double radius = cut ? Radius : 4.5 - 4.0 * (p[0] - 1.0) / 27.0;
+        return AxisDistance(p) < radius && p[0] > 1.0 && (cut || p[0] < 28.0);
+      });
+    auto map = DistanceMap(label);
+    const FloatImage* distance = map->GetOutput();
+    const double start[3] = { 1.5, 6.0, 6.0 };
+    const auto time = mrnav::March(Speed(distance), mrnav::Snap(distance, start, "source point"));
+    const mrnav::OutletSearch tree = mrnav::Outlets(time, distance, {});
+    ASSERT_EQ(tree.Ends.size(), 1u);
+    std::vector<mrnav::Index> path = mrnav::Descend(time, tree.Ends[0]);
+    std::reverse(path.begin(), path.end());
+    mrnav::TrimAutomaticEnds(path, distance, false, true);
+    FloatImage::PointType end;
+    distance->TransformIndexToPhysicalPoint(path.back(), end);
+    const double face = (label->GetLargestPossibleRegion().GetSize()[0] - 1) * Spacing;
+    const double taper = 4.0 / 27.0, threeVoxelsAcross = 28.0 - (1.5 * Spacing - 0.5) / taper;
+    EXPECT_GT(end[0], cut ? face - Radius - Spacing : threeVoxelsAcross)
+      << (cut ? "the face" : "the tapering tip");
+    EXPECT_LE(AxisDistance(end), 1.01 * Spacing) << "on the axis (to a voxel), not on the wall";
+  }
 }
 
 // A short wide vessel (10 mm long, 8 mm across) is still its own line: the aspect rule is for

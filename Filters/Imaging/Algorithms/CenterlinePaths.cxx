@@ -200,7 +200,6 @@ OutletSearch Outlets(const FloatImage* time, const FloatImage* distance, const O
       depth[depth.size() / 2] >= options.MinimumBranchRadius)
     {
       found.Ends.push_back(end);
-      found.BranchVoxels.push_back(stretch.size());
     }
     else
     {
@@ -255,39 +254,59 @@ std::vector<Index> Descend(const FloatImage* time, const Index& target)
   return path;
 }
 
-// Automatic endpoints are the lumen's extreme voxels, on the wall of a vessel's tip, where the
-// inscribed sphere shrinks to a voxel: step in from such an end to the first voxel whose
-// distance to the wall is half the median of the line (at the end, of its own branch; user-given
-// points are kept as they are).
-void TrimAutomaticEnds(
-  std::vector<Index>& path, const FloatImage* distance, bool start, bool end, std::size_t branchVoxels)
+// Automatic endpoints are the lumen's extreme voxels, on the wall of a vessel's tip. Step in
+// from such an end while the point lies within a voxel (the largest spacing) of the background
+// where the vessel is wider than that, within half the local radius of the wall, or still
+// climbing the tip's cap (the distance to the wall rises by more than a voxel within its own
+// reach and a voxel ahead). The local radius is the median distance to the wall over the stretch
+// from the tip four of its widest distances long, so that a tapering vessel keeps its thin end
+// (a whole branch's median would cut it where the branch is half as wide as its middle), and a
+// taper rises far less than a voxel over a radius. User-given points are kept.
+void TrimAutomaticEnds(std::vector<Index>& path, const FloatImage* distance, bool start, bool end)
 {
   if (path.size() < 8 || !(start || end))
   {
     return;
   }
-  std::vector<float> d;
-  for (const Index& voxel : path)
+  const auto& spacing = distance->GetSpacing();
+  const double voxel = std::max({ spacing[0], spacing[1], spacing[2] });
+  // The number of points to drop from the front of [begin, stop) (an end's tip first).
+  auto tip = [&](auto begin, auto stop)
   {
-    d.push_back(distance->GetPixel(voxel));
-  }
-  auto halfMedian = [](std::vector<float> part)
-  {
-    std::nth_element(part.begin(), part.begin() + part.size() / 2, part.end());
-    return 0.5f * part[part.size() / 2];
+    std::vector<float> near;
+    double widest = 0.0, walked = 0.0;
+    for (auto at = begin; at != stop; ++at)
+    {
+      walked += at == begin ? 0.0 : std::sqrt(Distance2(*at, *(at - 1), spacing));
+      if (near.size() >= 4 && walked > 4.0 * widest)
+      {
+        break;
+      }
+      near.push_back(distance->GetPixel(*at));
+      widest = std::max(widest, static_cast<double>(near.back()));
+    }
+    std::nth_element(near.begin(), near.begin() + near.size() / 2, near.end());
+    const double local = near[near.size() / 2];
+    std::size_t drop = 0;
+    for (auto at = begin; at != stop; ++at, ++drop)
+    {
+      const double d = distance->GetPixel(*at);
+      double ahead = d; // the most the distance reaches within its own reach and a voxel ahead
+      for (auto next = at + 1; next != stop && Distance2(*next, *at, spacing) <= std::pow(d + voxel, 2);
+           ++next)
+      {
+        ahead = std::max(ahead, static_cast<double>(distance->GetPixel(*next)));
+      }
+      if (d >= 0.5 * local && (d > 1.01 * voxel || local <= 1.01 * voxel) && ahead - d <= voxel)
+      {
+        break;
+      }
+    }
+    return drop;
   };
-  const float enough = halfMedian(d);
-  const std::size_t branch = branchVoxels == 0 ? d.size() : std::min(branchVoxels, d.size());
-  const float enoughAtEnd = halfMedian(std::vector<float>(d.end() - branch, d.end()));
-  std::size_t first = 0, last = path.size() - 1;
-  while (start && first < last && d[first] < enough)
-  {
-    ++first;
-  }
-  while (end && last > first && d[last] < enoughAtEnd)
-  {
-    --last;
-  }
+  const std::size_t half = path.size() / 2; // each end trims at most its own half
+  const std::size_t first = start ? tip(path.begin(), path.begin() + half) : 0;
+  const std::size_t last = path.size() - 1 - (end ? tip(path.rbegin(), path.rbegin() + half) : 0);
   path = std::vector<Index>(path.begin() + first, path.begin() + last + 1);
 }
 
@@ -489,7 +508,6 @@ Extraction ExtractCenterlines(const MaskImage* lumen, const FloatImage* level,
   report(0.8);
   Extraction result;
   std::vector<Index> targets;
-  std::vector<std::size_t> branchVoxels; // per automatic target: its own branch, for its end's trim
   for (const auto& p : options.TargetPoints)
   {
     targets.push_back(Snap(distance, p.data(), "target point"));
@@ -498,7 +516,6 @@ Extraction ExtractCenterlines(const MaskImage* lumen, const FloatImage* level,
   {
     const OutletSearch search = Outlets(time, distance, options.Outlets);
     targets = search.Ends;
-    branchVoxels = search.BranchVoxels;
     result.OutletsPassedOver = search.Rejected;
     result.Truncated = search.Truncated;
     if (targets.empty())
@@ -522,8 +539,7 @@ Extraction ExtractCenterlines(const MaskImage* lumen, const FloatImage* level,
   {
     std::vector<Index> path = Descend(time, targets[k]);
     std::reverse(path.begin(), path.end()); // source to target
-    TrimAutomaticEnds(path, distance, !options.UseSourcePoint, options.TargetPoints.empty(),
-      branchVoxels.empty() ? 0 : branchVoxels[k]);
+    TrimAutomaticEnds(path, distance, !options.UseSourcePoint, options.TargetPoints.empty());
     ExtractedLine line;
     line.Points = Centre(distance, path);
     line.Radii.resize(line.Points.size());

@@ -44,7 +44,6 @@ struct OutletOptions
 struct OutletSearch
 {
   std::vector<Index> Ends;
-  std::vector<std::size_t> BranchVoxels; ///< per end: its descent's voxels outside the lines before it
   std::size_t Rejected = 0;
   bool Truncated = false; ///< MaximumOutlets reached with ends left
 };
@@ -63,11 +62,10 @@ OutletSearch Outlets(const FloatImage* time, const FloatImage* distance, const O
 /// neighbours; throws std::invalid_argument when the target is not reached or the descent stops.
 std::vector<Index> Descend(const FloatImage* time, const Index& target);
 
-/// Automatic ends (`start`, `end`) step in from a vessel's tip to the first voxel whose distance
-/// to the wall is half the median of the path, the end's over its last `branchVoxels` only (a
-/// branch off a wider trunk would otherwise lose itself whole).
-void TrimAutomaticEnds(
-  std::vector<Index>& path, const FloatImage* distance, bool start, bool end, std::size_t branchVoxels = 0);
+/// Automatic ends (`start`, `end`) step in from a vessel's tip past the points next to the
+/// background, within half the local radius (over four radii from the tip) of the wall, or still
+/// climbing the tip's cap.
+void TrimAutomaticEnds(std::vector<Index>& path, const FloatImage* distance, bool start, bool end);
 
 /// The distance (mm) from a physical point to the nearest background voxel's centre.
 double BackgroundDistance(const OffsetImage* toBackground, const FloatImage::PointType& point);
