@@ -6,14 +6,19 @@ through the study's own chain with every default but the start and the targets â
 Segmentation (its scales from the image), Centerline Extraction, Centerline PCHIP â€” and
 scored against the generating lines.
 
-Seeds 1001-1012 only: no constant was chosen on them (the smoothing's were chosen on 1-12,
+Reserved seeds only: no constant was chosen on them (the smoothing's were chosen on 1-12,
 Testing/README.md). The aims are the real-anatomy issue's: axis mean within 0.5 mm and half a
 voxel, median radius within 10 %, median curvature within 15 % and its 95th percentile error within
-0.05 /mm. Every case must meet the axis aim; the radius aim is met by 11 of the 12 and the curvature
-aims by 7 (measured), and the test holds floors one under them, named as floors: the misses are
-small vessels (0.8-2.5 mm radius), mostly in 1:2 voxels, said in the README. Without targets, the
-tree from the start must find both outlets in each case (a line ending within four end radii of
-each); the extra lines are counted and reported."""
+0.05 /mm. Seeds 1001-1012: every case must meet the axis aim; the radius aim is met by 11 of the 12
+and the curvature aims by 7 (measured), and the test holds floors one under them, named as floors:
+the misses are small vessels (0.8-2.5 mm radius), mostly in 1:2 voxels. Those seeds drew no scale
+above 1.05, so seeds 1013-1024 were added (2026-12-24, run first then): scales 0.2-2.4 (radii up to
+14 mm at the inlet), voxels up to 0.99 mm; measured, the axis aim met by 11 of 12 (1020, 0.44 mm
+but 0.94 voxel in 0.35 x 0.7 mm voxels, its lines off their axes through the fork's shared lumen),
+the radius aim by 9 and the curvature aims by 6, held by floors one under. Without targets, the tree
+from the start must find both outlets in each case of both sets (a line ending within four end
+radii of each); the extra lines are counted and reported."""
+import sys
 import tempfile
 
 import mrnav
@@ -24,36 +29,55 @@ mt.require_data("vmtk-aorta", "aorta-centerline.vtp")
 lines = ma.aorta_lines(mrnav.data_dir())
 mrnav.load_plugin()
 
-# Regression floors, one under what was measured (7 and 11 of 12): the aims are not met by all.
-CURVATURE_FLOOR, RADIUS_FLOOR = 6, 10
+# Per reserved set, regression floors one under what was measured (the aims are not met by all),
+# the axis aim's asserted for each case where every case met it: (axis, radius, curvature).
+RESERVED = {range(1001, 1013): (12, 10, 6), range(1013, 1025): (10, 8, 5)}
 work = tempfile.mkdtemp()
-met = radius_met = outlets_found = extra = 0
-print("| seed | scale | voxel (mm) | kind | axis (mm) | axis (voxels) | radius | curvature median | p95 error (1/mm) | "
-      "outlets found, nearest end (radii) | lines without targets |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
-for seed in range(1001, 1013):
-    scale, voxel, grey = ma.family(seed)
-    case = ma.make_anatomy(lines, scale, voxel, grey, seed=seed)
-    path, errors, tree = ma.through_the_chain(case, work, f"anatomy-{seed}")
-    mt.check(not errors and path.GetNumberOfLines() == len(case.lines), f"seed {seed}: one path per line ({errors})")
-    if errors:
-        continue
-    # Without targets, the tree from the start: each generating line's outlet found (ma.outlets).
-    reach, found, count = ma.outlets(case, tree)
-    outlets_found += found == len(case.targets)
-    extra += max(0, count - found)
-    r = ma.score(case, path)
-    mean_voxel = sum(voxel) / 3.0
-    print(f"| {seed} | {scale:.2f} | {voxel[0]:.2f} x {voxel[2] / voxel[0]:.0f} | {'grey' if grey else 'label'} | "
-          f"{r['axis']:.3f} | {r['axis'] / mean_voxel:.2f} | {r['radius']:.3f} | {100 * r['curvature']:+.0f} % | "
-          f"{r['curvature_p95']:.3f} | {found} of {len(case.targets)}, {' '.join(f'{d:.1f}' for d in reach)} | "
-          f"{count} |")
-    mt.check(r["axis"] <= 0.5 and r["axis"] <= 0.5 * mean_voxel, f"seed {seed}: axis within 0.5 mm and half a voxel")
-    radius_met += abs(r["radius"] - 1.0) <= 0.1
-    met += abs(r["curvature"]) <= 0.15 and r["curvature_p95"] <= 0.05
-print(f"curvature aims met by {met} of 12, the radius aim by {radius_met}; every outlet found in {outlets_found} "
-      f"of 12, {extra} extra lines")
-mt.check(outlets_found == 12, f"every outlet found without targets in each of the 12 (the aim; {outlets_found})")
-mt.check(met >= CURVATURE_FLOOR, f"the curvature aims met by at least {CURVATURE_FLOOR} of 12 (a floor; {met})")
-mt.check(radius_met >= RADIUS_FLOOR, f"the radius aim met by at least {RADIUS_FLOOR} of 12 (a floor; {radius_met})")
+
+
+def table(seeds):
+    """The seeds' cases through the chain, a row each: the counts of each aim met and of the cases
+    with every outlet found, and the extra lines."""
+    met = dict(axis=0, radius=0, curvature=0, outlets=0, extra=0)
+    print("| seed | scale | voxel (mm) | kind | axis (mm) | axis (voxels) | radius | curvature median | "
+          "p95 error (1/mm) | outlets found, nearest end (radii) | lines without targets |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for seed in seeds:
+        scale, voxel, grey = ma.family(seed)
+        case = ma.make_anatomy(lines, scale, voxel, grey, seed=seed)
+        path, errors, tree = ma.through_the_chain(case, work, f"anatomy-{seed}")
+        mt.check(not errors and path.GetNumberOfLines() == len(case.lines),
+                 f"seed {seed}: one path per line ({errors})")
+        if errors:
+            continue
+        # Without targets, the tree from the start: each generating line's outlet found (ma.outlets).
+        reach, found, count = ma.outlets(case, tree)
+        met["outlets"] += found == len(case.targets)
+        met["extra"] += max(0, count - found)
+        r = ma.score(case, path)
+        mean_voxel = sum(voxel) / 3.0
+        print(f"| {seed} | {scale:.2f} | {voxel[0]:.2f} x {voxel[2] / voxel[0]:.0f} | {'grey' if grey else 'label'} | "
+              f"{r['axis']:.3f} | {r['axis'] / mean_voxel:.2f} | {r['radius']:.3f} | {100 * r['curvature']:+.0f} % | "
+              f"{r['curvature_p95']:.3f} | {found} of {len(case.targets)}, {' '.join(f'{d:.1f}' for d in reach)} | "
+              f"{count} |", flush=True)
+        met["axis"] += r["axis"] <= 0.5 and r["axis"] <= 0.5 * mean_voxel
+        met["radius"] += abs(r["radius"] - 1.0) <= 0.1
+        met["curvature"] += abs(r["curvature"]) <= 0.15 and r["curvature_p95"] <= 0.05
+    print(f"of {len(seeds)}: the axis aim met by {met['axis']}, the radius aim by {met['radius']}, the curvature "
+          f"aims by {met['curvature']}; every outlet found in {met['outlets']}, {met['extra']} extra lines")
+    return met
+
+
+# Seeds on the command line print their table only, with no check.
+if sys.argv[1:]:
+    table([int(a) for a in sys.argv[1:]])
+for seeds, floors in ({} if sys.argv[1:] else RESERVED).items():
+    met = table(seeds)
+    n = len(seeds)
+    where = f"seeds {seeds.start}-{seeds.stop - 1}"
+    mt.check(met["outlets"] == n, f"{where}: every outlet found without targets in each of the {n} (the aim; "
+             f"{met['outlets']})")
+    for aim, floor in zip(("axis", "radius", "curvature"), floors):
+        mt.check(met[aim] >= floor, f"{where}: the {aim} aim met by at least {floor} of {n} "
+                 f"({'each' if floor == n else 'a floor'}; {met[aim]})")
 mt.finish()
