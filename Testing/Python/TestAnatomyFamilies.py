@@ -29,9 +29,10 @@ mt.require_data("vmtk-aorta", "aorta-centerline.vtp")
 lines = ma.aorta_lines(mrnav.data_dir())
 mrnav.load_plugin()
 
-# Per reserved set, regression floors one under what was measured (the aims are not met by all),
-# the axis aim's asserted for each case where every case met it: (axis, radius, curvature).
-RESERVED = {range(1001, 1013): (12, 10, 6), range(1013, 1025): (10, 8, 5)}
+# Per reserved set, regression floors one under what was measured (the aims are not met by all);
+# an aim every case met (the outlets in both, the axis in the first) is asserted for each.
+RESERVED = {range(1001, 1013): dict(axis=12, radius=10, curvature=6, outlets=12),
+            range(1013, 1025): dict(axis=10, radius=8, curvature=5, outlets=12)}
 work = tempfile.mkdtemp()
 
 
@@ -60,24 +61,12 @@ def table(seeds):
               f"{r['axis']:.3f} | {r['axis'] / mean_voxel:.2f} | {r['radius']:.3f} | {100 * r['curvature']:+.0f} % | "
               f"{r['curvature_p95']:.3f} | {found} of {len(case.targets)}, {' '.join(f'{d:.1f}' for d in reach)} | "
               f"{count} |", flush=True)
-        met["axis"] += r["axis"] <= 0.5 and r["axis"] <= 0.5 * mean_voxel
-        met["radius"] += abs(r["radius"] - 1.0) <= 0.1
-        met["curvature"] += abs(r["curvature"]) <= 0.15 and r["curvature_p95"] <= 0.05
+        for aim, done in ma.aims(r, voxel).items():
+            met[aim] += done
     print(f"of {len(seeds)}: the axis aim met by {met['axis']}, the radius aim by {met['radius']}, the curvature "
           f"aims by {met['curvature']}; every outlet found in {met['outlets']}, {met['extra']} extra lines")
     return met
 
 
-# Seeds on the command line print their table only, with no check.
-if sys.argv[1:]:
-    table([int(a) for a in sys.argv[1:]])
-for seeds, floors in ({} if sys.argv[1:] else RESERVED).items():
-    met = table(seeds)
-    n = len(seeds)
-    where = f"seeds {seeds.start}-{seeds.stop - 1}"
-    mt.check(met["outlets"] == n, f"{where}: every outlet found without targets in each of the {n} (the aim; "
-             f"{met['outlets']})")
-    for aim, floor in zip(("axis", "radius", "curvature"), floors):
-        mt.check(met[aim] >= floor, f"{where}: the {aim} aim met by at least {floor} of {n} "
-                 f"({'each' if floor == n else 'a floor'}; {met[aim]})")
+ma.check_reserved(table, RESERVED, sys.argv[1:])
 mt.finish()

@@ -8,7 +8,7 @@ branches at least five radii long) and turned into an angiogram as the aorta fam
 noise, or a binary label), each through the study's own chain with every default but the start and
 the targets, and scored against the generating lines.
 
-Seeds 2001-2008 only: the sub-tree's constants were tried on seeds 1-8 (Testing/README.md). The
+Reserved seeds only: the sub-tree's constants were tried on seeds 1-8 (Testing/README.md). The
 aims are the real-anatomy issue's: axis mean within 0.5 mm and half a voxel, median radius within
 10 %, median curvature within 15 % and its 95th percentile error within 0.05 /mm; without targets,
 the tree from the start finds every outlet (a line ending within four end radii of each).
@@ -19,10 +19,14 @@ curvature aims by 5 (every median within 15 %; the 95th percentile misses in 200
 0.08-0.14 /mm) and every outlet found in 6 (2003 and 2005 end 4.0-8.2 end radii short of one or
 three). The misses are grey cases: 2003 and 2005 have their narrowest radius near 1.2 voxels and a
 contrast-to-noise ratio under 1 (the segmentation's warning), and their trees without targets have
-14 and 74 lines for 2 and 4 outlets. The aims are held by floors (FLOORS), named as floors: one
+14 and 74 lines for 2 and 4 outlets. The aims are held by floors (RESERVED), named as floors: one
 under the measured count for the curvature and the outlets, and the radius floor kept at 5, which
 is now the count itself (it was 6 before the change), not lowered. The extra lines are reported,
-not asserted."""
+not asserted. Seeds 2009-2016, run first on 2026-12-24 (after the change of the automatic ends),
+are a second reserved set: the axis aim met by all 8, the radius aim by 4 (the grey cases of the
+narrowest radii measure 20-23 % wide, 2015 a label 14 % narrow), the curvature aims by 6 and
+every outlet found in 6 (2012 and 2013, grey with radii down to 1.2 voxels, grow 29 and 738 lines
+without targets); held by floors one under (all 8 for the axis)."""
 import sys
 import tempfile
 
@@ -35,44 +39,46 @@ import mrnav_testing as mt
 mt.require_data(*ma.TOF_LABEL)
 lines = ma.tof_lines(mrnav.data_dir())
 
-RESERVED = range(2001, 2009)
-# Seeds on the command line (e.g. the tuning seeds 1-8) print the table only.
-seeds = [int(a) for a in sys.argv[1:]] or list(RESERVED)
-# Regression floors under what was measured on 2001-2008 (5, 5 and 6 of 8): not aims.
-FLOORS = dict(radius=5, curvature=4, outlets=5)
+# Per reserved set, regression floors under what was measured (not aims); the axis aim, which
+# every case met, is asserted for each.
+RESERVED = {range(2001, 2009): dict(axis=8, radius=5, curvature=4, outlets=5),
+            range(2009, 2017): dict(axis=8, radius=3, curvature=5, outlets=5)}
 work = tempfile.mkdtemp()
-met = dict(axis=0, radius=0, curvature=0, outlets=0)
-extra = 0
 print(f"the TOF-MRA tree: {len(lines)} lines")
-print("| seed | scale | voxel (mm) | kind | lines | radii (mm) | voxels | axis (mm) | axis (voxels) | radius | "
-      "curvature median | p95 error (1/mm) | outlets found, nearest end (radii) | lines without targets |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-for seed in seeds:
-    scale, voxel, grey, tree = ma.tree_family(seed, lines)
-    case = ma.make_anatomy(tree, scale, voxel, grey, seed=seed)
-    path, errors, tree = ma.through_the_chain(case, work, f"tree-{seed}")
-    mt.check(not errors and path.GetNumberOfLines() == len(case.lines), f"seed {seed}: one path per line ({errors})")
-    if errors or path.GetNumberOfLines() != len(case.lines):
-        continue
-    reach, found, ends = ma.outlets(case, tree)
-    extra += max(0, ends - found)
-    r = ma.score(case, path)
-    mean_voxel = sum(voxel) / 3.0
-    low, high = case.radius_range
-    print(f"| {seed} | {scale:.2f} | {voxel[0]:.2f} x {voxel[2] / voxel[0]:.0f} | {'grey' if grey else 'label'} | "
-          f"{len(case.lines)} | {low:.2f}-{high:.2f} | {np.prod(case.grid()[1], dtype=float):.1e} | "
-          f"{r['axis']:.3f} | {r['axis'] / mean_voxel:.2f} | {r['radius']:.3f} | {100 * r['curvature']:+.0f} % | "
-          f"{r['curvature_p95']:.3f} | {found} of {len(case.targets)}, {' '.join(f'{d:.1f}' for d in reach)} | "
-          f"{ends} |", flush=True)
-    met["axis"] += r["axis"] <= 0.5 and r["axis"] <= 0.5 * mean_voxel
-    met["radius"] += abs(r["radius"] - 1.0) <= 0.1
-    met["curvature"] += abs(r["curvature"]) <= 0.15 and r["curvature_p95"] <= 0.05
-    met["outlets"] += found == len(case.targets)
-n = len(seeds)
-print(f"of {n}: axis aim met by {met['axis']}, radius {met['radius']}, curvature {met['curvature']}, every outlet "
-      f"found in {met['outlets']}; {extra} extra lines without targets")
-if seeds == list(RESERVED):
-    mt.check(met["axis"] == n, f"the axis aim (0.5 mm and half a voxel) met by each of the {n} ({met['axis']})")
-    for aim, floor in FLOORS.items():
-        mt.check(met[aim] >= floor, f"the {aim} aim met by at least {floor} of {n} (a floor; {met[aim]})")
+
+
+def table(seeds):
+    """The seeds' sub-trees through the chain, a row each: the counts of each aim met and of the
+    extra lines without targets."""
+    met = dict(axis=0, radius=0, curvature=0, outlets=0, extra=0)
+    print("| seed | scale | voxel (mm) | kind | lines | radii (mm) | voxels | axis (mm) | axis (voxels) | radius | "
+          "curvature median | p95 error (1/mm) | outlets found, nearest end (radii) | lines without targets |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for seed in seeds:
+        scale, voxel, grey, tree = ma.tree_family(seed, lines)
+        case = ma.make_anatomy(tree, scale, voxel, grey, seed=seed)
+        path, errors, tree = ma.through_the_chain(case, work, f"tree-{seed}")
+        mt.check(not errors and path.GetNumberOfLines() == len(case.lines),
+                 f"seed {seed}: one path per line ({errors})")
+        if errors or path.GetNumberOfLines() != len(case.lines):
+            continue
+        reach, found, ends = ma.outlets(case, tree)
+        met["extra"] += max(0, ends - found)
+        r = ma.score(case, path)
+        mean_voxel = sum(voxel) / 3.0
+        low, high = case.radius_range
+        print(f"| {seed} | {scale:.2f} | {voxel[0]:.2f} x {voxel[2] / voxel[0]:.0f} | {'grey' if grey else 'label'} | "
+              f"{len(case.lines)} | {low:.2f}-{high:.2f} | {np.prod(case.grid()[1], dtype=float):.1e} | "
+              f"{r['axis']:.3f} | {r['axis'] / mean_voxel:.2f} | {r['radius']:.3f} | {100 * r['curvature']:+.0f} % | "
+              f"{r['curvature_p95']:.3f} | {found} of {len(case.targets)}, {' '.join(f'{d:.1f}' for d in reach)} | "
+              f"{ends} |", flush=True)
+        for aim, done in ma.aims(r, voxel).items():
+            met[aim] += done
+        met["outlets"] += found == len(case.targets)
+    print(f"of {len(seeds)}: axis aim met by {met['axis']}, radius {met['radius']}, curvature {met['curvature']}, "
+          f"every outlet found in {met['outlets']}; {met['extra']} extra lines without targets")
+    return met
+
+
+ma.check_reserved(table, RESERVED, sys.argv[1:])  # seeds on the command line (the tuning 1-8): a table only
 mt.finish()

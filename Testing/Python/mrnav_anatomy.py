@@ -366,6 +366,29 @@ def score(case, path):
                 curvature_p95=float(np.percentile(np.abs(ours - truth), 95)))
 
 
+def aims(r, voxel):
+    """The real-anatomy issue's aims for a path's errors (score()) in voxels of `voxel` (mm): the
+    axis within 0.5 mm and half a voxel, the median radius within 10 %, the median curvature within
+    15 % and its 95th percentile error within 0.05 /mm; each met or not."""
+    return dict(axis=r["axis"] <= 0.5 and r["axis"] <= 0.5 * sum(voxel) / 3.0,
+                radius=abs(r["radius"] - 1.0) <= 0.1,
+                curvature=abs(r["curvature"]) <= 0.15 and r["curvature_p95"] <= 0.05)
+
+
+def check_reserved(table, reserved, arguments):
+    """Seeds in `arguments` (the command line): their table only. Else `table(seeds)` (the counts
+    of each aim met) for each reserved set, each aim held by its floor: {range: {aim: floor}}."""
+    import mrnav_testing as mt
+    if arguments:
+        table([int(a) for a in arguments])
+        return
+    for seeds, floors in reserved.items():
+        met, n = table(seeds), len(seeds)
+        for aim, floor in floors.items():
+            mt.check(met[aim] >= floor, f"seeds {seeds.start}-{seeds.stop - 1}: the {aim} aim met by at least {floor} "
+                     f"of {n} ({'each' if floor == n else 'a floor'}; {met[aim]})")
+
+
 def outlets(case, tree):
     """The tree found without targets (vtkPolyData of lines) against the case's outlets: per true
     line the nearest end of a found line in its end radii, the number found (an end within four of
