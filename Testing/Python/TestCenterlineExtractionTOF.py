@@ -6,7 +6,8 @@ label, computed here) by more than one voxel. Then the study's chain with every 
 Segmentation, which takes the label as it is, Centerline Extraction, Centerline PCHIP):
 the path's curvature is a cerebral artery's, not the label's staircase — the real-anatomy issue's
 aims, a median within 0.15 /mm and a 99th percentile within 0.8 /mm (0.57 and 2.6 /mm before the
-smoothing at the vessel's scale)."""
+smoothing at the vessel's scale). It draws the tree coloured by its curvature, each outlet a dot
+(Temporary/tof-tree.png in the test folder)."""
 import numpy as np
 from scipy import ndimage
 
@@ -16,6 +17,7 @@ import mrnav_testing as mt
 label_file = mt.require_data("lausanne-tof-mra", "sub-000_segmentation.nii.gz")
 mrnav.load_plugin()
 from paraview import simple  # noqa: E402
+from mrnav import pictures  # noqa: E402
 
 reader = simple.MedicalImageReader(FileName=label_file)
 image = simple.servermanager.Fetch(reader)
@@ -42,12 +44,23 @@ path = simple.servermanager.Fetch(simple.CenterlinePCHIP(Input=simple.Centerline
     Input=simple.VesselSegmentation(Input=reader))))
 curvature = mt.point_array(path, "Curvature")
 # The aims on the longest line (the one line this test measured before the extraction found the whole
-# tree); the tree's figures beside them, its 99th percentile a miss (0.87 /mm measured): the narrowest
-# branches, 0.2-0.4 mm, bend more than the aim allows, each trunk counted once per line that shares it.
-longest = curvature[mt.line_ids(path)[0]]
+# tree); the tree's figures beside them, its 99th percentile a miss (0.87 /mm measured; where the
+# tail lies: docs/results.md, "Every outlet, measured"), each trunk counted once per line that shares it.
+ids = mt.line_ids(path)
+longest = curvature[ids[0]]
 for what, values in (("the longest line", longest), ("the whole tree", curvature)):
     print(f"{what} with every default: {len(values)} samples, curvature median {np.median(values):.3f} /mm, "
           f"99th percentile {np.percentile(values, 99):.3f} /mm, largest {values.max():.2f} /mm")
+# The picture of the tree: each line by its curvature, each outlet a dot (Temporary/tof-tree.png).
+path_points = mt.points(path)
+picture = mt.shared_file("tof-tree.png")
+pictures.plot_tree(picture, [path_points[i] for i in ids], [np.minimum(curvature[i], 0.8) for i in ids],
+                   "curvature (1/mm; 0.8, the aim's 99th percentile, and above alike)",
+                   f"The TOF-MRA label with every default: {len(ids)} outlets; curvature median "
+                   f"{np.median(curvature):.2f} /mm, 99th percentile {np.percentile(curvature, 99):.2f} /mm",
+                   [(path_points[i[-1]], "") for i in ids])
+size, spread = mt.picture(picture)
+mt.check(size[0] > 300 and spread > 50, f"the tree's picture is drawn ({picture}: {size}, spread {spread})")
 median, p99 = np.median(longest), np.percentile(longest, 99)
 mt.check(median <= 0.15 and p99 <= 0.8,
          "the longest line has the curvature of cerebral arteries: median <= 0.15 /mm, p99 <= 0.8 /mm")

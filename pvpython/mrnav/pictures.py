@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The study's pictures beside study.json: the path's curvature, what each line would take, the
-reachability atlas, the screening's predictions against the simulations, and the 3-D state
+reachability atlas (a tree coloured by a value along it, plot_tree), the screening's predictions against the simulations, and the 3-D state
 (study.pvsm, view.png)."""
 import os
 
@@ -108,48 +108,61 @@ def _flow_cut_text(cut):
     return "none needed" if found == 1.0 else f"to {100 * found:.0f} %"
 
 
-def plot_atlas(folder, lines, atlas, profile):
-    """atlas.png: every line of the tree seen along the axis in which it is thinnest, coloured by the
-    per-axis gradient each point needs on `profile` (the Navigability Map's), each outlet numbered
-    by its rank in the atlas with what it takes and the predictor's least clean-arrival probability."""
+def plot_tree(file, lines, values, label, title, marks=(), log=False):
+    """A tree of lines (n x 3 points each, mm) seen along the axis in which it is thinnest, each
+    segment coloured by `values` (one per point, per line; one not finite is drawn as the largest,
+    one not positive on the log scale as the least), with `marks` [(point, text)] at points of it."""
     import matplotlib
     matplotlib.use("Agg")
     from matplotlib import colors, pyplot
     from matplotlib.collections import LineCollection
     import numpy as np
-    every = np.concatenate([line["points"] for line in lines])
+    every = np.concatenate(lines)
     shown = np.sort(np.argsort(np.ptp(every, axis=0))[1:])  # the two widest axes
-    needs = np.concatenate([line["along"][profile]["PointRequiredMaxGradient"] for line in lines])
-    finite = needs[np.isfinite(needs) & (needs > 0)]
-    scale = colors.LogNorm(*(finite.min(), max(finite.max(), finite.min() * 1.01)) if finite.size else (1.0, 10.0))
+    known = np.concatenate(values).astype(float)
+    known = known[np.isfinite(known) & ((known > 0) if log else True)]
+    low, high = (known.min(), max(known.max(), known.min() * 1.01 + 1e-12)) if known.size else (1.0, 10.0)
+    scale = colors.LogNorm(low, high) if log else colors.Normalize(low, high)
     extent = np.ptp(every[:, shown], axis=0)
     wide = float(np.clip(extent[0] / max(extent[1], 1e-9), 0.4, 2.5))  # the figure takes the tree's shape
     figure, axes = pyplot.subplots(figsize=(2.5 + 6.0 * wide, 7.5))
-    for line in lines:
-        xy = line["points"][:, shown]
-        need = np.asarray(line["along"][profile]["PointRequiredMaxGradient"], dtype=float)
+    for points, value in zip(lines, values):
+        xy = points[:, shown]
+        value = np.asarray(value, dtype=float)[:-1]
+        value = np.where(np.isfinite(value), np.maximum(value, low) if log else value, high)
         segments = LineCollection(np.stack([xy[:-1], xy[1:]], axis=1), cmap="viridis", norm=scale, linewidths=2.5)
-        segments.set_array(np.where(np.isfinite(need[:-1]), need[:-1], finite.max() if finite.size else 1.0))
+        segments.set_array(value)
         axes.add_collection(segments)
-    for rank, outlet in enumerate(atlas, start=1):
-        x, y = np.asarray(outlet["outlet_mm"])[shown]
-        chance = outlet["least_clean_arrival_probability"]
-        axes.annotate(f"{rank}: {outlet['required_max_gradient_mT_per_m']:.0f} mT/m"
-                      + (f", p {chance:.2f}" if chance is not None else ""), (x, y), fontsize=7,
-                      xytext=(3, 3), textcoords="offset points")
+    for point, text in marks:
+        x, y = np.asarray(point)[shown]
+        axes.annotate(text, (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
         axes.plot([x], [y], "o", color="black", markersize=3)
     axes.autoscale()
     axes.set_aspect("equal")
     names = "xyz"
     axes.set_xlabel(f"{names[shown[0]]} (mm)")
     axes.set_ylabel(f"{names[shown[1]]} (mm)")
-    axes.set_title(f"Reachability from the start: the gradient each point needs ({profile}); "
-                   "outlets by what they take", fontsize=9)
-    figure.colorbar(pyplot.cm.ScalarMappable(norm=scale, cmap="viridis"), ax=axes,
-                    label="gradient per axis the point needs (mT/m)")
+    axes.set_title(title, fontsize=9)
+    figure.colorbar(pyplot.cm.ScalarMappable(norm=scale, cmap="viridis"), ax=axes, label=label)
     figure.tight_layout()
-    figure.savefig(os.path.join(folder, "atlas.png"), dpi=80)
+    figure.savefig(file, dpi=80)
     pyplot.close(figure)
+
+
+def plot_atlas(folder, lines, atlas, profile):
+    """atlas.png: every line of the tree seen along the axis in which it is thinnest, coloured by the
+    per-axis gradient each point needs on `profile` (the Navigability Map's), each outlet numbered
+    by its rank in the atlas with what it takes and the predictor's least clean-arrival probability."""
+    marks = []
+    for rank, outlet in enumerate(atlas, start=1):
+        chance = outlet["least_clean_arrival_probability"]
+        marks.append((outlet["outlet_mm"], f"{rank}: {outlet['required_max_gradient_mT_per_m']:.0f} mT/m"
+                      + (f", p {chance:.2f}" if chance is not None else "")))
+    plot_tree(os.path.join(folder, "atlas.png"), [line["points"] for line in lines],
+              [line["along"][profile]["PointRequiredMaxGradient"] for line in lines],
+              "gradient per axis the point needs (mT/m)",
+              f"Reachability from the start: the gradient each point needs ({profile}); outlets by what they take",
+              marks, log=True)
 
 
 def show_state(folder, path, surface, options, line_count):
