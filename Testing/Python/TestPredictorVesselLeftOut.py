@@ -69,7 +69,9 @@ for vessel, (auc_floor, time_ceiling) in FLOORS.items():
         mrnav_real_vessels.blocks(held_out=True), vessels=(vessel,))[:4])
     measured[vessel] = (trained, len(clean), len(refused), auc, relative) + bundled
     mt.check(len(clean) >= PREDICTED_RUNS, f"{vessel} left out: {len(clean)} runs predicted >= {PREDICTED_RUNS}")
-    if np.isnan(auc):  # the runs all arrive cleanly, or none does: no ranking to score, so their class
+    # The runs all arrive cleanly, or none does: no ranking to score, so the model must give them
+    # their class on the far side of the study's default probability level (0.9, or 0.1 for none).
+    if np.isnan(auc):
         everyone = bool(clean[0])
         mean = float(np.mean(runs[0]))
         mt.check(mean >= 0.9 if everyone else mean <= 0.1,

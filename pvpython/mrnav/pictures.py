@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The study's pictures beside study.json: the path's curvature, what each line would take, the
-reachability atlas (a tree coloured by a value along it, plot_tree), the screening's predictions against the simulations, and the 3-D state
-(study.pvsm, view.png)."""
+reachability atlas (a tree coloured by a value along it, plot_tree), the screening's predictions
+against the simulations, and the 3-D state (study.pvsm, view.png)."""
 import os
 
 from mrnav import pipeline

@@ -62,9 +62,9 @@ OutletSearch Outlets(const FloatImage* time, const FloatImage* distance, const O
 /// neighbours; throws std::invalid_argument when the target is not reached or the descent stops.
 std::vector<Index> Descend(const FloatImage* time, const Index& target);
 
-/// Automatic ends (`start`, `end`) step in from a vessel's tip past the points next to the
-/// background, within half the local radius (over four radii from the tip) of the wall, or still
-/// climbing the tip's cap.
+/// Automatic ends (`start`, `end`) step in from a vessel's tip past the points within a voxel of
+/// the background, within half the local radius (over four radii from the tip) of the wall, or
+/// still climbing the tip's cap.
 void TrimAutomaticEnds(std::vector<Index>& path, const FloatImage* distance, bool start, bool end);
 
 /// The distance (mm) from a physical point to the nearest background voxel's centre.
