@@ -67,16 +67,17 @@ std::vector<std::unique_ptr<mrnav::CenterlineResampler>> FitLines(
   {
     fitted.push_back(fit(lineIndex));
   }
-  std::vector<std::vector<double>> smoothed;
+  std::vector<std::vector<double>> smoothed, scales;
   for (const auto& line : fitted)
   {
     smoothed.push_back(line->Smoothed());
+    scales.push_back(line->SmoothingScale());
   }
   // (only lines smoothed at the vessel's scale have a trunk to share: skip the pairing otherwise)
   const bool atScale =
     std::any_of(smoothed.begin(), smoothed.end(), [](const auto& p) { return !p.empty(); });
   const std::vector<std::vector<double>> trunks = atScale
-    ? mrnav::SharedTrunks(smoothed, mrnav::SharedPoints(xyz))
+    ? mrnav::SharedTrunks(smoothed, scales, mrnav::SharedPoints(xyz))
     : std::vector<std::vector<double>>(numberOfLines);
   for (vtkIdType lineIndex = 0; lineIndex < numberOfLines; ++lineIndex)
   {

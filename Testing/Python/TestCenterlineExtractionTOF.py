@@ -44,7 +44,7 @@ path = simple.servermanager.Fetch(simple.CenterlinePCHIP(Input=simple.Centerline
     Input=simple.VesselSegmentation(Input=reader))))
 curvature = mt.point_array(path, "Curvature")
 # The aims on the longest line (the one line this test measured before the extraction found the whole
-# tree); the tree's figures beside them, its 99th percentile a miss (0.87 /mm measured; where the
+# tree); the tree's figures beside them, its 99th percentile a miss (0.85 /mm measured; where the
 # tail lies: docs/results.md, "Every outlet, measured"), each trunk counted once per line that shares it.
 ids = mt.line_ids(path)
 longest = curvature[ids[0]]

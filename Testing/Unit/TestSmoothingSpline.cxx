@@ -293,13 +293,15 @@ TEST(SmoothingSplineAtScale, LinesThatShareATrunkKeepItShared)
   options.StepLength = 0.0;
   options.Smoothing = SmoothingMethod::Automatic;
   options.ImageSpacing = 0.5;
-  std::vector<std::vector<double>> smoothed;
+  std::vector<std::vector<double>> smoothed, scales;
   for (int b = 0; b < 2; ++b)
   {
-    smoothed.push_back(CenterlineResampler(lines[b].data(), radii[b].data(), 121, options).Smoothed());
+    const CenterlineResampler alone(lines[b].data(), radii[b].data(), 121, options);
+    smoothed.push_back(alone.Smoothed());
+    scales.push_back(alone.SmoothingScale());
   }
   EXPECT_GT(std::abs(smoothed[0][3 * 50 + 1] - smoothed[1][3 * 50 + 1]), 0.05) << "apart they part early";
-  const auto trunks = mrnav::SharedTrunks(smoothed, shared);
+  const auto trunks = mrnav::SharedTrunks(smoothed, scales, shared);
   std::vector<std::vector<double>> points(2, std::vector<double>(3 * 121)),
     radius(2, std::vector<double>(121));
   for (int b = 0; b < 2; ++b)
@@ -320,6 +322,68 @@ TEST(SmoothingSplineAtScale, LinesThatShareATrunkKeepItShared)
   for (std::size_t i = 0; i < 3 * 61; ++i)
   {
     ASSERT_EQ(points[0][i], points[1][i]) << "the trunk, coordinate " << i;
+  }
+}
+
+// Three lines from one source: one parts from the other two at x = 15 mm (60 degrees to one
+// side), and those two part at 30 mm. Where the first parts, the mean of the two left differs from
+// the mean of all three by a third of how far the first leans towards its branch: the trunk must
+// meet it without a jump (a jump is a spike of curvature on both lines left), and stay one trunk.
+TEST(SmoothingSplineAtScale, ATrunkStaysSmoothWhereALinePartsFromIt)
+{
+  std::vector<std::vector<double>> lines(3);
+  // Straight along x to `start`, then `turn` radians off it in the x-y plane.
+  auto add = [](std::vector<double>& line, double t, double start, double turn)
+  {
+    const double past = std::max(t - start, 0.0);
+    line.insert(line.end(), { std::min(t, start) + past * std::cos(turn), past * std::sin(turn), 0.0 });
+  };
+  for (double t = 0.0; t <= 60.0; t += 0.5)
+  {
+    add(lines[0], t, 15.0, 1.047);
+    add(lines[1], t, 30.0, -0.5);
+    add(lines[2], t, 30.0, 0.5);
+  }
+  const std::vector<double> radii(121, 2.0);
+  ResampleOptions options;
+  options.StepLength = 0.0;
+  options.Smoothing = SmoothingMethod::Automatic;
+  options.ImageSpacing = 0.5;
+  std::vector<std::vector<double>> smoothed, scales;
+  for (const auto& line : lines)
+  {
+    const CenterlineResampler alone(line.data(), radii.data(), 121, options);
+    smoothed.push_back(alone.Smoothed());
+    scales.push_back(alone.SmoothingScale());
+  }
+  const auto shared = mrnav::SharedPoints(lines);
+  ASSERT_EQ(shared[0][1], 31u);
+  ASSERT_EQ(shared[1][2], 61u);
+  const auto trunks = mrnav::SharedTrunks(smoothed, scales, shared);
+  ASSERT_EQ(trunks[1].size(), 3 * 61u);
+  // The trunk's sharpest turn: the largest distance of a point from the middle of its neighbours.
+  double sharpest = 0.0;
+  for (std::size_t i = 1; i + 1 < 61; ++i)
+  {
+    double d[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      d[c] = trunks[1][3 * i + c] - 0.5 * (trunks[1][3 * (i - 1) + c] + trunks[1][3 * (i + 1) + c]);
+    }
+    sharpest = std::max(sharpest, std::hypot(d[0], d[1], d[2]));
+  }
+  const double lean =
+    std::abs(smoothed[0][3 * 30 + 1] - 0.5 * (smoothed[1][3 * 30 + 1] + smoothed[2][3 * 30 + 1]));
+  EXPECT_GT(lean, 0.1) << "the first line leans towards its branch where it parts";
+  EXPECT_LT(sharpest, 0.1 * lean)
+    << "no jump where the first line parts (the mean alone: a third of the lean)";
+  for (std::size_t i = 0; i < 3 * 61; ++i)
+  {
+    ASSERT_EQ(trunks[1][i], trunks[2][i]) << "one trunk for the two lines left, coordinate " << i;
+  }
+  for (std::size_t i = 0; i < 3 * 31; ++i)
+  {
+    ASSERT_EQ(trunks[0][i], trunks[1][i]) << "one trunk for all three, coordinate " << i;
   }
 }
 

@@ -205,6 +205,26 @@ std::vector<double> VesselBound(const std::vector<double>& values, double voxel)
   return bound;
 }
 
+// Adds to rows [from, n) of `points` (x, y, z first in each row of `stride`, at chord lengths s)
+// a move that is `move` at s[from - 1] and fades smoothly to nothing over `fade` mm.
+void AddFadingMove(double* points, std::size_t stride, const std::vector<double>& s, std::size_t from,
+  const double (&move)[3], double fade)
+{
+  for (std::size_t i = from; i < s.size(); ++i)
+  {
+    const double t = (s[i] - s[from - 1]) / fade;
+    if (t >= 1.0)
+    {
+      break;
+    }
+    const double weight = (1.0 - t) * (1.0 - t) * (1.0 + 2.0 * t);
+    for (int c = 0; c < 3; ++c)
+    {
+      points[stride * i + c] += weight * move[c];
+    }
+  }
+}
+
 // The smoothed line (x, y, z, radius quadruples, at chord lengths s) onto the trunk it shares
 // with other lines: its first `shared` points become the trunk's, and the rest is moved to meet
 // the last of them, the move fading smoothly over `fade` mm.
@@ -217,15 +237,11 @@ void JoinTrunk(std::vector<double>& values, const std::vector<double>& s, const 
   {
     move[c] = trunk[3 * last + c] - values[4 * last + c];
   }
-  for (std::size_t i = 0; i < values.size() / 4; ++i)
+  for (std::size_t i = 0; i <= last; ++i)
   {
-    const double t = std::min((s[i] - s[last]) / fade, 1.0);
-    const double weight = (1.0 - t) * (1.0 - t) * (1.0 + 2.0 * t);
-    for (int c = 0; c < 3; ++c)
-    {
-      values[4 * i + c] = i <= last ? trunk[3 * i + c] : values[4 * i + c] + weight * move[c];
-    }
+    std::copy_n(&trunk[3 * i], 3, &values[4 * i]);
   }
+  AddFadingMove(values.data(), 4, s, shared, move, fade);
 }
 } // namespace
 
@@ -337,6 +353,7 @@ CenterlineResampler::CenterlineResampler(
       const double finest = *std::min_element(cutoff.begin(), cutoff.end());
       this->TorsionWindow = std::max(TorsionHalfWindow, TorsionWindowFraction * finest);
       this->SmoothedPoints = fit.Points;
+      this->SmoothedScale = cutoff;
       const std::size_t shared = std::min(options.Trunk.size() / 3, n - 1);
       if (shared >= 2)
       {
@@ -586,8 +603,8 @@ std::vector<std::vector<std::size_t>> SharedPoints(const std::vector<std::vector
   return shared;
 }
 
-std::vector<std::vector<double>> SharedTrunks(
-  const std::vector<std::vector<double>>& smoothed, const std::vector<std::vector<std::size_t>>& shared)
+std::vector<std::vector<double>> SharedTrunks(const std::vector<std::vector<double>>& smoothed,
+  const std::vector<std::vector<double>>& scales, const std::vector<std::vector<std::size_t>>& shared)
 {
   const std::size_t count = smoothed.size();
   std::vector<std::vector<double>> trunks(count);
@@ -598,25 +615,65 @@ std::vector<std::vector<double>> SharedTrunks(
     {
       continue; // no trunk, or all of this line is another's
     }
-    trunks[b].assign(smoothed[b].begin(), smoothed[b].begin() + 3 * length);
+    // The lines through each point: this one and every line that shares it. In a tree they are
+    // the same for every line through the point, in the same order, and so is all that follows:
+    // the lines that share a point get the same trunk there, to the bit.
+    std::vector<std::vector<std::size_t>> through(length, std::vector<std::size_t>{ b });
     for (std::size_t i = 0; i < length; ++i)
     {
-      std::size_t through = 1; // this line and every line that shares point i with it
       for (std::size_t a = 0; a < count; ++a)
       {
         if (a != b && shared[b][a] > i && 3 * i + 2 < smoothed[a].size())
         {
-          for (int c = 0; c < 3; ++c)
-          {
-            trunks[b][3 * i + c] += smoothed[a][3 * i + c];
-          }
-          ++through;
+          through[i].push_back(a);
         }
       }
+      std::sort(through[i].begin(), through[i].end());
+    }
+    auto mean = [&](const std::vector<std::size_t>& lines, std::size_t i, double(&m)[3])
+    {
+      m[0] = m[1] = m[2] = 0.0;
+      for (std::size_t a : lines)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          m[c] += smoothed[a][3 * i + c] / double(lines.size());
+        }
+      }
+    };
+    std::vector<double>& trunk = trunks[b];
+    trunk.resize(3 * length);
+    std::vector<double> s(length, 0.0);
+    for (std::size_t i = 0; i < length; ++i)
+    {
+      double m[3];
+      mean(through[i], i, m);
+      std::copy_n(m, 3, &trunk[3 * i]);
+      s[i] = i ? s[i - 1] + Distance(&trunk[3 * i], &trunk[3 * (i - 1)]) : 0.0;
+    }
+    // Where lines part, the mean of those left would jump by a fraction of how far the smoothed
+    // lines lean apart there: a spike of curvature on each of them. It meets the trunk before
+    // instead, the move fading over their smoothing scale (a later parting's move holds the
+    // earlier ones').
+    const std::vector<double> means = trunk;
+    for (std::size_t k = 1; k < length; ++k)
+    {
+      if (through[k] == through[k - 1])
+      {
+        continue;
+      }
+      double left[3], move[3], fade = 0.0;
+      mean(through[k], k - 1, left);
       for (int c = 0; c < 3; ++c)
       {
-        trunks[b][3 * i + c] /= double(through);
+        move[c] = trunk[3 * (k - 1) + c] - left[c];
       }
+      for (std::size_t a : through[k])
+      {
+        fade += scales[a][k - 1] / double(through[k].size());
+      }
+      std::copy(means.begin() + 3 * k, means.end(), trunk.begin() + 3 * k);
+      AddFadingMove(trunk.data(), 3, s, k, move, fade);
     }
   }
   return trunks;

@@ -139,6 +139,8 @@ public:
   /// The distinct points as smoothed at the vessel's scale before any trunk was joined (x, y, z
   /// triples; empty for any other smoothing): what SharedTrunks averages.
   const std::vector<double>& Smoothed() const { return this->SmoothedPoints; }
+  /// The smoothing's half-power wavelength (mm) at each of those points (empty likewise).
+  const std::vector<double>& SmoothingScale() const { return this->SmoothedScale; }
 
   /// Writes samples [first, last) (all by default) at their index in each array, so that
   /// disjoint ranges can be evaluated concurrently into the same buffers.
@@ -154,6 +156,7 @@ private:
   std::size_t SampleCount = 0;              ///< output samples: s = i * StepLength, then the end
   double Tolerance = 0.0;                   ///< see SmoothingTolerance
   std::vector<double> SmoothedPoints;       ///< see Smoothed
+  std::vector<double> SmoothedScale;        ///< see SmoothingScale
   double TorsionWindow = TorsionHalfWindow; ///< the half-width the Smooth method's torsion uses (mm)
   PiecewiseCubic Pchip;                     ///< x, y, z (, radius)
   PiecewiseCubic Spline;                    ///< x, y, z; Smooth method only
@@ -164,12 +167,14 @@ private:
 /// consecutive duplicates once, as CenterlineResampler keeps them.
 std::vector<std::vector<std::size_t>> SharedPoints(const std::vector<std::vector<double>>& lines);
 
-/// Each line's trunk (ResampleOptions::Trunk) from the lines smoothed alone (Smoothed) and their
-/// SharedPoints: at each shared point, the mean of every line through it, so the lines that share
-/// it agree and none leans towards its own branch; empty for a line that shares no point, or
-/// whose every point is another's.
-std::vector<std::vector<double>> SharedTrunks(
-  const std::vector<std::vector<double>>& smoothed, const std::vector<std::vector<std::size_t>>& shared);
+/// Each line's trunk (ResampleOptions::Trunk) from the lines smoothed alone (Smoothed), their
+/// SmoothingScale and their SharedPoints: at each shared point, the mean of every line through it,
+/// so the lines that share it agree and none leans towards its own branch; where some part, the
+/// mean of those left moves to meet the trunk before, the move fading over their smoothing scale
+/// (the mean alone would jump there). Empty for a line that shares no point, or whose every point is
+/// another's.
+std::vector<std::vector<double>> SharedTrunks(const std::vector<std::vector<double>>& smoothed,
+  const std::vector<std::vector<double>>& scales, const std::vector<std::vector<std::size_t>>& shared);
 
 const char* CurvatureMethodName(CurvatureMethod method);
 const char* SmoothingMethodName(SmoothingMethod method);
