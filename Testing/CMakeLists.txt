@@ -45,6 +45,7 @@ mrnav_add_pvpython_test(Validation.CenterlineExtractionVMTK Python/TestCenterlin
 mrnav_add_pvpython_test(Validation.CenterlineExtractionTOF Python/TestCenterlineExtractionTOF.py LABELS validation)
 mrnav_add_pvpython_test(Validation.AnatomyFamilies Python/TestAnatomyFamilies.py LABELS validation)
 mrnav_add_pvpython_test(Validation.AnatomyTreeFamilies Python/TestAnatomyTreeFamilies.py LABELS validation)
+mrnav_add_pvpython_test(Validation.ThinVessels Python/TestThinVessels.py LABELS validation)
 mrnav_add_pvpython_test(Validation.FlowWaveformOpenBF Python/TestFlowWaveformOpenBF.py LABELS validation)
 mrnav_add_pvpython_test(Python.NavigationSeedScenario Python/TestNavigationSeedScenario.py LABELS python)
 mrnav_add_pvpython_test(Python.SafetySeedScenarios Python/TestSafetySeedScenarios.py LABELS python)

@@ -100,7 +100,8 @@ public:
   ///@{
   /// Grow the vesselness core to the lumen's edge: into connected voxels within MaximumGrowth mm
   /// of it whose intensity passes the level EdgeFraction of the way from the background's median
-  /// to the core interior's (0.5: the half-maximum edge). The Hessian's response falls off inside
+  /// to the lumen's (0.5: the half-maximum edge; the lumen's from the core's interior or the
+  /// vesselness's ridge, LumenSegmentation.h). The Hessian's response falls off inside
   /// the wall, so without it the label is the vessel's core (radius about 25 % short).
   vtkSetMacro(GrowToEdge, bool);
   vtkGetMacro(GrowToEdge, bool);

@@ -12,21 +12,17 @@ Reserved seeds only: the sub-tree's constants were tried on seeds 1-8 (Testing/R
 aims are the real-anatomy issue's: axis mean within 0.5 mm and half a voxel, median radius within
 10 %, median curvature within 15 % and its 95th percentile error within 0.05 /mm; without targets,
 the tree from the start finds every outlet (a line ending within four end radii of each).
-Measured on 2001-2008 (2026-12-24, since the automatic ends keep a tapering vessel's thin end;
-the sub-trees are cut from the extracted TOF tree, so they moved with it): the axis aim met by all
-8 (asserted for each); the radius aim by 5 (2001, 2003 and 2005 miss, +10 %, +20 % and +18 %), the
-curvature aims by 5 (every median within 15 %; the 95th percentile misses in 2001, 2003 and 2005,
-0.08-0.14 /mm) and every outlet found in 6 (2003 and 2005 end 4.0-8.2 end radii short of one or
-three). The misses are grey cases: 2003 and 2005 have their narrowest radius near 1.2 voxels and a
-contrast-to-noise ratio under 1 (the segmentation's warning), and their trees without targets have
-14 and 74 lines for 2 and 4 outlets. The aims are held by floors (RESERVED), named as floors: one
-under the measured count for the curvature and the outlets, and the radius floor kept at 5, which
-is now the count itself (it was 6 before the change), not lowered. The extra lines are reported,
-not asserted. Seeds 2009-2016, run first on 2026-12-24 (after the change of the automatic ends),
-are a second reserved set: the axis aim met by all 8, the radius aim by 4 (the grey cases of the
-narrowest radii measure 20-23 % wide, 2015 a label 14 % narrow), the curvature aims by 6 and
-every outlet found in 6 (2012 and 2013, grey with radii down to 1.2 voxels, grow 29 and 738 lines
-without targets); held by floors one under (all 8 for the axis)."""
+Measured on 2001-2008 (2026-12-24, since the segmentation takes the lumen's intensity along the
+vesselness's ridge where the core's interior is mostly blur, LumenSegmentation.cxx): every aim but
+the curvature met by all 8 (asserted for each); the curvature aims by 5 (every median within 15 %;
+the 95th percentile misses in 2001, 2003 and 2005, 0.06-0.16 /mm), held by a floor one under.
+Before that change the radius aim was met by 5 (the thin grey cases 20 % wide) and every outlet
+found in 6 (2003 and 2005, contrast-to-noise under 1, grew 14 and 74 lines without targets). Seeds
+2009-2016, run first on 2026-12-24 after the change of the automatic ends, are a second reserved
+set: the axis aim and every outlet met by all 8 (asserted for each), the radius aim by 7 (2009 a
+grey case 9 % wide, 2015 a label 14 % narrow) and the curvature aims by 6, held by floors one
+under (before the segmentation's change: radius 4, outlets 6, with 29 and 738 lines grown from
+noise in 2012 and 2013). The extra lines are reported, not asserted."""
 import sys
 import tempfile
 
@@ -42,8 +38,8 @@ lines = ma.tof_lines(mrnav.data_dir())
 # Per reserved set, regression floors one under what was measured (not aims), but the first set's
 # radius floor, at its count since the families moved (not lowered); the axis aim, which every
 # case met, is asserted for each.
-RESERVED = {range(2001, 2009): dict(axis=8, radius=5, curvature=4, outlets=5),
-            range(2009, 2017): dict(axis=8, radius=3, curvature=5, outlets=5)}
+RESERVED = {range(2001, 2009): dict(axis=8, radius=8, curvature=4, outlets=8),
+            range(2009, 2017): dict(axis=8, radius=6, curvature=5, outlets=8)}
 work = tempfile.mkdtemp()
 print(f"the TOF-MRA tree: {len(lines)} lines")
 

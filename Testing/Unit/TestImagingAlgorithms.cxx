@@ -39,7 +39,7 @@ typename ImageT::Pointer Grid()
 }
 
 // The angiogram: 1000 in the lumen, 100 outside, a one-voxel partial-volume ramp at the wall.
-FloatImage::Pointer Angiogram()
+FloatImage::Pointer Angiogram(double radius = Radius)
 {
   auto image = Grid<FloatImage>();
   for (itk::ImageRegionIteratorWithIndex<FloatImage> it(image, image->GetLargestPossibleRegion());
@@ -47,7 +47,7 @@ FloatImage::Pointer Angiogram()
   {
     FloatImage::PointType p;
     image->TransformIndexToPhysicalPoint(it.GetIndex(), p);
-    const double lumen = std::clamp(0.5 - (AxisDistance(p) - Radius) / Spacing, 0.0, 1.0);
+    const double lumen = std::clamp(0.5 - (AxisDistance(p) - radius) / Spacing, 0.0, 1.0);
     it.Set(static_cast<float>(100.0 + 900.0 * lumen));
   }
   return image;
@@ -378,6 +378,36 @@ TEST(ImagingAlgorithms, GrowthToTheHalfMaximumEdgeAndTheLumenLevel)
     }
   }
   EXPECT_THROW(mrnav::GrowToLumenEdge(image, Label(0.0), 0.5, 2.0, lumen, background), std::invalid_argument);
+}
+
+// A vessel under two voxels in radius inside a core three times as wide, as vesselness taken at
+// scales above its radius gives: the core's interior is mostly background, and an edge half-way
+// to its median took in the whole partial-volume ramp and more (31 times the lumen's voxels).
+// With the vesselness, whose ridge is the axis, the lumen's level is the axis's, and the vessel
+// is grown to its own wall.
+TEST(ImagingAlgorithms, AThinVesselInAWideCoreIsGrownToItsOwnWall)
+{
+  const double radius = 0.9;
+  auto spread = Grid<FloatImage>(); // a vesselness falling off over 1.5 mm from the axis
+  for (itk::ImageRegionIteratorWithIndex<FloatImage> it(spread, spread->GetLargestPossibleRegion());
+       !it.IsAtEnd(); ++it)
+  {
+    FloatImage::PointType p;
+    spread->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+    it.Set(static_cast<float>(std::exp(-0.5 * std::pow(AxisDistance(p) / 1.5, 2))));
+  }
+  double lumen = 0.0, background = 0.0;
+  const auto grown =
+    mrnav::GrowToLumenEdge(Angiogram(radius), Label(3.0), 0.5, 2.0, lumen, background, spread);
+  EXPECT_NEAR(lumen, 1000.0, 1e-3);
+  std::size_t voxels = 0;
+  for (itk::ImageRegionIteratorWithIndex<MaskImage> it(grown, grown->GetLargestPossibleRegion());
+       !it.IsAtEnd(); ++it)
+  {
+    voxels += it.Get();
+  }
+  const double expected = 3.14159265358979 * radius * radius * 27.0 / (Spacing * Spacing * Spacing);
+  EXPECT_NEAR(voxels / expected, 1.0, 0.15);
 }
 
 // The whole extraction from a label: along the cylinder from a source to a target point, on the

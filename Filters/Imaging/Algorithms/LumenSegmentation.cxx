@@ -349,18 +349,29 @@ double SpreadMedian(const Spread& spread, const float* values, const std::functi
 }
 
 MaskImage::Pointer GrowToLumenEdge(const Spread& s, FloatImage* image, MaskImage* core, double fraction,
-  double growth, double& lumen, double& background)
+  double growth, double& lumen, double& background, const FloatImage* vesselness)
 {
   const FloatImage::Pointer distanceImage = DistanceOutside(core);
   const float* distance = distanceImage->GetBufferPointer();
   const float* intensity = image->GetBufferPointer();
   const unsigned char* inCore = core->GetBufferPointer();
-  // The core's interior (its voxels whose six neighbours are core too) gives the lumen's level
-  // unblurred by the wall.
+  // The lumen's intensity: the median over the core's interior (its voxels whose six neighbours
+  // are core too), unless that interior is mostly the blur around the vessel. Around a vessel of
+  // a few voxels the vesselness spreads past the wall, and an edge half-way to the interior's
+  // median lay far out in the blur (a tube 1.8 voxels in radius came out 1.7 times as wide, and
+  // noise beside thin grey trees grew into hundreds of spurious lines). The vessels' axes say so:
+  // the median along the vesselness's ridge in the interior (no larger vesselness among the 26
+  // around). Where the interior lies less than half as far from the background as the ridge, the
+  // ridge's is the lumen's. (Measured, interior over ridge contrast: 0.002-0.15 on lone tubes of
+  // 1.2-2.4 voxels and thin grey trees; 0.77-1.1 on tubes of 3.6-6 voxels, the helix and bend
+  // families and the other trees, where the ridge's, a little brighter, took a few per cent off
+  // radii at 0.8 mm voxels.)
+  constexpr double BlurredInterior = 0.5;
   const Box whole = s.Whole(), &local = s.Local();
   const std::size_t strides[3] = { 1, std::size_t(local.Size(0)),
     std::size_t(local.Size(0) * local.Size(1)) };
-  auto interior = [&](std::size_t o)
+  const float* measure = vesselness ? vesselness->GetBufferPointer() : nullptr;
+  auto inside = [&](std::size_t o, bool ridge)
   {
     if (!inCore[o])
     {
@@ -376,14 +387,30 @@ MaskImage::Pointer GrowToLumenEdge(const Spread& s, FloatImage* image, MaskImage
         return false;
       }
     }
+    for (long dz = -1; ridge && dz <= 1; ++dz)
+    {
+      for (long dy = -1; dy <= 1; ++dy)
+      {
+        for (long dx = -1; dx <= 1; ++dx)
+        {
+          if (measure[o + dx + dy * long(strides[1]) + dz * long(strides[2])] > measure[o])
+          {
+            return false;
+          }
+        }
+      }
+    }
     return true;
   };
-  lumen = SpreadMedian(s, intensity, interior);
-  if (std::isnan(lumen)) // a core one voxel thin has no interior
+  background = SpreadMedian(s, intensity, [&](std::size_t o) { return inCore[o] == 0; });
+  const double interior = SpreadMedian(s, intensity, [&](std::size_t o) { return inside(o, false); });
+  const double ridge =
+    measure ? SpreadMedian(s, intensity, [&](std::size_t o) { return inside(o, true); }) : std::nan("");
+  lumen = std::abs(interior - background) < BlurredInterior * std::abs(ridge - background) ? ridge : interior;
+  if (std::isnan(lumen)) // a core one voxel thin, or on the image's faces (NaN compares false)
   {
     lumen = SpreadMedian(s, intensity, [&](std::size_t o) { return inCore[o] != 0; });
   }
-  background = SpreadMedian(s, intensity, [&](std::size_t o) { return inCore[o] == 0; });
   const double edge = background + fraction * (lumen - background);
   const bool bright = lumen >= background;
 
@@ -677,7 +704,8 @@ Segmentation SegmentVessel(const Spread& s, FloatImage* image, const Segmentatio
 
   double lumen = 1.0, background = 0.0;
   result.Label = options.GrowToEdge
-    ? GrowToLumenEdge(s, image, core, options.EdgeFraction, options.MaximumGrowth, lumen, background)
+    ? GrowToLumenEdge(s, image, core, options.EdgeFraction, options.MaximumGrowth, lumen, background,
+        LocalOf<float>(s, result.Vesselness, image))
     : MineOf<unsigned char>(s, core, image);
   if (progress)
   {
@@ -697,11 +725,12 @@ Spread WholeImage(Processes& one, FloatImage* image)
 }
 } // namespace
 
-MaskImage::Pointer GrowToLumenEdge(
-  FloatImage* image, MaskImage* core, double fraction, double growth, double& lumen, double& background)
+MaskImage::Pointer GrowToLumenEdge(FloatImage* image, MaskImage* core, double fraction, double growth,
+  double& lumen, double& background, const FloatImage* vesselness)
 {
   Processes one;
-  return GrowToLumenEdge(WholeImage(one, image), image, core, fraction, growth, lumen, background);
+  return GrowToLumenEdge(
+    WholeImage(one, image), image, core, fraction, growth, lumen, background, vesselness);
 }
 
 FloatImage::Pointer LumenLevel(FloatImage* image, MaskImage* label, double lumen, double background)

@@ -92,12 +92,14 @@ double SpreadMedian(const Spread& spread, const float* values, const std::functi
 /// The thresholded vesselness says which structure is the vessel but not where its wall is: the
 /// Hessian's response falls off inside a wide lumen and spreads beyond a narrow one. The lumen is
 /// taken as the voxels within `growth` mm of that core whose intensity is brighter (darker) than
-/// the level `fraction` of the way from the background's median to the core interior's (0.5:
-/// the half-maximum edge), and of those the connected component that overlaps the core most.
-/// `core` covers the local box, the result this process's slab. Sets the lumen's and the
-/// background's medians; throws std::invalid_argument when no voxel reaches the edge.
+/// the level `fraction` of the way from the background's median to the lumen's (0.5: the
+/// half-maximum edge), and of those the connected component that overlaps the core most. The
+/// lumen's intensity: the median over the core's interior or over the `vesselness`'s ridge in it
+/// (the vessels' axes; when given), whichever is farther from the background's. `core` and
+/// `vesselness` cover the local box, the result this process's slab. Sets the lumen's and the
+/// background's levels; throws std::invalid_argument when no voxel reaches the edge.
 MaskImage::Pointer GrowToLumenEdge(const Spread& spread, FloatImage* image, MaskImage* core, double fraction,
-  double growth, double& lumen, double& background);
+  double growth, double& lumen, double& background, const FloatImage* vesselness = nullptr);
 
 /// The lumen level for a sub-voxel wall: the intensity, blurred by half a voxel, scaled to 0 at
 /// the background around the vessel (a shell 2-4 voxels outside the label, else `background`)
@@ -117,7 +119,7 @@ double ContrastToNoise(const Spread& spread, FloatImage* image, MaskImage* label
 void FillHoles(const Spread& spread, MaskImage* label);
 
 /// The one-process forms, on a whole image.
-MaskImage::Pointer GrowToLumenEdge(
-  FloatImage* image, MaskImage* core, double fraction, double growth, double& lumen, double& background);
+MaskImage::Pointer GrowToLumenEdge(FloatImage* image, MaskImage* core, double fraction, double growth,
+  double& lumen, double& background, const FloatImage* vesselness = nullptr);
 FloatImage::Pointer LumenLevel(FloatImage* image, MaskImage* label, double lumen, double background);
 } // namespace mrnav
