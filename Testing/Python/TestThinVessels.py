@@ -10,7 +10,9 @@ In an image that holds only thin vessels the vesselness, taken at scales of at l
 spreads past their wall: the core's interior was mostly the blur around them, and the lumen's
 intensity taken from it set the half-maximum edge far out in that blur. Before the vesselness's
 ridge gave the lumen's intensity, tubes of 1.8 and 2.4 voxels came out 1.3-1.7 and 1.25-1.4 times
-as wide (measured by hand on one tube each). These seeds chose nothing: the rule has no constant."""
+as wide (measured by hand on one tube each), and two of these eight 1.20 and 1.14. These seeds
+chose nothing (the rule's one constant was set on hand-made tubes and the tree families' tuning
+seeds, Testing/README.md)."""
 import sys
 import tempfile
 

@@ -705,7 +705,7 @@ Segmentation SegmentVessel(const Spread& s, FloatImage* image, const Segmentatio
   double lumen = 1.0, background = 0.0;
   result.Label = options.GrowToEdge
     ? GrowToLumenEdge(s, image, core, options.EdgeFraction, options.MaximumGrowth, lumen, background,
-        LocalOf<float>(s, result.Vesselness, image))
+        s.Mine() == s.Local() ? result.Vesselness : LocalOf<float>(s, result.Vesselness, image))
     : MineOf<unsigned char>(s, core, image);
   if (progress)
   {
