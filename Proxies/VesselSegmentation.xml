@@ -95,7 +95,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="EdgeFraction" panel_visibility="advanced" label="Edge Fraction" command="SetEdgeFraction" number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0.01" max="0.99"/>
-        <Documentation>The edge's intensity, as the fraction of the way from the background's median intensity to the lumen's (0.5: the half-maximum edge). The lumen's: the median over the core's interior or along the vesselness's ridge in it, whichever is farther from the background's.</Documentation>
+        <Documentation>The edge's intensity, as the fraction of the way from the background's median intensity to the lumen's (0.5: the half-maximum edge). The lumen's: the median over the core's interior, or along the vesselness's ridge in it where the interior's contrast is under half the ridge's (the interior is then mostly the blur around a thin vessel).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumGrowth" panel_visibility="advanced" label="Maximum Growth" command="SetMaximumGrowth" number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0"/>

@@ -75,6 +75,18 @@ MaskImage::Pointer Label(double radius)
     { return AxisDistance(p) < radius && p[0] > 1.0 && p[0] < 28.0; });
 }
 
+// A label's voxels over those of the cylinder of `radius` between x = 1 and 28 mm.
+double LumenVoxels(const MaskImage* label, double radius)
+{
+  std::size_t voxels = 0;
+  for (itk::ImageRegionConstIteratorWithIndex<MaskImage> it(label, label->GetLargestPossibleRegion());
+       !it.IsAtEnd(); ++it)
+  {
+    voxels += it.Get();
+  }
+  return voxels / (3.14159265358979 * radius * radius * 27.0 / (Spacing * Spacing * Spacing));
+}
+
 using DistanceFilter = itk::DanielssonDistanceMapImageFilter<MaskImage, FloatImage>;
 
 // Danielsson's map of the background marked 1 (as Centerline Extraction marks it).
@@ -333,14 +345,7 @@ TEST(ImagingAlgorithms, GrowthToTheHalfMaximumEdgeAndTheLumenLevel)
   const auto grown = mrnav::GrowToLumenEdge(image, Label(1.0), 0.5, 2.0, lumen, background);
   EXPECT_NEAR(lumen, 1000.0, 1e-3);
   EXPECT_NEAR(background, 100.0, 1e-3);
-  std::size_t voxels = 0;
-  for (itk::ImageRegionIteratorWithIndex<MaskImage> it(grown, grown->GetLargestPossibleRegion());
-       !it.IsAtEnd(); ++it)
-  {
-    voxels += it.Get();
-  }
-  const double expected = 3.14159265358979 * Radius * Radius * 27.0 / (Spacing * Spacing * Spacing);
-  EXPECT_NEAR(voxels / expected, 1.0, 0.1);
+  EXPECT_NEAR(LumenVoxels(grown, Radius), 1.0, 0.1);
   // Grown no further than MaximumGrowth: 0.5 mm from a 1 mm core stays inside 1.5 mm.
   const auto held = mrnav::GrowToLumenEdge(image, Label(1.0), 0.5, 0.5, lumen, background);
   for (itk::ImageRegionIteratorWithIndex<MaskImage> it(held, held->GetLargestPossibleRegion()); !it.IsAtEnd();
@@ -400,14 +405,7 @@ TEST(ImagingAlgorithms, AThinVesselInAWideCoreIsGrownToItsOwnWall)
   const auto grown =
     mrnav::GrowToLumenEdge(Angiogram(radius), Label(3.0), 0.5, 2.0, lumen, background, spread);
   EXPECT_NEAR(lumen, 1000.0, 1e-3);
-  std::size_t voxels = 0;
-  for (itk::ImageRegionIteratorWithIndex<MaskImage> it(grown, grown->GetLargestPossibleRegion());
-       !it.IsAtEnd(); ++it)
-  {
-    voxels += it.Get();
-  }
-  const double expected = 3.14159265358979 * radius * radius * 27.0 / (Spacing * Spacing * Spacing);
-  EXPECT_NEAR(voxels / expected, 1.0, 0.15);
+  EXPECT_NEAR(LumenVoxels(grown, radius), 1.0, 0.15);
 }
 
 // The whole extraction from a label: along the cylinder from a source to a target point, on the

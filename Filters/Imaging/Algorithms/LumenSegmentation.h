@@ -94,8 +94,8 @@ double SpreadMedian(const Spread& spread, const float* values, const std::functi
 /// taken as the voxels within `growth` mm of that core whose intensity is brighter (darker) than
 /// the level `fraction` of the way from the background's median to the lumen's (0.5: the
 /// half-maximum edge), and of those the connected component that overlaps the core most. The
-/// lumen's intensity: the median over the core's interior or over the `vesselness`'s ridge in it
-/// (the vessels' axes; when given), whichever is farther from the background's. `core` and
+/// lumen's intensity: the median over the core's interior, or along the `vesselness`'s ridge in it
+/// (the vessels' axes; when given) where the interior's contrast is under half the ridge's. `core` and
 /// `vesselness` cover the local box, the result this process's slab. Sets the lumen's and the
 /// background's levels; throws std::invalid_argument when no voxel reaches the edge.
 MaskImage::Pointer GrowToLumenEdge(const Spread& spread, FloatImage* image, MaskImage* core, double fraction,
