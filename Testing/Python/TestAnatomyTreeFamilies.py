@@ -35,9 +35,8 @@ import mrnav_testing as mt
 mt.require_data(*ma.TOF_LABEL)
 lines = ma.tof_lines(mrnav.data_dir())
 
-# Per reserved set, regression floors one under what was measured (not aims), but the first set's
-# radius floor, at its count since the families moved (not lowered); the axis aim, which every
-# case met, is asserted for each.
+# Per reserved set, regression floors one under what was measured (not aims); an aim every case met
+# (the axis in both sets, the radius in the first, every outlet in both) is asserted for each.
 RESERVED = {range(2001, 2009): dict(axis=8, radius=8, curvature=4, outlets=8),
             range(2009, 2017): dict(axis=8, radius=6, curvature=5, outlets=8)}
 work = tempfile.mkdtemp()
