@@ -211,6 +211,13 @@ TEST(NavigationInput, BadInputIsRefusedWithAReason)
   refuse([](NavigationOptions& o) { o.ReleasePhase = 1.0; }, "ReleasePhase must lie in [0, 1)");
   refuse([](NavigationOptions& o) { o.ReleasePhase = std::numeric_limits<double>::quiet_NaN(); },
     "ReleasePhase must lie in [0, 1)");
+  for (int iterations : { -1, 0, 101 })
+  {
+    NavigationOptions o = SeedScenario(0.1);
+    o.Controller = ControllerMode::Predictive;
+    o.PlanIterations = iterations;
+    ExpectRefused([&] { SimulateNavigation(path, flow, o); }, "PlanIterations must be 1 to 100");
+  }
   NavigationOptions o = SeedScenario(0.1);
   ExpectRefused([&] { ApplyScannerProfile(static_cast<ScannerProfile>(5), o); }, "ScannerProfile must be");
   ApplyScannerProfile(ScannerProfile::HighGradientInsert, o);
