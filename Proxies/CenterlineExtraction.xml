@@ -27,7 +27,7 @@
       </InputProperty>
       <IntVectorProperty name="UseSourcePoint" label="Use Source Point" command="SetUseSourcePoint" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>Start at Source Point; otherwise at one end of the longest geodesic path.</Documentation>
+        <Documentation>Start at Source Point; otherwise at the tree's inlet, the end whose branch is the widest.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SourcePoint" label="Source Point" command="SetSourcePoint" number_of_elements="3" default_values="0 0 0">
         <Documentation>(mm, the image's physical frame) Where the lines start.</Documentation>

@@ -6,7 +6,7 @@ label, computed here) by more than one voxel. Then the study's chain with every 
 Segmentation, which takes the label as it is, Centerline Extraction, Centerline PCHIP):
 the path's curvature is a cerebral artery's, not the label's staircase — the real-anatomy issue's
 aims, a median within 0.15 /mm and a 99th percentile within 0.8 /mm (0.57 and 2.6 /mm before the
-smoothing at the vessel's scale). It draws the tree coloured by its curvature, each outlet a dot
+smoothing at the vessel's scale), on the longest line and on the whole tree from its inlet. It draws the tree coloured by its curvature, each outlet a dot
 (Temporary/tof-tree.png in the test folder)."""
 import numpy as np
 from scipy import ndimage
@@ -25,8 +25,9 @@ out = simple.servermanager.Fetch(simple.CenterlineExtraction(Input=reader))
 points, radius = mt.points(out), mt.point_array(out, "MaximumInscribedSphereRadius")
 length = mt.cell_array(out, "Length")
 print(f"{len(points)} points, length {length.sum():.0f} mm, radius {radius.min():.2f}-{radius.max():.2f} mm")
-# Without targets, every outlet of the tree: only floors, the tree's own count is not known (71
-# lines measured, the longest 385 mm, joining two distant arteries).
+# Without targets, every outlet of the tree: only floors, the tree's own count is not known (69
+# lines measured from the inlet; 71 from the farthest end, the longest 385 mm joining two distant
+# arteries).
 print(f"{out.GetNumberOfCells()} outlets, {mt.field(out, 'OutletsPassedOver')} ends passed over as bulges or tips")
 mt.check(out.GetNumberOfCells() >= 10 and length.max() > 50, "a tree of centerlines through the arteries")
 
@@ -44,8 +45,10 @@ path = simple.servermanager.Fetch(simple.CenterlinePCHIP(Input=simple.Centerline
     Input=simple.VesselSegmentation(Input=reader))))
 curvature = mt.point_array(path, "Curvature")
 # The aims on the longest line (the one line this test measured before the extraction found the whole
-# tree); the tree's figures beside them, its 99th percentile a miss (0.85 /mm measured; where the
-# tail lies: docs/results.md, "Every outlet, measured"), each trunk counted once per line that shares it.
+# tree) and on the whole tree, each trunk counted once per line that shares it. The tree's 99th
+# percentile missed (0.85 /mm) while the automatic source was the end farthest from the widest voxel
+# and lines turned at junctions from one branch into another; from the tree's inlet, 0.62 /mm
+# (docs/results.md, "Every outlet, measured").
 ids = mt.line_ids(path)
 longest = curvature[ids[0]]
 for what, values in (("the longest line", longest), ("the whole tree", curvature)):
@@ -61,7 +64,8 @@ pictures.plot_tree(picture, [path_points[i] for i in ids], [np.minimum(curvature
                    [(path_points[i[-1]], "") for i in ids])
 size, spread = mt.picture(picture)
 mt.check(size[0] > 300 and spread > 50, f"the tree's picture is drawn ({picture}: {size}, spread {spread})")
-median, p99 = np.median(longest), np.percentile(longest, 99)
-mt.check(median <= 0.15 and p99 <= 0.8,
-         "the longest line has the curvature of cerebral arteries: median <= 0.15 /mm, p99 <= 0.8 /mm")
+for what, values in (("the longest line", longest), ("the whole tree", curvature)):
+    median, p99 = np.median(values), np.percentile(values, 99)
+    mt.check(median <= 0.15 and p99 <= 0.8,
+             f"{what} has the curvature of cerebral arteries: median {median:.3f} <= 0.15 /mm, p99 {p99:.3f} <= 0.8 /mm")
 mt.finish()

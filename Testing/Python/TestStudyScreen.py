@@ -6,7 +6,8 @@
   refused, and no other; the simulated ones are study.json's scenarios, each beside its
   prediction; the verdict counts a scenario predicted not clean and not simulated as a reason,
   and says how many the predictor answered alone; screening.png is drawn; the predicted time of
-  the simulated runs within 15 % of the simulator's in the median (measured 8.6 %).
+  the simulated runs within 15 % of the simulator's in the median (measured 8.6 % on 2026-12-22,
+  13.8 % on 2026-12-24).
 - The first half of the seed vessel with a band that takes nothing and no top candidate: nothing
   simulated, the verdict from the predictions (navigable with the band at 0, every scenario
   predicted clean; not with the band at 1, every one predicted not clean), the figures not drawn; with a sphere
@@ -31,6 +32,9 @@ def run_study(name, *arguments, screen=("--screen",)):
     output = os.path.join(work, name)
     run = mt.study(*screen, "--output", output, *arguments)
     mt.check(run.returncode in (0, 1), f"{name}: the study completes ({run.returncode}): {run.stderr[-1500:]}")
+    if not os.path.exists(os.path.join(output, "study.json")):
+        raise SystemExit(f"{name}: no study.json (exit {run.returncode}); its output:\n{run.stdout[-3000:]}\n"
+                         f"{run.stderr[-3000:]}")
     with open(os.path.join(output, "study.json")) as stream:
         return run, output, json.load(stream)
 

@@ -172,13 +172,19 @@ def aorta_lines(data_dir):
 
 
 TOF_LABEL = ("lausanne-tof-mra", "sub-000_segmentation.nii.gz")
+# The real trees are extracted from a fixed source (mm), so that the families and the predictor's
+# blocks cut from them do not move with the extraction's automatic source: the ends it took before
+# it started at the tree's inlet (the end farthest from the widest voxel), where the families'
+# constants were chosen and the bundled predictor was trained.
+TOF_SOURCE = (-2.2255, 76.4367, 30.0553)
+AORTA_SOURCE = (-203.9059, -145.0195, 15.0009)
 _tof_lines = {}
 
 
 def tof_lines(data_dir):
     """The Lausanne TOF-MRA label's tree as MRNav extracts it (Medical Image Reader, Vessel
-    Segmentation, Centerline Extraction without targets: every outlet from an automatic source, the
-    lines sharing their trunks point for point), with its radii; extracted once per process."""
+    Segmentation, Centerline Extraction without targets: every outlet from TOF_SOURCE, the lines
+    sharing their trunks point for point), with its radii; extracted once per process."""
     path = os.path.join(data_dir, *TOF_LABEL)
     if path not in _tof_lines:
         import mrnav
@@ -186,7 +192,7 @@ def tof_lines(data_dir):
         from paraview import simple
         reader = simple.MedicalImageReader(FileName=path)
         vessel = simple.VesselSegmentation(Input=reader)
-        extraction = simple.CenterlineExtraction(Input=vessel)
+        extraction = simple.CenterlineExtraction(Input=vessel, UseSourcePoint=1, SourcePoint=list(TOF_SOURCE))
         _tof_lines[path] = polydata_lines(simple.servermanager.Fetch(extraction))
         for proxy in (extraction, vessel, reader):
             simple.Delete(proxy)

@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The real vessels the Navigation Predictor learns from and is validated on: the centerline of a
 real TOF-MRA vessel label (Lausanne cohort, sub-000) and that of VMTK's aorta.mha, both through
-MRNav's own pipeline (Vessel Segmentation, which takes the label as it is, Centerline
-Extraction, CenterlinePCHIP every 0.1 mm), cut along their length into blocks of BLOCK_MM. The even blocks (the first, the
-third, ...) are the training family "real"; the odd blocks are held out for validation, so that
-no point of a validation window was ever trained on.
+MRNav's own pipeline (Vessel Segmentation, which takes the label as it is, Centerline Extraction
+from a fixed source, mrnav_anatomy.TOF_SOURCE and AORTA_SOURCE, CenterlinePCHIP every 0.1 mm),
+cut along their length into blocks of BLOCK_MM. The even blocks (the first, the third, ...) are
+the training family "real"; the odd blocks are held out for validation, so that no point of a
+validation window was ever trained on.
 
     pvpython mrnav_real_vessels.py [--held-out] LINES.csv
 
@@ -23,6 +24,7 @@ import numpy as np
 
 import mrnav
 import mrnav_testing as mt
+from mrnav_anatomy import AORTA_SOURCE, TOF_SOURCE
 
 # The predictor's training script holds the AUC its validation reports: one definition for both.
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Predictor"))
@@ -42,9 +44,10 @@ def _centerlines():
     image = simple.MedicalImageReader(FileName=mt.require_data("vmtk-aorta", "aorta.mha"))
     found = []
     # The study's chain for both: the Vessel Segmentation takes the label as it is, with its wall.
-    for name, source in (("TOF-MRA", simple.VesselSegmentation(Input=label)),
-                         ("aorta", simple.VesselSegmentation(Input=image))):
-        path = simple.CenterlinePCHIP(Input=simple.CenterlineExtraction(Input=source), StepLength=STEP_MM)
+    for name, vessel, start in (("TOF-MRA", simple.VesselSegmentation(Input=label), TOF_SOURCE),
+                                ("aorta", simple.VesselSegmentation(Input=image), AORTA_SOURCE)):
+        extraction = simple.CenterlineExtraction(Input=vessel, UseSourcePoint=1, SourcePoint=list(start))
+        path = simple.CenterlinePCHIP(Input=extraction, StepLength=STEP_MM)
         found.append((name, simple.servermanager.Fetch(path)))
     return found
 

@@ -317,6 +317,45 @@ TEST(ImagingAlgorithms, AStubbyVesselWithoutTargetsIsOneLine)
   EXPECT_EQ(mrnav::Outlets(time, distance, {}).Ends.size(), 1u);
 }
 
+// Without a source point the lines start at the tree's inlet, the end whose branch is the widest:
+// a trunk (radius 2 mm, x 1-12 mm) forking into daughters of 1.2 and 1 mm towards y = 10.5 and
+// 1.5 mm at x = 27 mm gives two lines from the trunk's end, one to each daughter's tip (the rule
+// before started at the thinner daughter's tip, the end farthest from the widest voxel); a
+// vessel that tapers from 4.5 to 0.5 mm starts at its wide end.
+TEST(ImagingAlgorithms, WithoutASourceTheLinesStartAtTheWidestEnd)
+{
+  auto segment = [](const MaskImage::PointType& p, double x1, double y1, double x2, double y2)
+  {
+    const double dx = x2 - x1, dy = y2 - y1;
+    const double t = std::clamp(((p[0] - x1) * dx + (p[1] - y1) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    return std::hypot(p[0] - x1 - t * dx, p[1] - y1 - t * dy, p[2] - 6.0);
+  };
+  auto fork = LabelWhere(
+    [&](const MaskImage::PointType& p)
+    {
+      return (AxisDistance(p) < 2.0 && p[0] > 1.0 && p[0] < 12.0) ||
+        segment(p, 12.0, 6.0, 27.0, 10.5) < 1.2 || segment(p, 12.0, 6.0, 27.0, 1.5) < 1.0;
+    });
+  const mrnav::Extraction tree = mrnav::ExtractCenterlines(fork, nullptr, {});
+  ASSERT_EQ(tree.Lines.size(), 2u);
+  std::vector<double> ends;
+  for (const mrnav::ExtractedLine& line : tree.Lines)
+  {
+    EXPECT_LT(line.Points.front()[0], 4.0) << "from the trunk's end";
+    EXPECT_GT(line.Points.back()[0], 24.0) << "to a daughter's tip";
+    ends.push_back(line.Points.back()[1]);
+  }
+  std::sort(ends.begin(), ends.end());
+  EXPECT_LT(ends[0], 3.0);
+  EXPECT_GT(ends[1], 9.0);
+
+  auto taper = LabelWhere([](const MaskImage::PointType& p)
+    { return AxisDistance(p) < 4.5 - 4.0 * (p[0] - 1.0) / 27.0 && p[0] > 1.0 && p[0] < 28.0; });
+  const mrnav::Extraction tapering = mrnav::ExtractCenterlines(taper, nullptr, {});
+  ASSERT_EQ(tapering.Lines.size(), 1u);
+  EXPECT_LT(tapering.Lines[0].Points.front()[0], tapering.Lines[0].Points.back()[0]) << "from the wide end";
+}
+
 TEST(ImagingAlgorithms, BadPathsAreRefused)
 {
   auto label = Label(Radius);

@@ -200,6 +200,7 @@ OutletSearch Outlets(const FloatImage* time, const FloatImage* distance, const O
       depth[depth.size() / 2] >= options.MinimumBranchRadius)
     {
       found.Ends.push_back(end);
+      found.Radii.push_back(0.5 * widest);
     }
     else
     {
@@ -209,6 +210,53 @@ OutletSearch Outlets(const FloatImage* time, const FloatImage* distance, const O
     claimed[order[k]] = 1; // a one-voxel stretch is claimed too
   }
   return found;
+}
+
+Index Inlet(
+  const FloatImage* speed, const Index& deepest, const FloatImage* distance, const OutletOptions& options)
+{
+  // Each end is measured where its branch is its own: not as the first end of a front, whose
+  // stretch is the whole line back to the front's source. Of the two fronts, from the widest voxel
+  // and from the end farthest from it, one measures every end so: the root's branch, cut short
+  // when the widest voxel lies in it, is whole in the front from the far end.
+  const FloatImage::Pointer fromDeepest = March(speed, deepest);
+  const Index far = Farthest(fromDeepest, distance);
+  const FloatImage::Pointer fromFar = March(speed, far);
+  Index inlet = far;
+  double widest = -1.0;
+  OutletSearch ends;
+  for (const FloatImage* time : { fromDeepest.GetPointer(), fromFar.GetPointer() })
+  {
+    ends = Outlets(time, distance, options);
+    for (std::size_t k = 1; k < ends.Ends.size(); ++k)
+    {
+      if (ends.Radii[k] > widest)
+      {
+        widest = ends.Radii[k];
+        inlet = ends.Ends[k];
+      }
+    }
+  }
+  if (widest < 0.0 && !ends.Ends.empty())
+  {
+    // One vessel without branches: its wider half's end (a vessel tapers downstream).
+    const std::vector<Index> line = Descend(fromFar, ends.Ends[0]); // to `far`
+    auto deepestOf = [&](auto begin, auto stop)
+    {
+      float most = 0.0f;
+      for (auto at = begin; at != stop; ++at)
+      {
+        most = std::max(most, distance->GetPixel(*at));
+      }
+      return most;
+    };
+    const auto half = line.begin() + line.size() / 2;
+    if (deepestOf(line.begin(), half) > deepestOf(half, line.end()))
+    {
+      inlet = ends.Ends[0];
+    }
+  }
+  return inlet;
 }
 
 // Steepest descent on the arrival time from `target` to the source (time 0), over 26 neighbours.
@@ -502,7 +550,7 @@ Extraction ExtractCenterlines(const MaskImage* lumen, const FloatImage* level,
   Index deepest;
   const FloatImage::Pointer speed = FrontSpeed(distance, options.CostPower, deepest);
   const Index source = options.UseSourcePoint ? Snap(distance, options.SourcePoint.data(), "source point")
-                                              : Farthest(March(speed, deepest), distance);
+                                              : Inlet(speed, deepest, distance, options.Outlets);
   report(0.4);
   const FloatImage::Pointer time = March(speed, source);
   report(0.8);

@@ -44,6 +44,9 @@ struct OutletOptions
 struct OutletSearch
 {
   std::vector<Index> Ends;
+  /// mm: the largest distance to the wall along each end's own branch (its descent until it meets
+  /// the lumen the lines found before claim; the first end's runs back to the source)
+  std::vector<double> Radii;
   std::size_t Rejected = 0;
   bool Truncated = false; ///< MaximumOutlets reached with ends left
 };
@@ -57,6 +60,13 @@ struct OutletSearch
 /// is wide (BranchAspect: a bulge of the wall is not a branch); a kept or a passed-over branch is
 /// claimed alike.
 OutletSearch Outlets(const FloatImage* time, const FloatImage* distance, const OutletOptions& options);
+
+/// The tree's inlet, where the lines start without a source point: the end whose own branch is
+/// the widest (Outlets' Radii), since an artery is wider than each of its daughters and a
+/// catheter enters the root; of the outlets of the fronts (at `speed`) from the widest voxel and
+/// from the end farthest from it. A vessel without branches starts at the end of its wider half.
+Index Inlet(
+  const FloatImage* speed, const Index& deepest, const FloatImage* distance, const OutletOptions& options);
 
 /// Steepest descent on the arrival time from `target` to the source (time 0), over 26
 /// neighbours; throws std::invalid_argument when the target is not reached or the descent stops.
@@ -78,7 +88,7 @@ std::vector<std::array<double, 3>> Centre(const FloatImage* distance, const std:
 struct ExtractionOptions
 {
   double CostPower = 2.0;      ///< the front's speed is (D / Dmax)^CostPower inside the lumen
-  bool UseSourcePoint = false; ///< else the source is the end farthest from the deepest voxel
+  bool UseSourcePoint = false; ///< else the source is the tree's Inlet
   std::array<double, 3> SourcePoint{ 0.0, 0.0, 0.0 };
   std::vector<std::array<double, 3>> TargetPoints; ///< none: every outlet (Outlets)
   OutletOptions Outlets;
