@@ -6,8 +6,9 @@ label, computed here) by more than one voxel. Then the study's chain with every 
 Segmentation, which takes the label as it is, Centerline Extraction, Centerline PCHIP):
 the path's curvature is a cerebral artery's, not the label's staircase — the real-anatomy issue's
 aims, a median within 0.15 /mm and a 99th percentile within 0.8 /mm (0.57 and 2.6 /mm before the
-smoothing at the vessel's scale), on the longest line and on the whole tree from its inlet. It draws the tree coloured by its curvature, each outlet a dot
-(Temporary/tof-tree.png in the test folder)."""
+smoothing at the vessel's scale), on the longest line and on the whole tree from its inlet. It
+draws the tree coloured by its curvature, each outlet a dot (Temporary/tof-tree.png in the test
+folder)."""
 import numpy as np
 from scipy import ndimage
 

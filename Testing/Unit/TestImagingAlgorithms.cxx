@@ -321,7 +321,7 @@ TEST(ImagingAlgorithms, AStubbyVesselWithoutTargetsIsOneLine)
 // a trunk (radius 2 mm, x 1-12 mm) forking into daughters of 1.2 and 1 mm towards y = 10.5 and
 // 1.5 mm at x = 27 mm gives two lines from the trunk's end, one to each daughter's tip (the rule
 // before started at the thinner daughter's tip, the end farthest from the widest voxel); a
-// vessel that tapers from 4.5 to 0.5 mm starts at its wide end.
+// vessel that tapers from 4.5 to 0.5 mm starts at its wide end, whichever way it points.
 TEST(ImagingAlgorithms, WithoutASourceTheLinesStartAtTheWidestEnd)
 {
   auto segment = [](const MaskImage::PointType& p, double x1, double y1, double x2, double y2)
@@ -349,11 +349,19 @@ TEST(ImagingAlgorithms, WithoutASourceTheLinesStartAtTheWidestEnd)
   EXPECT_LT(ends[0], 3.0);
   EXPECT_GT(ends[1], 9.0);
 
-  auto taper = LabelWhere([](const MaskImage::PointType& p)
-    { return AxisDistance(p) < 4.5 - 4.0 * (p[0] - 1.0) / 27.0 && p[0] > 1.0 && p[0] < 28.0; });
-  const mrnav::Extraction tapering = mrnav::ExtractCenterlines(taper, nullptr, {});
-  ASSERT_EQ(tapering.Lines.size(), 1u);
-  EXPECT_LT(tapering.Lines[0].Points.front()[0], tapering.Lines[0].Points.back()[0]) << "from the wide end";
+  for (const bool wideFirst : { true, false }) // either way along x
+  {
+    auto taper = LabelWhere(
+      [wideFirst](const MaskImage::PointType& p)
+      {
+        const double along = wideFirst ? p[0] - 1.0 : 28.0 - p[0];
+        return AxisDistance(p) < 4.5 - 4.0 * along / 27.0 && p[0] > 1.0 && p[0] < 28.0;
+      });
+    const mrnav::Extraction tapering = mrnav::ExtractCenterlines(taper, nullptr, {});
+    ASSERT_EQ(tapering.Lines.size(), 1u);
+    const auto& line = tapering.Lines[0].Points;
+    EXPECT_EQ(line.front()[0] < line.back()[0], wideFirst) << "from the wide end";
+  }
 }
 
 TEST(ImagingAlgorithms, BadPathsAreRefused)
