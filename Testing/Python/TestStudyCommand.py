@@ -195,8 +195,26 @@ if run.returncode in (0, 1):
         outlets = json.load(stream)
     planned = mt.read_vtp(os.path.join(outlets_output, "path.vtp"))
     ends = sorted(mt.points(planned)[ids[-1]][0] for ids in mt.line_ids(planned))
-    mt.check(len(outlets["lines"]) == 2 and outlets["inputs"]["targets_mm"] == [] and ends[0] < -20 and ends[1] > 5,
+    mt.check(len(outlets["lines"]) == 2 and outlets["inputs"]["targets_mm"] == [] and ends[0] < -20 and ends[1] > 5
+             and outlets["inputs"]["start_from"] == "given" and outlets["inputs"]["start_mm"] == [0, 1, 0],
              f"with only --image and --start, both outlets are planned ({ends})")
+
+# Only --image: the start is the inlet of the largest tree, the trunk's end (make_phantom.py: the
+# trunk rises from y = 0 along the axis), and study.json says so; both outlets again.
+inlet_output = os.path.join(work, "inlet")
+run = study("--image", mrnav.sample_path("phantom-mra.mha"), "--flows", "Steady", "--tracking-periods", "0.1",
+            "--scanner-profiles", "Clinical", "--output", inlet_output)
+mt.check(run.returncode in (0, 1) and "the tree's inlet at" in run.stdout,
+         f"the study with only --image completes and says where it starts: {run.stderr[-1500:]}")
+if run.returncode in (0, 1):
+    with open(os.path.join(inlet_output, "study.json")) as stream:
+        inputs = json.load(stream)["inputs"]
+    planned = mt.read_vtp(os.path.join(inlet_output, "path.vtp"))
+    ends = sorted(mt.points(planned)[ids[-1]][0] for ids in mt.line_ids(planned))
+    offset = float(np.linalg.norm(np.subtract(inputs["start_mm"], (0.0, 1.0, 0.0))))
+    mt.check(inputs["start_from"] == "inlet" and offset < 2.0 and ends[0] < -20 and ends[1] > 5,
+             f"with only --image, the lines run from the trunk's end ({inputs['start_mm']}, {offset:.2f} mm from "
+             f"it) to both outlets ({ends})")
 
 # The verdict as a probability: the phantom at 0.99 and 1.01 of its mean flow gives the same
 # answer per scanner profile and per line and the same exit status (the draws are common to both,

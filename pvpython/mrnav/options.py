@@ -73,10 +73,11 @@ def parse_arguments(argv):
     source.add_argument("--image", help="an angiogram: NIfTI, NRRD, MetaImage or a DICOM series")
     source.add_argument("--start", type=point, metavar="X,Y,Z",
                         help="where the sphere starts (mm, the image's LPS frame); write --start=X,Y,Z "
-                             "when X is negative (pvpython takes -12.5 for one of its own options)")
+                             "when X is negative (pvpython takes -12.5 for one of its own options); none: "
+                             "the inlet of the largest vessel tree, the end whose own branch is the widest")
     source.add_argument("--target", type=point, action="append", metavar="X,Y,Z",
                         help="where it must go (mm); repeat for several targets; none: every outlet of the "
-                             "tree reached from --start")
+                             "tree reached from the start")
     source.add_argument("--centerline", help="plan on a centerline polydata (.vtp, mm) instead of an image")
     parser.add_argument("--output", default="mrnav-output",
                         help="output folder (default: %(default)s); a new or empty folder is written, a folder "
@@ -283,16 +284,13 @@ def load_study_file(options):
 def check_inputs(options):
     """Every input checked before anything runs (the command line's and a study file's alike)."""
     if not (options.image or options.centerline):
-        raise StudyError("nothing to plan: give --image (with --start, and --target or none for every outlet) or "
-                         "--centerline.")
+        raise StudyError("nothing to plan: give --image (with --start or none for the tree's inlet, and --target "
+                         "or none for every outlet) or --centerline.")
     if options.image:
         if not os.path.exists(options.image):
             raise StudyError(f"the image {options.image} does not exist; pass --image FILE (or a DICOM folder).")
-        if options.start is None:
-            raise StudyError("an image needs a start point: --start=X,Y,Z (and --target=X,Y,Z for each target, or "
-                             "none to plan every outlet).")
         options.target = list(options.target or [])  # none: every outlet
-        for p in [options.start] + options.target:
+        for p in ([options.start] if options.start is not None else []) + options.target:  # no start: the inlet
             _point(p, "a start or target point (mm)")
     elif not os.path.isfile(options.centerline):
         raise StudyError(f"the centerline file {options.centerline} does not exist; pass --centerline FILE.vtp.")

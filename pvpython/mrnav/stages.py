@@ -54,21 +54,28 @@ def plan_path(options, steps):
         image = update(reader, f"cannot read the image {options.image}")
         options.voxel_mm = sum(image.GetSpacing()) / 3.0
         extent = reader.GetDataInformation().GetExtent()  # the whole image's, on every server process
-        check_point_in_image(image, extent, options.start, "start point")
+        if options.start is not None:
+            check_point_in_image(image, extent, options.start, "start point")
         for k, target in enumerate(options.target):
             check_point_in_image(image, extent, target, f"target {k + 1}")
         vessel, centerline, path = pipeline.path_from_image(reader, options.start, options.target, options.config)
-        progress(2, steps, "segmenting the vessel that holds the start point")
-        field = update(vessel, "the segmentation of the start point's vessel").GetFieldData()
+        which = "the start point's vessel" if options.start is not None else "the largest vessel tree"
+        progress(2, steps, f"segmenting {which}")
+        field = update(vessel, f"the segmentation of {which}").GetFieldData()
         used = {n: field.GetArray(n).GetValue(0) for n in ("InputIsLabel", "SigmaMinimumUsed", "SigmaMaximumUsed",
                                                            "NumberOfSigmaStepsUsed") if field.GetArray(n)}
         options.segmentation_used = {"image_is_label": bool(used.get("InputIsLabel")),
                                      "scales_mm": [used.get("SigmaMinimumUsed"), used.get("SigmaMaximumUsed")],
                                      "scale_steps": int(used.get("NumberOfSigmaStepsUsed", 0))}
         surface = simple.OutputPort(vessel, 1)
-        progress(3, steps, f"extracting the centerline from the start to {len(options.target)} target(s)"
-                 if options.target else "extracting the centerline from the start to every outlet")
-        update(centerline, "no path through the vessel")
+        start = "the start" if options.start is not None else "the tree's inlet"
+        progress(3, steps, f"extracting the centerline from {start} to {len(options.target)} target(s)"
+                 if options.target else f"extracting the centerline from {start} to every outlet")
+        lines = update(centerline, "no path through the vessel")
+        options.start_from = "given" if options.start is not None else "inlet"
+        if options.start is None and lines.GetNumberOfCells() > 0:  # the inlet the extraction chose: every line's start
+            options.start = [round(c, 4) for c in lines.GetPoint(lines.GetCell(0).GetPointId(0))]
+            print(f"      the start: the tree's inlet at {', '.join(f'{c:g}' for c in options.start)} mm", flush=True)
     progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
     data = update(path, "the centerline cannot be resampled")
     if data.GetNumberOfPoints() == 0:

@@ -2,7 +2,8 @@
 """The MRNav planning study: `pvpython -m mrnav.study [options]` (pvpython/ on PYTHONPATH).
 
 From an angiogram, a start point and one or more targets (mm, the image's LPS frame; without
-targets, every outlet of the vessel tree reached from the start), or a saved study file, or a
+targets, every outlet of the vessel tree reached from the start; without a start, the inlet of the
+largest tree, the end whose own branch is the widest), or a saved study file, or a
 centerline: Medical Image Reader -> Vessel Segmentation (the component holding the start) ->
 Centerline Extraction (start to every target or outlet) -> Centerline PCHIP -> Virtual
 Fixture Tube -> Navigability Map -> the navigation of the sphere along every line under each
@@ -176,7 +177,8 @@ def run(options, folder):
         "inputs": {"image": options.image and os.path.abspath(options.image),
                    "centerline": options.centerline and os.path.abspath(options.centerline),
                    "study": options.study and os.path.abspath(options.study),
-                   "start_mm": options.start, "targets_mm": options.target, "flows": options.flows,
+                   "start_mm": options.start, "start_from": getattr(options, "start_from", None),
+                   "targets_mm": options.target, "flows": options.flows,
                    "tracking_periods_s": options.tracking_periods, "sphere_radius_mm": options.sphere_radius,
                    "gravity_m_per_s2": options.gravity, "safety_mode": options.safety_mode,
                    "scanner_profiles": profiles, "screen": options.screen,
