@@ -216,6 +216,23 @@ if run.returncode in (0, 1):
              f"with only --image, the lines run from the trunk's end ({inputs['start_mm']}, {offset:.2f} mm from "
              f"it) to both outlets ({ends})")
 
+# A sphere wider than one branch's narrowest lumen (0.88 mm; the other's is 1.06): that outlet is
+# left out and listed with its narrowest radius, the other planned. (Wider than both: bad input below.)
+narrow_output = os.path.join(work, "narrow")
+run = study("--image", mrnav.sample_path("phantom-mra.mha"), "--sphere-radius", "0.95", "--flows", "Steady",
+            "--tracking-periods", "0.1", "--scanner-profiles", "Clinical", "--output", narrow_output)
+mt.check(run.returncode in (0, 1) and "does not fit on the way to 1 of 2 outlets" in run.stdout,
+         f"a sphere too wide for one branch: the study plans the other and says so ({run.stdout[-600:]}, "
+         f"{run.stderr[-600:]})")
+if run.returncode in (0, 1):
+    with open(os.path.join(narrow_output, "study.json")) as stream:
+        narrow = json.load(stream)
+    left_out = narrow["too_narrow"]
+    mt.check(len(narrow["lines"]) == 1 and narrow["lines"][0]["min_radius_mm"] > 0.95 and len(left_out) == 1 and
+             left_out[0]["min_radius_mm"] <= 0.95 and left_out[0]["outlet_mm"][0] > 5 and
+             [a["line"] for a in narrow["atlas"]] == [0],
+             f"the branch too narrow for the sphere is left out and listed ({left_out}, {len(narrow['lines'])} line)")
+
 # The verdict as a probability: the phantom at 0.99 and 1.01 of its mean flow gives the same
 # answer per scanner profile and per line and the same exit status (the draws are common to both,
 # and a scenario whose interval straddles its answer is run on until it is decided).
@@ -307,6 +324,7 @@ for arguments, fragment in ((["--image", os.path.join(work, "missing.nii.gz"), "
                             (["--image", phantom, "--start=500,0,0", outlet], "lies outside the image"),
                             (inlet + [outlet, "--scales", "1,500,3"], "cannot fit the image"),
                             (["--image", phantom, "--start=-30,20,20", outlet], "is not in a vessel"),
+                            (["--image", phantom, "--sphere-radius", "1.2"], "does not fit through any line"),
                             (inlet + ["--target=1,2"], "not three comma-separated numbers"),
                             (inlet + [outlet, "--step-length", "-1"], "greater than 0"),
                             (inlet + [outlet, "--output", os.path.join(not_a_folder, "out")],

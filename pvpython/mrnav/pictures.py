@@ -149,10 +149,11 @@ def plot_tree(file, lines, values, label, title, marks=(), log=False):
     pyplot.close(figure)
 
 
-def plot_atlas(folder, lines, atlas, profile):
+def plot_atlas(folder, lines, atlas, profile, too_narrow=0):
     """atlas.png: every line of the tree seen along the axis in which it is thinnest, coloured by the
     per-axis gradient each point needs on `profile` (the Navigability Map's), each outlet numbered
-    by its rank in the atlas with what it takes and the predictor's least clean-arrival probability."""
+    by its rank in the atlas with what it takes and the predictor's least clean-arrival probability;
+    the title counts the outlets left out as narrower than the sphere."""
     marks = []
     for rank, outlet in enumerate(atlas, start=1):
         chance = outlet["least_clean_arrival_probability"]
@@ -161,7 +162,8 @@ def plot_atlas(folder, lines, atlas, profile):
     plot_tree(os.path.join(folder, "atlas.png"), [line["points"] for line in lines],
               [line["along"][profile]["PointRequiredMaxGradient"] for line in lines],
               "gradient per axis the point needs (mT/m)",
-              f"Reachability from the start: the gradient each point needs ({profile}); outlets by what they take",
+              f"Reachability from the start: the gradient each point needs ({profile}); outlets by what they take"
+              + (f"\n({too_narrow} more outlets lie beyond a lumen narrower than the sphere)" if too_narrow else ""),
               marks, log=True)
 
 

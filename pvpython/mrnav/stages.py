@@ -80,9 +80,64 @@ def plan_path(options, steps):
     data = update(path, "the centerline cannot be resampled")
     if data.GetNumberOfPoints() == 0:
         raise StudyError("the centerline holds no usable line; check that it has polylines of two distinct points.")
+    options.too_narrow = []
+    if not options.centerline:
+        data = _without_narrow_lines(options, centerline, lines, path, data)
     # The radius the filter chose (mrnavRadiusArray.h) is the path's point scalars.
     scalars = data.GetPointData().GetScalars()
     return path, data, surface, scalars.GetName() if scalars is not None else "None"
+
+
+def _narrowest(data):
+    """Per line of a path: its narrowest lumen radius (mm) and where along it (mm)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    radius, abscissa = data.GetPointData().GetScalars(), data.GetPointData().GetArray("Abscissa")
+    if radius is None or abscissa is None:
+        return []
+    radius, abscissa = vtk_to_numpy(radius), vtk_to_numpy(abscissa)
+    offsets = vtk_to_numpy(data.GetLines().GetOffsetsArray())
+    connectivity = vtk_to_numpy(data.GetLines().GetConnectivityArray())
+    result = []
+    for k in range(len(offsets) - 1):
+        ids = connectivity[offsets[k]:offsets[k + 1]]
+        narrowest = ids[radius[ids].argmin()]
+        result.append((float(radius[narrowest]), float(abscissa[narrowest])))
+    return result
+
+
+def _without_narrow_lines(options, centerline, lines, path, data):
+    """The lines of an extracted tree that the sphere cannot pass (its radius at least the lumen's
+    somewhere along them: the simulator refuses such a path) are left out and the others extracted
+    again to their ends alone, until every line left fits (the smoothing of a shared branch moves
+    a little with the lines through it); the ones left out are listed in options.too_narrow, and
+    the path's data is returned. When none is left, one sentence says so."""
+    sphere = options.config.sphere_radius
+    total = lines.GetNumberOfCells()
+    while True:
+        narrowest = _narrowest(data)
+        narrow = [k for k, (radius, _) in enumerate(narrowest) if radius <= sphere]
+        if not narrow or len(narrowest) != lines.GetNumberOfCells():
+            break
+
+        def end(k):
+            cell = lines.GetCell(k)
+            return [round(c, 4) for c in lines.GetPoint(cell.GetPointId(cell.GetNumberOfPoints() - 1))]
+        options.too_narrow += [{"outlet_mm": end(k), "min_radius_mm": round(narrowest[k][0], 4),
+                                "at_mm": round(narrowest[k][1], 2)} for k in narrow]
+        if len(narrow) == len(narrowest):
+            widest = max(radius for radius, _ in narrowest)
+            raise StudyError(f"the sphere (radius {sphere:g} mm) does not fit through any line: the widest line's "
+                             f"narrowest lumen is {widest:.3g} mm; choose a smaller --sphere-radius or another start.")
+        kept = [end(k) for k in range(len(narrowest)) if k not in narrow]
+        centerline.UseSourcePoint = 1
+        centerline.SourcePoint = list(options.start)
+        centerline.TargetPoints = [c for point in kept for c in point]
+        lines = update(centerline, "no path through the vessel to the outlets the sphere fits")
+        data = update(path, "the centerline cannot be resampled")
+    if options.too_narrow:
+        print(f"      the sphere (radius {sphere:g} mm) does not fit on the way to {len(options.too_narrow)} of {total} "
+              "outlets: planned without them (study.json: too_narrow)", flush=True)
+    return data
 
 
 def write_geometry(folder, data, radius_name):

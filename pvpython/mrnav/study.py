@@ -18,7 +18,9 @@ Written into the output folder:
                             the geometry of every branch (split at the bifurcations), every
                             scenario's results, the reachability atlas ("atlas": per outlet,
                             sorted by the gradient it requires, with each profile's answer and
-                            the predictor's clean-arrival probabilities) and the verdict
+                            the predictor's clean-arrival probabilities), the outlets left out
+                            because the sphere does not fit on the way ("too_narrow": each
+                            outlet, the narrowest lumen radius and where) and the verdict
   atlas.png                 every line coloured by the gradient each point needs, each outlet
                             numbered by its rank in the atlas
   path.vtp, centerline-geometry.csv, curvature.png   the planned path and its geometry
@@ -159,7 +161,7 @@ def run(options, folder):
         compare_screen(screened, scenarios)
         plot_screening(folder, screened)
     atlas = reachability_atlas(lines, profiles, screened if options.screen else screen(path, len(lines), options))
-    plot_atlas(folder, lines, atlas, profiles[0])
+    plot_atlas(folder, lines, atlas, profiles[0], len(options.too_narrow))
 
     progress(step + 1, steps, "rendering view.png and saving study.pvsm")
     show_state(folder, path, surface, options, len(lines))
@@ -204,6 +206,7 @@ def run(options, folder):
                    "requirements": line["requirements"]} for line in lines],
         "branches": branches,
         "atlas": atlas,
+        "too_narrow": options.too_narrow,
         "scenarios": scenarios,
         "screening": {"band": options.screen_band, "top": options.screen_top, "scenarios": screened,
                       "agreement": screen_agreement(screened)} if options.screen else None,
