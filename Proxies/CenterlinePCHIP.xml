@@ -10,8 +10,9 @@
         piecewise cubic Hermite interpolant with Fritsch-Butland slopes (SciPy's
         PchipInterpolator, MATLAB's pchip), sampled at s = 0, h, 2h, ... and at the end point.
         Point arrays: Abscissa (mm), Curvature (1/mm), Torsion (1/mm), FrenetTangent,
-        FrenetNormal, FrenetBinormal and the radius (mm, input name kept). Cell arrays: Length
-        (mm) and Tortuosity (Length / chord - 1, as VMTK defines it).
+        FrenetNormal, FrenetBinormal, the radius (mm, input name kept) and, with Flow Split
+        Murray and a radius, FlowShare (the share of the inlet's flow at each point). Cell arrays:
+        Length (mm) and Tortuosity (Length / chord - 1, as VMTK defines it).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -125,6 +126,24 @@
         <BooleanDomain name="bool"/>
         <Documentation>Off: write positions, Abscissa and the radius only (no curvature, torsion or Frenet arrays).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FlowSplit" label="Flow Split" command="SetFlowSplit"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Murray"/>
+          <Entry value="0" text="Conserved"/>
+        </EnumerationDomain>
+        <Documentation>
+          How the inlet's flow divides among the lines of a tree that leave one source, written as
+          the FlowShare point array that the Navigability Map, the simulator, the Ensemble Study and
+          the Navigation Predictor read. Murray (default, with a radius): where a vessel divides,
+          its flow divides as the cubes of the daughters' radii (Murray, Proc. Natl Acad. Sci. 12
+          (1926) 207), each branch's from its median radius; across a bifurcation the share runs
+          from the parent's to the daughter's; within a branch the flow is conserved, so a stenosis
+          still speeds it up. A single vessel carries all of it. Conserved: every line carries the
+          inlet's whole flow to its outlet (no FlowShare array), as before: a thin daughter then
+          carries its parent's flow.
+        </Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Resampling">
         <Property name="RadiusArrayName"/>
         <Property name="StepLength"/>
@@ -136,6 +155,9 @@
         <Property name="SplineTolerance"/>
         <Property name="SmoothingIterations"/>
         <Property name="SmoothingFactor"/>
+      </PropertyGroup>
+      <PropertyGroup label="Flow">
+        <Property name="FlowSplit"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="MRNav"/>

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMRNavCenterlinePCHIP.h"
 
+#include "CenterlineBranches.h"
 #include "CenterlineResampler.h"
 #include "mrnavEmptyPiece.h"
 #include "mrnavNewArray.h"
@@ -194,6 +195,35 @@ void WriteSamples(vtkAlgorithm* self, vtkPolyData* output, vtkPolyData* input,
   output->SetPoints(points);
   output->SetLines(outLines);
 }
+
+// Lines closer than this (mm) share their course (Centerline Branches' default): the resampled
+// trunk of lines from one source is one curve.
+constexpr double SharedTolerance = 0.05;
+
+// FlowShare: the share of the inlet's flow at every sample (mrnav::MurrayFlowShares).
+void WriteFlowShares(vtkPolyData* output)
+{
+  vtkDataArray* radius = output->GetPointData()->GetScalars();
+  auto* points = vtkDoubleArray::SafeDownCast(output->GetPoints()->GetData());
+  vtkCellArray* lines = output->GetLines();
+  std::vector<mrnav::BranchLine> views;
+  std::vector<vtkIdType> firsts;
+  for (vtkIdType i = 0; i < lines->GetNumberOfCells(); ++i)
+  {
+    const vtkIdType first = lines->GetOffsetsArray()->GetComponent(i, 0);
+    const vtkIdType count = lines->GetCellSize(i);
+    views.push_back({ points->GetPointer(3 * first), vtkDoubleArray::SafeDownCast(radius)->GetPointer(first),
+      static_cast<std::size_t>(count) });
+    firsts.push_back(first);
+  }
+  const auto shares = mrnav::MurrayFlowShares(views, SharedTolerance);
+  auto array = MakeArray("FlowShare", 1, output->GetNumberOfPoints());
+  for (std::size_t i = 0; i < shares.size(); ++i)
+  {
+    std::copy(shares[i].begin(), shares[i].end(), array->GetPointer(firsts[i]));
+  }
+  output->GetPointData()->AddArray(array);
+}
 } // namespace
 
 vtkMRNavCenterlinePCHIP::vtkMRNavCenterlinePCHIP()
@@ -252,6 +282,23 @@ int vtkMRNavCenterlinePCHIP::RequestData(
   }
   WriteSamples(this, output, input, fitted, radius, this->ComputeGeometry,
     mrnav::EffectiveSmoothing(options) == mrnav::SmoothingMethod::Spline);
+  if (this->FlowSplit == FLOW_MURRAY && radius)
+  {
+    try
+    {
+      WriteFlowShares(output);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< "FlowSplit Murray: " << e.what());
+      output->Initialize();
+    }
+  }
+  else if (this->FlowSplit == FLOW_MURRAY && output->GetNumberOfLines() > 1)
+  {
+    vtkWarningMacro("FlowSplit Murray needs the lumen radius, and the input has none: every line "
+                    "carries the inlet's whole flow (no FlowShare array). Give a radius array.");
+  }
   return 1;
 }
 
@@ -301,4 +348,5 @@ void vtkMRNavCenterlinePCHIP::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "SmoothingFactor: " << this->SmoothingFactor << "\n";
   os << indent << "ComputeGeometry: " << this->ComputeGeometry << "\n";
+  os << indent << "FlowSplit: " << (this->FlowSplit == FLOW_MURRAY ? "Murray" : "Conserved") << "\n";
 }

@@ -11,7 +11,9 @@
  * derivative is not the default). The numerics live in the VTK-free MRNavCore library.
  *
  * Point arrays: Abscissa (mm), Curvature (1/mm), Torsion (1/mm), FrenetTangent,
- * FrenetNormal, FrenetBinormal, and the radius array under its input name.
+ * FrenetNormal, FrenetBinormal, the radius array under its input name, and with FlowSplit
+ * Murray and a radius, FlowShare (the share of the inlet's flow each point carries, which the
+ * navigation filters read).
  * Cell arrays: Length (mm), Tortuosity (Length / |last - first| - 1), and the input's
  * cell arrays copied over.
  */
@@ -89,6 +91,17 @@ public:
   vtkGetMacro(SmoothingFactor, double);
   ///@}
 
+  enum FlowSplits
+  {
+    FLOW_CONSERVED = 0, ///< every line carries the inlet's whole flow (no FlowShare array)
+    FLOW_MURRAY = 1     ///< a tree's flow divides as the cubes of its branches' radii (default)
+  };
+  ///@{
+  /// How the inlet's flow divides among the lines of a tree from one source (FlowShare).
+  vtkSetClampMacro(FlowSplit, int, FLOW_CONSERVED, FLOW_MURRAY);
+  vtkGetMacro(FlowSplit, int);
+  ///@}
+
   ///@{
   /// Off: positions, Abscissa and radius only (no curvature, torsion or Frenet arrays).
   vtkSetMacro(ComputeGeometry, bool);
@@ -112,6 +125,7 @@ protected:
   int SmoothingIterations = 0;
   double SmoothingFactor = 0.1;
   bool ComputeGeometry = true;
+  int FlowSplit = FLOW_MURRAY;
 
 private:
   vtkMRNavCenterlinePCHIP(const vtkMRNavCenterlinePCHIP&) = delete;

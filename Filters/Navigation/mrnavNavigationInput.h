@@ -23,7 +23,8 @@
 namespace mrnav
 {
 /// Line `lineIndex` of `input` as a NavigationPath (mm in), with the radius array the algorithm
-/// selects and the Curvature point array when there is one. Throws std::invalid_argument.
+/// selects and the Curvature and FlowShare point arrays when there are (CenterlinePCHIP's
+/// FlowSplit writes FlowShare). Throws std::invalid_argument.
 inline NavigationPath ReadNavigationPath(vtkAlgorithm* algorithm, vtkPolyData* input, int lineIndex)
 {
   if (!input || input->GetNumberOfLines() == 0)
@@ -47,10 +48,15 @@ inline NavigationPath ReadNavigationPath(vtkAlgorithm* algorithm, vtkPolyData* i
   {
     curvature = nullptr;
   }
+  vtkDataArray* share = input->GetPointData()->GetArray("FlowShare");
+  if (share && share->GetNumberOfComponents() != 1)
+  {
+    share = nullptr;
+  }
   vtkNew<vtkIdList> ids;
   input->GetLines()->GetCellAtId(lineIndex, ids);
   const vtkIdType n = ids->GetNumberOfIds();
-  std::vector<double> xyz(3 * n), radii, curvatures;
+  std::vector<double> xyz(3 * n), radii, curvatures, shares;
   for (vtkIdType i = 0; i < n; ++i)
   {
     input->GetPoint(ids->GetId(i), &xyz[3 * i]);
@@ -62,9 +68,13 @@ inline NavigationPath ReadNavigationPath(vtkAlgorithm* algorithm, vtkPolyData* i
     {
       curvatures.push_back(curvature->GetComponent(ids->GetId(i), 0));
     }
+    if (share)
+    {
+      shares.push_back(share->GetComponent(ids->GetId(i), 0));
+    }
   }
   return NavigationPath(xyz.data(), radius ? radii.data() : nullptr, curvature ? curvatures.data() : nullptr,
-    static_cast<std::size_t>(n));
+    static_cast<std::size_t>(n), share ? shares.data() : nullptr);
 }
 
 /// The blood flow: the table's Time (s) and FlowRate (ml/s) columns, repeated with its field

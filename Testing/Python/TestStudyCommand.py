@@ -51,6 +51,7 @@ ids = np.concatenate(mt.line_ids(path))
 for column, values in (("Abscissa_mm", mt.point_array(path, "Abscissa")),
                        ("Curvature_per_mm", mt.point_array(path, "Curvature")),
                        ("Radius_mm", mt.point_array(path, "MaximumInscribedSphereRadius")),
+                       ("FlowShare", mt.point_array(path, "FlowShare")),
                        ("X_mm", mt.points(path)[:, 0])):
     got = np.array([float(r[column]) for r in rows])
     mt.check(np.allclose(got, values[ids], rtol=1e-10, atol=1e-12), f"CSV column {column} equals path.vtp")
@@ -101,26 +102,34 @@ mt.check(not clinical["navigable"] and ("need more than the maximum gradient" in
                                         "swept on by the flow" in clinical["reasons"][0]),
          f"the phantom is not navigable on a clinical scanner, and says why ({clinical['reasons'][:1]})")
 mt.check("it would take" in clinical["reasons"][0], "the reason says what it would take")
-# The phantom's verdict, asserted: navigable and safe on no profile, exit 1. On the insert the map, at
-# the peak of the Normal flow (the hardest asked for), asks more than its 443 mT/m on both lines (about
-# 620 and 685), and the simulator agrees: runs touch the wall in every scenario.
+# The phantom's verdict, asserted: navigable and safe on no profile, exit 1. Its trunk's flow divides
+# between the branches (Murray: 0.54 and 0.46 of it), so on the insert the map, at the peak of the
+# Normal flow (the hardest asked for), asks less than its 443 mT/m on both lines (about 285 and 184;
+# 685 and 620 when every line carried the whole flow), but the simulator does not arrive cleanly at
+# the probability level: the insert's answer is "uncertain" (p between one half and 0.9, which more
+# runs do not decide), and the notes say what a stronger gradient would not do.
 insert = verdict["profiles"]["HighGradientInsert"]
-mt.check(verdict["navigable_and_safe_on"] == [] and run.returncode == 1 and
-         not any(line["navigability"]["HighGradientInsert"]["Navigable"] for line in result["lines"]) and
-         any(r.startswith(f"line {i}: ") for r in insert["reasons"] for i in (0, 1)) and
-         any(" Tp " in r for r in insert["reasons"]),
-         f"the phantom's verdict: navigable and safe on no profile, exit 1; on the insert the map and the runs "
-         f"agree ({insert['reasons']})")
+shares = [min(mt.point_array(path, "FlowShare")[ids]) for ids in mt.line_ids(path)]
+mt.check(all(0.3 < f < 0.7 for f in shares) and abs(sum(shares) - 1) < 0.02 and
+         [line["outlet_flow_share"] for line in result["lines"]] == shares and
+         all(a["flow_share"] == shares[a["line"]] for a in atlas),
+         f"each branch carries its share of the trunk's flow, the two about the whole, as study.json and the "
+         f"atlas say ({shares})")
+mt.check(verdict["navigable_and_safe_on"] == [] and run.returncode == 1 and insert["navigable"] == "uncertain" and
+         all(line["navigability"]["HighGradientInsert"]["Navigable"] for line in result["lines"]) and
+         insert["undecided"] and all(" Tp " in u for u in insert["undecided"]),
+         f"the phantom's verdict: navigable and safe on no profile, exit 1; on the insert the map finds both lines "
+         f"navigable and the runs leave it uncertain ({insert['navigable']}, {insert['undecided'][:2]})")
 print(f"phantom verdict: navigable and safe on {verdict['navigable_and_safe_on']}; {clinical['reasons'][0]}")
-# ... and what it would take: a gradient beyond the insert's 443 mT/m, a sphere that fits, a flow
-# fraction; the map's estimate checked by simulation at the insert's limit.
+# ... and what it would take: on the clinical scanner more than its 40 mT/m (less than the insert's
+# 443), a sphere that fits, a flow fraction; the map's estimate checked by simulation there first.
 for line in result["lines"]:
     needs, maps = line["requirements"], line["navigability"]
     simulated = (needs["confirmation"]["flow"], needs["confirmation"]["tracking_period_s"])
     mt.check(all((m["flow"], m["tracking_period_s"]) == simulated == ("Normal", 0.2) for m in maps.values()),
              f"the map is taken in the scenario the confirmation simulates, the hardest ({simulated}, {maps})")
-    mt.check(needs["RequiredMaxGradient"] > 443 and 0 < needs["LargestSphereRadius"] <= line["min_radius_mm"] and
-             0 <= needs["RequiredFlowFraction"]["Clinical"] < 1 and not maps["HighGradientInsert"]["Navigable"] and
+    mt.check(40 < needs["RequiredMaxGradient"] < 443 and 0 < needs["LargestSphereRadius"] <= line["min_radius_mm"] and
+             0 <= needs["RequiredFlowFraction"]["Clinical"] < 1 and maps["HighGradientInsert"]["Navigable"] and
              maps["Clinical"]["MaxGradient"] == 40 and maps["HighGradientInsert"]["MaxGradient"] == 443,
              f"what it would take is in study.json ({needs})")
     confirmation = needs["confirmation"]
@@ -334,6 +343,7 @@ for arguments, fragment in ((["--image", os.path.join(work, "missing.nii.gz"), "
                             (study_file("infinite.json", dict(good, step_length=1e999)), "must be a finite number"),
                             (study_file("typo.json", dict(good, target=[1, 2, 3])), "unknown key 'target'"),
                             (study_file("mode.json", dict(good, safety_mode="Off")), "unknown safety mode"),
+                            (study_file("split.json", dict(good, flow_split="Even")), "unknown flow split"),
                             (inlet + [outlet, "--spline-tolerance", "-1"], "must be a length in mm >= 0"),
                             (inlet + [outlet, "--smoothing-iterations", "20"], "applies to --smoothing-method Laplacian"),
                             (inlet + [outlet, "--scales", "3,1,2"], "0 < MIN <= MAX mm and 1 to 20 steps"),

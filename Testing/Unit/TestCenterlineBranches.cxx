@@ -117,3 +117,51 @@ TEST(CenterlineBranches, BadInput)
   EXPECT_THROW(mrnav::SplitBranches({ a.View() }, -1.0), std::invalid_argument);
   EXPECT_THROW(mrnav::SplitBranches({ a.View() }, NAN), std::invalid_argument);
 }
+
+TEST(CenterlineBranches, MurrayFlowShares)
+{
+  // A trunk of radius 2 parts at x = 10 into daughters of radius 1 (towards +y) and 1.5 (-y):
+  // the flow divides as 1 : 3.375 (Murray), ramping across the bifurcation.
+  Line up(10.0, 1.0), down(10.0, -1.0);
+  for (Line* line : { &up, &down })
+  {
+    for (std::size_t k = 0; k < line->Radius.size(); ++k)
+    {
+      line->Radius[k] = k <= 20 ? 2.0 : (line == &up ? 1.0 : 1.5);
+    }
+  }
+  const auto shares = mrnav::MurrayFlowShares({ up.View(), down.View() }, 0.01);
+  ASSERT_EQ(shares.size(), 2u);
+  const double small = 1.0 / (1.0 + 3.375), large = 3.375 / (1.0 + 3.375);
+  EXPECT_DOUBLE_EQ(shares[0][0], 1.0);
+  EXPECT_DOUBLE_EQ(shares[0][20], 1.0); // the fork
+  EXPECT_DOUBLE_EQ(shares[0].back(), small);
+  EXPECT_DOUBLE_EQ(shares[1].back(), large);
+  for (std::size_t k = 0; k + 1 < shares[0].size(); ++k) // down from the trunk's to the daughter's
+  {
+    EXPECT_GE(shares[0][k], shares[0][k + 1]);
+  }
+
+  // Nested: a and b part at 12, c leaves both at 6, all of radius 1 but c of 0.5: c takes
+  // 1/9 of the trunk's flow, a and b half each of the rest.
+  Line a(12.0, 1.0), b(12.0, -1.0), c(6.0, -1.0);
+  for (std::size_t k = 13; k < c.Radius.size(); ++k)
+  {
+    c.Radius[k] = 0.5;
+  }
+  const auto nested = mrnav::MurrayFlowShares({ a.View(), b.View(), c.View() }, 0.01);
+  EXPECT_NEAR(nested[2].back(), 0.125 / 1.125, 1e-12);
+  EXPECT_NEAR(nested[0].back(), 0.5 / 1.125, 1e-12);
+  EXPECT_NEAR(nested[1].back(), 0.5 / 1.125, 1e-12);
+
+  // One vessel carries all of it, a stenosis too; a line without radii is refused.
+  Line alone(12.0, 1.0);
+  alone.Radius[10] = 0.3;
+  const auto single = mrnav::MurrayFlowShares({ alone.View() }, 0.01);
+  for (double share : single[0])
+  {
+    EXPECT_EQ(share, 1.0);
+  }
+  EXPECT_THROW(
+    mrnav::MurrayFlowShares({ { a.Points.data(), nullptr, a.Radius.size() } }, 0.01), std::invalid_argument);
+}

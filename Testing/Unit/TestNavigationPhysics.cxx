@@ -112,6 +112,28 @@ TEST(TerminalVelocity, PoiseuilleCentrelineIsTwiceTheMean)
   EXPECT_NEAR(last.FlowVelocity.x() / (2 * c.Mean()), 1.0, 0.01);
 }
 
+TEST(TerminalVelocity, ABranchCarriesItsShareOfTheFlow)
+{
+  // The same vessel as a branch that carries a quarter of the inlet's flow (FlowShare 0.25):
+  // the sphere drifts at a quarter of the mean velocity plus the same Stokes push.
+  const Case c;
+  std::vector<double> xyz, radius, share;
+  for (int i = 0; i <= 300; ++i)
+  {
+    xyz.insert(xyz.end(), { double(i), 0.0, 0.0 });
+    radius.push_back(c.Radius);
+    share.push_back(0.25);
+  }
+  const NavigationPath branch(xyz.data(), radius.data(), nullptr, radius.size(), share.data());
+  NavigationOptions o = OpenLoop(c.Gradient);
+  o.Drag = DragModel::Stokes;
+  const double expected = 0.25 * c.Mean() + c.Force() / (6 * Pi * 3.5e-3 * 0.3e-3);
+  EXPECT_NEAR(FinalVelocityX(branch, c.Flow, o) / expected, 1.0, 0.01);
+  share[7] = 1.5;
+  EXPECT_THROW(
+    NavigationPath(xyz.data(), radius.data(), nullptr, radius.size(), share.data()), std::invalid_argument);
+}
+
 TEST(TerminalVelocity, SettlingUnderGravity)
 {
   // A vertical vessel, no flow, no gradient: Stokes settling (rho_s - rho_b) V g / (6 pi mu R).

@@ -18,6 +18,7 @@ CURVATURE_METHODS = ("Smooth", "SeedPCHIP", "Discrete")
 
 
 SMOOTHING_METHODS = ("Automatic", "None", "Laplacian", "Spline")
+FLOW_SPLITS = ("Murray", "Conserved")
 
 
 SAFETY_MODES = ("None", "Normal", "FirstLevel")
@@ -33,7 +34,7 @@ SCREEN_BAND, SCREEN_TOP = (0.1, 0.9), 2  # --screen: the borderline probabilitie
 CONFIG_OPTIONS = ("flows", "tracking_periods", "sphere_radius", "gravity", "safety_mode", "scanner_profiles",
                   "scales", "threshold", "grow_to_edge", "maximum_growth",
                   "step_length", "curvature_method", "smoothing_method", "spline_tolerance", "smoothing_iterations",
-                  "runs", "most_runs", "probability_level", "ensemble_seed")
+                  "flow_split", "runs", "most_runs", "probability_level", "ensemble_seed")
 
 
 class StudyError(Exception):
@@ -150,6 +151,9 @@ def parse_arguments(argv):
     parser.add_argument("--smoothing-iterations", type=int,
                         help=f"Laplacian: passes of the path (default {d.smoothing_iterations}; needs "
                              "--smoothing-method Laplacian)")
+    parser.add_argument("--flow-split", choices=FLOW_SPLITS,
+                        help=f"how the inlet's flow divides among the lines of a tree (default {d.flow_split}: as "
+                             "the cubes of the branches' radii; Conserved: the whole flow along every line)")
     parser.set_defaults(uncertainty=None)  # a study file's "uncertainty" object; no option of its own
     options = parser.parse_args(argv)
     if not (options.study or options.image or options.centerline):
@@ -244,6 +248,7 @@ STUDY_KEYS = {
     "step_length": ("step_length", _number), "curvature_method": ("curvature_method", _text),
     "smoothing_iterations": ("smoothing_iterations", _count), "description": (None, _text),
     "smoothing_method": ("smoothing_method", _text), "spline_tolerance": ("spline_tolerance", _number),
+    "flow_split": ("flow_split", _text),
     "scanner_profiles": ("scanner_profiles", lambda v, w: _list(v, w, _text)),
     "screen": ("screen", _flag), "screen_band": ("screen_band", lambda v, w: _list(v, w, _number)),
     "screen_top": ("screen_top", _count),
@@ -349,7 +354,8 @@ def check_inputs(options):
                                  ("scanner profile", _list(options.scanner_profiles, "--scanner-profiles", _text),
                                   SCANNER_PROFILES),
                                  ("curvature method", [options.curvature_method], CURVATURE_METHODS),
-                                 ("smoothing method", [options.smoothing_method], SMOOTHING_METHODS)):
+                                 ("smoothing method", [options.smoothing_method], SMOOTHING_METHODS),
+                                 ("flow split", [options.flow_split], FLOW_SPLITS)):
         unknown = [g for g in given if g not in choices]
         if unknown:
             raise StudyError(f"unknown {what} {unknown[0]!r}; choose among {', '.join(choices)}.")

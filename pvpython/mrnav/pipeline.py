@@ -37,6 +37,7 @@ class StudyConfig:
     smoothing_method: str = "Automatic"      # from an image: the spline at the vessel's own scale
     spline_tolerance: float = 0.0            # mm; 0: from the voxel size, else cross-validation
     smoothing_iterations: int = 0            # Laplacian passes
+    flow_split: str = "Murray"               # a tree's flow divides as the cubes of its branches' radii
     shown_flow: str = "Normal"               # the flow the 3-D view animates (when asked for)
     runs: int = 40                           # per scenario over the procedure's uncertainty (mrnav.verdict)
     most_runs: int = 320                     # ... doubled while its interval straddles its answer, up to this
@@ -122,7 +123,7 @@ def resample(centerline, config=None, radius="Automatic", name=None):
                                   SmoothingMethod=config.smoothing_method,
                                   SplineTolerance=config.spline_tolerance,
                                   SmoothingIterations=config.smoothing_iterations,
-                                  RadiusArrayName=radius)
+                                  FlowSplit=config.flow_split, RadiusArrayName=radius)
 
 
 def branches(path, radius="Automatic", name=None):

@@ -98,6 +98,7 @@ def reachability_atlas(lines, profiles, predicted):
         known = [p for p in probability.values() if p is not None]
         atlas.append({"line": index, "outlet_mm": [float(c) for c in line["points"][-1]],
                       "length_mm": line["length_mm"], "min_radius_mm": float(min(line["radius"])),
+                      "flow_share": line["outlet_flow_share"],
                       "required_max_gradient_mT_per_m": line["requirements"]["RequiredMaxGradient"],
                       "navigable": {p: bool(line["navigability"][p]["Navigable"]) for p in profiles},
                       "predicted_on": first, "clean_arrival_probability": probability,

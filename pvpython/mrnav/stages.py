@@ -135,8 +135,8 @@ def _without_narrow_lines(options, centerline, lines, path, data):
         lines = update(centerline, "no path through the vessel to the outlets the sphere fits")
         data = update(path, "the centerline cannot be resampled")
     if options.too_narrow:
-        print(f"      the sphere (radius {sphere:g} mm) does not fit on the way to {len(options.too_narrow)} of {total} "
-              "outlets: planned without them (study.json: too_narrow)", flush=True)
+        print(f"      the sphere (radius {sphere:g} mm) does not fit on the way to {len(options.too_narrow)} of "
+              f"{total} outlets: planned without them (study.json: too_narrow)", flush=True)
     return data
 
 
@@ -160,6 +160,7 @@ def write_geometry(folder, data, radius_name):
         return vtk_to_numpy(array) if array is not None else None
 
     abscissa, curvature, torsion, radius = (column(n) for n in ("Abscissa", "Curvature", "Torsion", radius_name))
+    share = column("FlowShare")  # the share of the inlet's flow (Centerline PCHIP's FlowSplit); none: all of it
     offsets = vtk_to_numpy(data.GetLines().GetOffsetsArray())
     connectivity = vtk_to_numpy(data.GetLines().GetConnectivityArray())
     length = vtk_to_numpy(data.GetCellData().GetArray("Length"))
@@ -168,14 +169,16 @@ def write_geometry(folder, data, radius_name):
     for index in range(len(offsets) - 1):
         ids = connectivity[offsets[index]:offsets[index + 1]]
         line_radius = radius[ids] if radius is not None else [float("nan")] * len(ids)
+        line_share = share[ids] if share is not None else [1.0] * len(ids)
         lines.append({"abscissa": abscissa[ids], "curvature": curvature[ids], "radius": line_radius,
                       "points": points[ids], "length_mm": float(length[index]),
-                      "tortuosity": float(tortuosity[index])})
+                      "tortuosity": float(tortuosity[index]), "outlet_flow_share": float(line_share[-1])})
         for j, i in enumerate(ids):
-            table.append((index, abscissa[i], *points[i], line_radius[j], curvature[i], torsion[i]))
+            table.append((index, abscissa[i], *points[i], line_radius[j], curvature[i], torsion[i], line_share[j]))
     from mrnav.figures import write_csv
     write_csv(os.path.join(folder, "centerline-geometry.csv"), ["Line", "Abscissa_mm", "X_mm", "Y_mm", "Z_mm",
-                                                               "Radius_mm", "Curvature_per_mm", "Torsion_per_mm"], table)
+                                                               "Radius_mm", "Curvature_per_mm", "Torsion_per_mm",
+                                                               "FlowShare"], table)
     plot_curvature(os.path.join(folder, "curvature.png"), lines)
     return lines
 

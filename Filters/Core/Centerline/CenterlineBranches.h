@@ -50,4 +50,13 @@ struct BranchSplit
 /// finite and >= 0.
 BranchSplit SplitBranches(const std::vector<BranchLine>& lines, double sharedTolerance);
 
+/// The share of the inlet's flow at every point of every line of a tree whose lines leave one
+/// source (Murray, Proc. Natl Acad. Sci. 12 (1926) 207: where a vessel divides, its flow divides
+/// as the cubes of the daughters' radii). Each branch group carries one share, from its median
+/// radius; the trunk carries 1; across a bifurcation the share runs linearly from the parent's
+/// to the daughter's. Within a branch the flow is conserved, so a stenosis speeds it up. Lines
+/// line by line, point by point. Throws as SplitBranches does, and for a line without radii.
+std::vector<std::vector<double>> MurrayFlowShares(
+  const std::vector<BranchLine>& lines, double sharedTolerance);
+
 } // namespace mrnav

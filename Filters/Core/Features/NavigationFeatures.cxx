@@ -115,7 +115,7 @@ std::vector<double> NavigationFeatures(
   for (std::size_t i = 0; i < n; ++i)
   {
     const double kappa = path.CurvatureAt(i), R = path.RadiusAt(i);
-    const double axial = std::abs(model.AxialVelocity(flow.Peak(), R));
+    const double axial = std::abs(model.AxialVelocity(flow.Peak() * path.FlowShareAt(i), R));
     peakAxial = std::max(peakAxial, axial);
     brakingTurn = std::max(brakingTurn, kappa * axial * delay);
     const Vector3 t = path.TangentAt(i);
@@ -131,7 +131,8 @@ std::vector<double> NavigationFeatures(
       brakingTurnIntegral += kappa * axial * delay * ds;
       hardBend += kappa * axial * delay > 2.0 ? ds : 0.0; // half the plan's braking bound
       plannedTime += ds / std::max(0.5 * (map[i].SetpointSpeed + map[i + 1].SetpointSpeed), 1e-9);
-      const double ahead = std::abs(model.AxialVelocity(flow.Peak(), path.RadiusAt(i + 1)));
+      const double ahead =
+        std::abs(model.AxialVelocity(flow.Peak() * path.FlowShareAt(i + 1), path.RadiusAt(i + 1)));
       flowRise = std::max(flowRise, (ahead - axial) / std::max(ds, 1e-12));
     }
   }

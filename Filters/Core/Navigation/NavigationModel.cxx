@@ -29,7 +29,7 @@ bool Finite(const Vector3& v)
 } // namespace
 
 NavigationPath::NavigationPath(
-  const double* xyz, const double* radius, const double* curvature, std::size_t n)
+  const double* xyz, const double* radius, const double* curvature, std::size_t n, const double* flowShare)
 {
   Require(radius != nullptr,
     "the path has no radius array: give it the lumen radius (e.g. MaximumInscribedSphereRadius from a "
@@ -40,6 +40,9 @@ NavigationPath::NavigationPath(
     Require(Finite(p) && std::isfinite(radius[i]) && (!curvature || std::isfinite(curvature[i])),
       "path point " + std::to_string(i) + " has a NaN or infinite coordinate, radius or curvature.");
     Require(radius[i] > 0.0, "path point " + std::to_string(i) + " has a lumen radius <= 0 mm.");
+    Require(!flowShare || (flowShare[i] >= 0.0 && flowShare[i] <= 1.0),
+      "path point " + std::to_string(i) +
+        " has a FlowShare outside [0, 1]: it is the share of the inlet's flow.");
     if (!this->Points.empty() && (p - this->Points.back()).norm() <= 1e-12)
     {
       continue;
@@ -49,6 +52,7 @@ NavigationPath::NavigationPath(
     this->Points.push_back(p);
     this->Radius.push_back(radius[i] * 1e-3);
     this->Curvature.push_back(curvature ? curvature[i] * 1e3 : 0.0);
+    this->FlowShare.push_back(flowShare ? flowShare[i] : 1.0);
   }
   Require(
     this->Points.size() >= 2, "the path has fewer than two distinct points: it has no length to navigate.");
@@ -128,6 +132,7 @@ NavigationPath::Location NavigationPath::Interpolate(std::size_t k, double t) co
   l.Abscissa = this->Abscissa[k] + t * (this->Abscissa[k + 1] - this->Abscissa[k]);
   l.Radius = this->Radius[k] + t * (this->Radius[k + 1] - this->Radius[k]);
   l.Curvature = this->Curvature[k] + t * (this->Curvature[k + 1] - this->Curvature[k]);
+  l.FlowShare = this->FlowShare[k] + t * (this->FlowShare[k + 1] - this->FlowShare[k]);
   return l;
 }
 
@@ -288,7 +293,7 @@ double NavigationModel::AxialSlowdown(double flowRate, double R, double offset) 
 Vector3 NavigationModel::BloodVelocity(
   double flowRate, const NavigationPath::Location& l, const Vector3& x) const
 {
-  const double mean = flowRate * 1e-6 / (Pi * l.Radius * l.Radius);
+  const double mean = l.FlowShare * flowRate * 1e-6 / (Pi * l.Radius * l.Radius);
   double factor = 1.0;
   if (this->O.Profile == FlowProfile::Poiseuille)
   {

@@ -3,8 +3,9 @@
 // used by the simulator, its controllers, the Navigability Map and the Ensemble Study alike
 // (VTK-free, SI units inside; the path comes in mm as CenterlinePCHIP writes it).
 //
-//  - blood: mean velocity Q(t) / (pi R(s)^2) along the local tangent (mass conserved along the
-//    path), plug or Poiseuille (2 U (1 - (r/R)^2)) profile, Newtonian or Carreau viscosity;
+//  - blood: mean velocity f(s) Q(t) / (pi R(s)^2) along the local tangent, f the path's share of
+//    the inlet's flow Q (1 along one vessel: mass conserved; less in a tree's branches), plug or
+//    Poiseuille (2 U (1 - (r/R)^2)) profile, Newtonian or Carreau viscosity;
 //  - forces: drag (SpherePhysics.h), gravity with buoyancy (rho_s - rho_b) V g, and the magnetic
 //    force V M G (seed eq (13)); the sphere's inertia includes the added mass rho_b V / 2;
 //  - the lumen is a hard constraint: the sphere's centre stays within R - Rs of the centerline,
@@ -27,9 +28,11 @@ namespace mrnav
 class NavigationPath
 {
 public:
-  /// xyz and radius in mm, curvature in 1/mm (may be null: 0). Throws std::invalid_argument.
+  /// xyz and radius in mm, curvature in 1/mm (may be null: 0), and the share of the inlet's flow
+  /// that passes each point (may be null: all of it, as along one vessel; a tree's branches carry
+  /// less, MurrayFlowShares). Throws std::invalid_argument.
   NavigationPath(const double* xyzMillimetres, const double* radiusMillimetres,
-    const double* curvaturePerMillimetre, std::size_t numberOfPoints);
+    const double* curvaturePerMillimetre, std::size_t numberOfPoints, const double* flowShare = nullptr);
 
   struct Location
   {
@@ -39,6 +42,7 @@ public:
     Vector3 Tangent = Vector3::UnitX();
     double Radius = 0.0;    ///< m
     double Curvature = 0.0; ///< 1/m
+    double FlowShare = 1.0; ///< of the inlet's flow
   };
 
   /// The closest point of the path to x, searched from segment `hint` outwards (a walk of a few
@@ -53,6 +57,7 @@ public:
   double RadiusAt(std::size_t i) const { return this->Radius[i]; }
   double CurvatureAt(std::size_t i) const { return this->Curvature[i]; }
   double AbscissaAt(std::size_t i) const { return this->Abscissa[i]; }
+  double FlowShareAt(std::size_t i) const { return this->FlowShare[i]; }
   Vector3 TangentAt(std::size_t i) const;
   /// The principal normal at point i from the turn of the tangent (zero on straight parts).
   Vector3 NormalAt(std::size_t i) const;
@@ -71,7 +76,7 @@ private:
   std::vector<Vector3> Edges;             ///< Points[k + 1] - Points[k]
   std::vector<double> InverseEdgeLength2; ///< 1 / |edge|^2
   std::vector<Vector3> Tangents;          ///< the edges' unit vectors
-  std::vector<double> Abscissa, Radius, Curvature;
+  std::vector<double> Abscissa, Radius, Curvature, FlowShare;
 };
 
 enum class FlowProfile

@@ -43,7 +43,7 @@ std::vector<NavigabilityPoint> AssessNavigability(
     const double R = path.RadiusAt(i);
     const Vector3 tangent = path.TangentAt(i);
     p.SetpointSpeed = plan.Speed[i];
-    const double axial = model.AxialVelocity(scaled.Peak(), R);
+    const double axial = model.AxialVelocity(scaled.Peak() * path.FlowShareAt(i), R);
     p.PeakFlowVelocity = std::abs(axial);
     const Vector3 drag = model.Drag((axial - p.SetpointSpeed) * tangent, R);
     const Vector3 centripetal =

@@ -121,7 +121,7 @@ SpeedPlan PlanSpeed(const NavigationPath& path, const PeriodicFlow& flow, const 
   {
     double v = o.V0;
     const double kappa = path.CurvatureAt(i);
-    const double axial = model.AxialVelocity(flow.Peak(), path.RadiusAt(i));
+    const double axial = model.AxialVelocity(flow.Peak() * path.FlowShareAt(i), path.RadiusAt(i));
     if (kappa > 0.0)
     {
       v = std::min(v, std::sqrt(std::max(0.0, model.Corridor(path.RadiusAt(i))) / kappa) / delay);
@@ -129,7 +129,7 @@ SpeedPlan PlanSpeed(const NavigationPath& path, const PeriodicFlow& flow, const 
     }
     const double R = path.RadiusAt(i);
     const double reach = std::min(NoiseReach * o.TrackingNoise, std::max(0.0, model.Corridor(R)));
-    forced[i] = std::max(forced[i], model.AxialSlowdown(flow.Peak(), R, reach));
+    forced[i] = std::max(forced[i], model.AxialSlowdown(flow.Peak() * path.FlowShareAt(i), R, reach));
     if (model.Moment() > 0.0)
     {
       auto range = PushRange(path.TangentAt(i), model.Weight(), PlanBudget * model.Moment() * o.MaxGradient);
