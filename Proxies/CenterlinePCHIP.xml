@@ -144,9 +144,22 @@
           carries its parent's flow.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumLumenRadius" label="Minimum Lumen Radius" command="SetMinimumLumenRadius"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Lines whose lumen radius falls to this (mm) or below anywhere are left out of the output:
+          a sphere of this radius cannot pass them (the navigation filters refuse such a line). The
+          flow is divided among all lines first, so the lines kept carry the shares of the whole
+          tree. Each line left out is listed in the field arrays LeftOutLineEnd (its end, mm),
+          LeftOutNarrowestRadius and LeftOutNarrowestAbscissa (mm). 0 (default): every line is
+          kept. Needs a radius.
+        </Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Resampling">
         <Property name="RadiusArrayName"/>
         <Property name="StepLength"/>
+        <Property name="MinimumLumenRadius"/>
       </PropertyGroup>
       <PropertyGroup label="Geometry">
         <Property name="CurvatureMethod"/>

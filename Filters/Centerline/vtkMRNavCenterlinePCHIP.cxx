@@ -28,6 +28,7 @@
 #include <cmath>
 #include <memory>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -224,6 +225,70 @@ void WriteFlowShares(vtkPolyData* output)
   }
   output->GetPointData()->AddArray(array);
 }
+
+// The lines whose radius falls to `minimum` (mm) or below are left out of the output (after the
+// flow split saw them); their ends, narrowest radii and where those lie go to field arrays.
+// Returns the sentence refusing an output with no line left, else empty.
+std::string LeaveOutNarrowLines(vtkPolyData* output, double minimum)
+{
+  vtkPointData* pointData = output->GetPointData();
+  vtkDataArray* radius = pointData->GetScalars();
+  vtkDataArray* abscissa = pointData->GetArray("Abscissa");
+  vtkCellArray* lines = output->GetLines();
+  auto ends = MakeArray("LeftOutLineEnd", 3, 0);
+  auto narrowest = MakeArray("LeftOutNarrowestRadius", 1, 0);
+  auto where = MakeArray("LeftOutNarrowestAbscissa", 1, 0);
+  vtkNew<vtkPolyData> kept;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  kept->GetPointData()->CopyAllocate(pointData);
+  kept->GetCellData()->CopyAllocate(output->GetCellData());
+  vtkNew<vtkCellArray> keptLines;
+  double widest = 0.0;
+  for (vtkIdType i = 0; i < lines->GetNumberOfCells(); ++i)
+  {
+    const vtkIdType first = lines->GetOffsetsArray()->GetComponent(i, 0), count = lines->GetCellSize(i);
+    vtkIdType least = first;
+    for (vtkIdType j = first; j < first + count; ++j)
+    {
+      least = radius->GetComponent(j, 0) < radius->GetComponent(least, 0) ? j : least;
+    }
+    widest = std::max(widest, radius->GetComponent(least, 0));
+    if (radius->GetComponent(least, 0) <= minimum)
+    {
+      ends->InsertNextTuple(output->GetPoint(first + count - 1));
+      narrowest->InsertNextValue(radius->GetComponent(least, 0));
+      where->InsertNextValue(abscissa->GetComponent(least, 0));
+      continue;
+    }
+    keptLines->InsertNextCell(count);
+    for (vtkIdType j = first; j < first + count; ++j)
+    {
+      const vtkIdType id = points->InsertNextPoint(output->GetPoint(j));
+      kept->GetPointData()->CopyData(pointData, j, id);
+      keptLines->InsertCellPoint(id);
+    }
+    kept->GetCellData()->CopyData(output->GetCellData(), i, keptLines->GetNumberOfCells() - 1);
+  }
+  if (keptLines->GetNumberOfCells() == 0)
+  {
+    output->Initialize();
+    std::ostringstream s;
+    s << "every line's lumen narrows to the Minimum Lumen Radius (" << minimum
+      << " mm) or below somewhere: the widest line's narrowest is " << widest
+      << " mm. Lower Minimum Lumen Radius (a smaller sphere) or give lines it can pass.";
+    return s.str();
+  }
+  kept->SetPoints(points);
+  kept->SetLines(keptLines);
+  kept->GetFieldData()->PassData(output->GetFieldData());
+  for (vtkDoubleArray* array : { ends.Get(), narrowest.Get(), where.Get() })
+  {
+    kept->GetFieldData()->AddArray(array);
+  }
+  output->ShallowCopy(kept);
+  return std::string();
+}
 } // namespace
 
 vtkMRNavCenterlinePCHIP::vtkMRNavCenterlinePCHIP()
@@ -299,6 +364,19 @@ int vtkMRNavCenterlinePCHIP::RequestData(
     vtkWarningMacro("FlowSplit Murray needs the lumen radius, and the input has none: every line "
                     "carries the inlet's whole flow (no FlowShare array). Give a radius array.");
   }
+  if (this->MinimumLumenRadius > 0.0 && radius && output->GetNumberOfLines() > 0)
+  {
+    const std::string none = LeaveOutNarrowLines(output, this->MinimumLumenRadius);
+    if (!none.empty())
+    {
+      vtkErrorMacro(<< none);
+    }
+  }
+  else if (this->MinimumLumenRadius > 0.0 && !radius)
+  {
+    vtkWarningMacro(
+      "Minimum Lumen Radius needs the lumen radius, and the input has none: every line is kept.");
+  }
   return 1;
 }
 
@@ -349,4 +427,5 @@ void vtkMRNavCenterlinePCHIP::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingFactor: " << this->SmoothingFactor << "\n";
   os << indent << "ComputeGeometry: " << this->ComputeGeometry << "\n";
   os << indent << "FlowSplit: " << (this->FlowSplit == FLOW_MURRAY ? "Murray" : "Conserved") << "\n";
+  os << indent << "MinimumLumenRadius: " << this->MinimumLumenRadius << "\n";
 }

@@ -103,6 +103,14 @@ public:
   ///@}
 
   ///@{
+  /// Lines whose lumen radius falls to this (mm) or below anywhere are left out of the output,
+  /// after the flow is divided among all of them; each one's end, narrowest radius and where it
+  /// is along the line go to the LeftOut* field arrays. 0 (default): every line is kept.
+  vtkSetClampMacro(MinimumLumenRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumLumenRadius, double);
+  ///@}
+
+  ///@{
   /// Off: positions, Abscissa and radius only (no curvature, torsion or Frenet arrays).
   vtkSetMacro(ComputeGeometry, bool);
   vtkGetMacro(ComputeGeometry, bool);
@@ -126,6 +134,7 @@ protected:
   double SmoothingFactor = 0.1;
   bool ComputeGeometry = true;
   int FlowSplit = FLOW_MURRAY;
+  double MinimumLumenRadius = 0.0;
 
 private:
   vtkMRNavCenterlinePCHIP(const vtkMRNavCenterlinePCHIP&) = delete;

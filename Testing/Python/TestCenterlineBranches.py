@@ -5,6 +5,8 @@ with VMTK's arrays; the lines that the chain extracts from the phantom's angiogr
 way, their bifurcation within 2 mm of the true one and each group as long as the true one (within
 5 %); a ParaView user can extract a branch by its GroupIds; VMTK's own aorta centerlines split into
 the same four groups (validation data: without it the whole test is skipped, or fails under CI).
+Centerline PCHIP divides the flow among the lines as Murray's law and the branches' radii say, and
+leaves out the lines narrower than its Minimum Lumen Radius.
 Bad input: one error, empty outputs."""
 import numpy as np
 
@@ -62,6 +64,42 @@ if forks.GetNumberOfPoints() == 1:
         mt.check(abs(found[g] / true_lengths[g] - 1) < 0.05,
                  f"image path: group {g} {found[g]:.1f} mm long, the true one {true_lengths[g]:.1f} mm")
     mt.check(tracts.GetPointData().GetArray("Curvature") is not None, "the path's point arrays carried over")
+
+# The flow through the branches (Centerline PCHIP's FlowSplit Murray): the trunk carries all of it,
+# each branch the cube of its median radius (measured here on Centerline Branches' own groups)
+# over the two branches' cubes; Conserved writes no FlowShare; Minimum Lumen Radius between the two
+# branches' narrowest leaves the narrower line out, lists it, and keeps the other's share.
+radius = mt.point_array(tracts, "MaximumInscribedSphereRadius")
+tract_ids = mt.line_ids(tracts)
+cubes = {}
+for g in (2, 3):
+    first = int(np.flatnonzero(groups["GroupIds"] == g)[0])
+    ordered = np.sort(radius[tract_ids[first]])
+    cubes[groups["CenterlineIds"][first]] = ordered[len(ordered) // 2] ** 3  # the upper median, as the core takes
+resampled = simple.servermanager.Fetch(path)
+shares = mt.point_array(resampled, "FlowShare")
+line_ids = mt.line_ids(resampled)
+expected = {line: cube / sum(cubes.values()) for line, cube in cubes.items()}
+mt.check(all(shares[ids[0]] == 1.0 and abs(shares[ids[-1]] - expected[k]) < 1e-9 and np.all(np.diff(shares[ids]) <= 0)
+             for k, ids in enumerate(line_ids)),
+         f"FlowShare: 1 on the trunk, falling across the fork to each branch's Murray share "
+         f"({[shares[ids[-1]] for ids in line_ids]}, expected {expected})")
+conserved = simple.servermanager.Fetch(simple.CenterlinePCHIP(Input=extraction, StepLength=0.1, FlowSplit="Conserved"))
+mt.check(conserved.GetPointData().GetArray("FlowShare") is None, "FlowSplit Conserved: no FlowShare array")
+narrowest = [radius_of.min() for radius_of in (mt.point_array(resampled, "MaximumInscribedSphereRadius")[ids]
+                                               for ids in line_ids)]
+between = 0.5 * (min(narrowest) + max(narrowest))
+kept = simple.servermanager.Fetch(simple.CenterlinePCHIP(Input=extraction, StepLength=0.1, MinimumLumenRadius=between))
+left = kept.GetFieldData().GetArray("LeftOutNarrowestRadius")
+wide = int(np.argmax(narrowest))
+mt.check(kept.GetNumberOfCells() == 1 and left is not None and left.GetNumberOfTuples() == 1 and
+         abs(left.GetValue(0) - min(narrowest)) < 1e-12 and
+         np.allclose(mt.point_array(kept, "FlowShare"), shares[line_ids[wide]]),
+         f"Minimum Lumen Radius {between:.3f} mm: the narrower line left out and listed, the other kept with its "
+         f"share ({kept.GetNumberOfCells()} line)")
+data, errors = mrnav.update(simple.CenterlinePCHIP(Input=extraction, MinimumLumenRadius=max(narrowest) + 0.01))
+mt.check(len(errors) == 1 and "narrows to the Minimum Lumen Radius" in errors[0] and data.GetNumberOfPoints() == 0,
+         f"a Minimum Lumen Radius no line passes: one error, an empty output ({errors})")
 
 # A user extracts one branch by its GroupIds.
 branch = simple.Threshold(Input=branches, Scalars=["CELLS", "GroupIds"], LowerThreshold=2, UpperThreshold=2)

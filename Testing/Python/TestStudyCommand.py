@@ -333,7 +333,7 @@ for arguments, fragment in ((["--image", os.path.join(work, "missing.nii.gz"), "
                             (["--image", phantom, "--start=500,0,0", outlet], "lies outside the image"),
                             (inlet + [outlet, "--scales", "1,500,3"], "cannot fit the image"),
                             (["--image", phantom, "--start=-30,20,20", outlet], "is not in a vessel"),
-                            (["--image", phantom, "--sphere-radius", "1.2"], "does not fit through any line"),
+                            (["--image", phantom, "--sphere-radius", "1.2"], "narrows to the Minimum Lumen Radius (1.2 mm)"),
                             (inlet + ["--target=1,2"], "not three comma-separated numbers"),
                             (inlet + [outlet, "--step-length", "-1"], "greater than 0"),
                             (inlet + [outlet, "--output", os.path.join(not_a_folder, "out")],

@@ -77,67 +77,30 @@ def plan_path(options, steps):
             options.start = [round(c, 4) for c in lines.GetPoint(lines.GetCell(0).GetPointId(0))]
             print(f"      the start: the tree's inlet at {', '.join(f'{c:g}' for c in options.start)} mm", flush=True)
     progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
-    data = update(path, "the centerline cannot be resampled")
+    data = update(path, "the path")
     if data.GetNumberOfPoints() == 0:
         raise StudyError("the centerline holds no usable line; check that it has polylines of two distinct points.")
-    options.too_narrow = []
-    if not options.centerline:
-        data = _without_narrow_lines(options, centerline, lines, path, data)
+    options.too_narrow = _left_out(data)
+    if options.too_narrow:
+        print(f"      the sphere (radius {options.config.sphere_radius:g} mm) does not fit on the way to "
+              f"{len(options.too_narrow)} of {len(options.too_narrow) + data.GetNumberOfCells()} outlets: planned "
+              "without them (study.json: too_narrow)", flush=True)
     # The radius the filter chose (mrnavRadiusArray.h) is the path's point scalars.
     scalars = data.GetPointData().GetScalars()
     return path, data, surface, scalars.GetName() if scalars is not None else "None"
 
 
-def _narrowest(data):
-    """Per line of a path: its narrowest lumen radius (mm) and where along it (mm)."""
+def _left_out(data):
+    """The lines Centerline PCHIP left out as narrower than the sphere somewhere (its LeftOut*
+    field arrays): each one's end, narrowest radius and where it lies along the line (mm)."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    radius, abscissa = data.GetPointData().GetScalars(), data.GetPointData().GetArray("Abscissa")
-    if radius is None or abscissa is None:
+    field = data.GetFieldData()
+    arrays = [field.GetArray(n) for n in ("LeftOutLineEnd", "LeftOutNarrowestRadius", "LeftOutNarrowestAbscissa")]
+    if any(a is None for a in arrays):
         return []
-    radius, abscissa = vtk_to_numpy(radius), vtk_to_numpy(abscissa)
-    offsets = vtk_to_numpy(data.GetLines().GetOffsetsArray())
-    connectivity = vtk_to_numpy(data.GetLines().GetConnectivityArray())
-    result = []
-    for k in range(len(offsets) - 1):
-        ids = connectivity[offsets[k]:offsets[k + 1]]
-        narrowest = ids[radius[ids].argmin()]
-        result.append((float(radius[narrowest]), float(abscissa[narrowest])))
-    return result
-
-
-def _without_narrow_lines(options, centerline, lines, path, data):
-    """The lines of an extracted tree that the sphere cannot pass (its radius at least the lumen's
-    somewhere along them: the simulator refuses such a path) are left out and the others extracted
-    again to their ends alone, until every line left fits (the smoothing of a shared branch moves
-    a little with the lines through it); the ones left out are listed in options.too_narrow, and
-    the path's data is returned. When none is left, one sentence says so."""
-    sphere = options.config.sphere_radius
-    total = lines.GetNumberOfCells()
-    while True:
-        narrowest = _narrowest(data)
-        narrow = [k for k, (radius, _) in enumerate(narrowest) if radius <= sphere]
-        if not narrow or len(narrowest) != lines.GetNumberOfCells():
-            break
-
-        def end(k):
-            cell = lines.GetCell(k)
-            return [round(c, 4) for c in lines.GetPoint(cell.GetPointId(cell.GetNumberOfPoints() - 1))]
-        options.too_narrow += [{"outlet_mm": end(k), "min_radius_mm": round(narrowest[k][0], 4),
-                                "at_mm": round(narrowest[k][1], 2)} for k in narrow]
-        if len(narrow) == len(narrowest):
-            widest = max(radius for radius, _ in narrowest)
-            raise StudyError(f"the sphere (radius {sphere:g} mm) does not fit through any line: the widest line's "
-                             f"narrowest lumen is {widest:.3g} mm; choose a smaller --sphere-radius or another start.")
-        kept = [end(k) for k in range(len(narrowest)) if k not in narrow]
-        centerline.UseSourcePoint = 1
-        centerline.SourcePoint = list(options.start)
-        centerline.TargetPoints = [c for point in kept for c in point]
-        lines = update(centerline, "no path through the vessel to the outlets the sphere fits")
-        data = update(path, "the centerline cannot be resampled")
-    if options.too_narrow:
-        print(f"      the sphere (radius {sphere:g} mm) does not fit on the way to {len(options.too_narrow)} of "
-              f"{total} outlets: planned without them (study.json: too_narrow)", flush=True)
-    return data
+    ends, radius, where = (vtk_to_numpy(a) for a in arrays)
+    return [{"outlet_mm": [round(float(c), 4) for c in end], "min_radius_mm": round(float(r), 4),
+             "at_mm": round(float(s), 2)} for end, r, s in zip(ends, radius, where)]
 
 
 def write_geometry(folder, data, radius_name):
