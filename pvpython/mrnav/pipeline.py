@@ -115,8 +115,7 @@ def extract_centerline(vessel, start=None, targets=(), name=None):
 
 
 def resample(centerline, config=None, radius="Automatic", name=None):
-    """The Centerline PCHIP: the planned path, with its curvature, radius and share of the flow;
-    the lines narrower than the sphere somewhere are left out (and listed in its field data)."""
+    """The Centerline PCHIP: the planned path, with its curvature, radius and share of the flow."""
     config = current(config)
     from paraview import simple
     return simple.CenterlinePCHIP(registrationName=name, Input=centerline, StepLength=config.step_length,
@@ -124,8 +123,7 @@ def resample(centerline, config=None, radius="Automatic", name=None):
                                   SmoothingMethod=config.smoothing_method,
                                   SplineTolerance=config.spline_tolerance,
                                   SmoothingIterations=config.smoothing_iterations,
-                                  FlowSplit=config.flow_split, MinimumLumenRadius=config.sphere_radius,
-                                  RadiusArrayName=radius)
+                                  FlowSplit=config.flow_split, RadiusArrayName=radius)
 
 
 def branches(path, radius="Automatic", name=None):

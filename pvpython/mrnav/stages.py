@@ -77,6 +77,7 @@ def plan_path(options, steps):
             options.start = [round(c, 4) for c in lines.GetPoint(lines.GetCell(0).GetPointId(0))]
             print(f"      the start: the tree's inlet at {', '.join(f'{c:g}' for c in options.start)} mm", flush=True)
     progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
+    path.MinimumLumenRadius = options.config.sphere_radius  # the lines it cannot pass: left out, listed
     data = update(path, "the path")
     if data.GetNumberOfPoints() == 0:
         raise StudyError("the centerline holds no usable line; check that it has polylines of two distinct points.")
