@@ -106,8 +106,9 @@ mt.check("it would take" in clinical["reasons"][0], "the reason says what it wou
 # between the branches (Murray: 0.54 and 0.46 of it), so on the insert the map, at the peak of the
 # Normal flow (the hardest asked for), asks less than its 443 mT/m on both lines (about 285 and 184;
 # 685 and 620 when every line carried the whole flow), but the simulator does not arrive cleanly at
-# the probability level: the insert's answer is "uncertain" (p between one half and 0.9, which more
-# runs do not decide), and the notes say what a stronger gradient would not do.
+# the probability level on both: the insert's answer is "uncertain" (line 1 navigable with four plan
+# steps in pulsatile flow, line 0 clean in 0.8-0.9 of its pulsatile runs, which more runs do not
+# decide), and the notes say what a stronger gradient would not do.
 insert = verdict["profiles"]["HighGradientInsert"]
 shares = [min(mt.point_array(path, "FlowShare")[ids]) for ids in mt.line_ids(path)]
 mt.check(all(0.3 < f < 0.7 for f in shares) and abs(sum(shares) - 1) < 0.02 and
@@ -159,11 +160,13 @@ for line in result["lines"]:
     print(f"line requirement: map {needs['RequiredMaxGradient']:.0f} mT/m, simulator {found} mT/m "
           f"({confirmation['flow']} flow, Tp {confirmation['tracking_period_s']} s)")
     # The flow cut at the probability level, on each profile where the line is not navigable as it is
-    # (here both): the full flow first, down by halves, the first that meets the level refined to
-    # 10 % towards the one above; the verdict's notes quote it.
+    # (and only there): the full flow first, down by halves, the first that meets the level refined
+    # to 10 % towards the one above; the verdict's notes quote it.
     index = result["lines"].index(line)
     cuts = needs["flow_fraction_confirmation"]
-    mt.check(sorted(cuts) == sorted(verdict["profiles"]), f"a flow cut confirmed on every profile ({sorted(cuts)})")
+    not_navigable = sorted(p for p, a in verdict["profiles"].items() if a["lines_navigable"][index] is not True)
+    mt.check("Clinical" in not_navigable and sorted(cuts) == not_navigable,
+             f"a flow cut confirmed on each profile where line {index} is not navigable ({sorted(cuts)}, {not_navigable})")
     for profile, cut in cuts.items():
         fractions = [r["flow_fraction"] for r in cut["runs"]]
         fraction = cut["required_flow_fraction"]

@@ -211,7 +211,7 @@ TEST(NavigationInput, BadInputIsRefusedWithAReason)
   refuse([](NavigationOptions& o) { o.ReleasePhase = 1.0; }, "ReleasePhase must lie in [0, 1)");
   refuse([](NavigationOptions& o) { o.ReleasePhase = std::numeric_limits<double>::quiet_NaN(); },
     "ReleasePhase must lie in [0, 1)");
-  for (int iterations : { -1, 0, 101 })
+  for (int iterations : { -1, 101 })
   {
     NavigationOptions o = SeedScenario(0.1);
     o.Controller = ControllerMode::Predictive;
@@ -272,6 +272,41 @@ TEST(Release, AfterTheSystolicPeakIsAtOnceIntoTheShiftedWaveformLaterByTheWait)
   const NavigationResult steady = SimulateNavigation(path, PeriodicFlow(0.6), o);
   EXPECT_GT(steady.Samples[1].Time, 0.0);
   EXPECT_LT(steady.Samples[1].Time, 0.2);
+}
+
+// PlanIterations 0 (the default) takes one Gauss-Newton step per update in steady flow and four in
+// pulsatile flow, where the warm start was planned for a flow that has changed since.
+TEST(PredictiveController, TheDefaultPlansFourStepsInPulsatileFlowAndOneInSteadyFlow)
+{
+  const CurvedVessel vessel;
+  const NavigationPath path = vessel.Path();
+  FlowWaveform pulse; // a 0.8 s cycle from 0.4 to 1.4 ml/s, every 10 ms
+  for (int i = 0; i <= 80; ++i)
+  {
+    pulse.Time.push_back(0.01 * i);
+    pulse.FlowRate.push_back(0.9 + 0.5 * std::sin(2.0 * M_PI * i / 80.0));
+  }
+  NavigationOptions o;
+  o.Gravity = Vector3::Zero();
+  o.TrackingPeriod = 0.2;
+  o.MaxTime = 4.0;
+  ASSERT_EQ(o.PlanIterations, 0) << "the default";
+  const auto run = [&](const PeriodicFlow& flow, int iterations)
+  {
+    NavigationOptions with = o;
+    with.PlanIterations = iterations;
+    return SimulateNavigation(path, flow, with);
+  };
+  const auto same = [](const NavigationResult& a, const NavigationResult& b)
+  {
+    return a.Samples.size() == b.Samples.size() &&
+      std::equal(a.Samples.begin(), a.Samples.end(), b.Samples.begin(),
+        [](const NavigationSample& x, const NavigationSample& y) { return x.Position == y.Position; });
+  };
+  const PeriodicFlow steady(0.9), pulsatile(pulse);
+  EXPECT_TRUE(same(run(steady, 0), run(steady, 1)));
+  EXPECT_TRUE(same(run(pulsatile, 0), run(pulsatile, 4)));
+  EXPECT_FALSE(same(run(pulsatile, 0), run(pulsatile, 1))) << "four steps plan otherwise than one";
 }
 } // namespace
 

@@ -255,8 +255,9 @@ void ValidateNavigationOptions(const NavigationOptions& o, const NavigationPath&
         std::to_string(o.MaxTime) + " s): shorten the horizon (a few update periods suffice).");
     Require(o.PredictionHorizon <= 20.0 * o.GradientUpdatePeriod,
       "PredictionHorizon spans more than 20 gradient update periods: shorten it (a few suffice).");
-    Require(o.PlanIterations >= 1 && o.PlanIterations <= 100,
-      "PlanIterations must be 1 to 100 Gauss-Newton steps per update (1 is the default).");
+    Require(o.PlanIterations >= 0 && o.PlanIterations <= 100,
+      "PlanIterations must be 1 to 100 Gauss-Newton steps per update, or 0 (the default: 1 in "
+      "steady flow, 4 in pulsatile flow).");
   }
   Require(o.Sphere.Radius < path.MinimumRadius(),
     "the sphere (radius " + std::to_string(o.Sphere.Radius * 1e3) +

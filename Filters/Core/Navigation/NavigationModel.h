@@ -131,9 +131,10 @@ struct NavigationOptions
   ControllerMode Controller = ControllerMode::Predictive;
   double PredictionHorizon = 0.2; ///< s, Predictive: whole update periods, at least one
   /// Predictive: Gauss-Newton steps on the plan per update, until it moves by under a
-  /// micro-tesla per metre (1: the default's one warm-started step; the controller benchmark's
-  /// oracle iterates to convergence).
-  int PlanIterations = 1;
+  /// micro-tesla per metre. 0 (the default): one in steady flow, four in pulsatile flow, where the
+  /// warm start was planned for a flow that has changed since (results.md, "Four plan steps in
+  /// pulsatile flow"); the controller benchmark's oracle iterates to convergence (20).
+  int PlanIterations = 0;
   Vector3 ConstantGradient = Vector3::Zero(); ///< T/m, OpenLoop
   double Kr = 0.7, Kp = 2.0, Ki = 1.0, Kd = 0.01;
   double TimeStep = 1e-4;       ///< s
