@@ -15,7 +15,10 @@
 #include "vtkPoints.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
+#include <stdexcept>
+#include <string>
 
 vtkStandardNewMacro(vtkMRNavNavigabilityMap);
 
@@ -23,6 +26,7 @@ void vtkMRNavNavigabilityMap::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TrackingPeriod: " << this->TrackingPeriod << " s\n";
+  os << indent << "LumenRadiusOffset: " << this->LumenRadiusOffset << " mm\n";
 }
 
 namespace
@@ -101,6 +105,29 @@ void WritePointArrays(vtkPolyData* output, const std::vector<mrnav::Navigability
   pd->AddArray(navigable);
 }
 
+// The lumen widened by `offset` (mm; negative narrows it), refused when that leaves the sphere
+// (radius in m) no room anywhere along it.
+mrnav::NavigationPath Offset(const mrnav::NavigationPath& path, double offset, double sphere)
+{
+  if (!std::isfinite(offset))
+  {
+    throw std::invalid_argument("LumenRadiusOffset must be a finite number of mm (0: the lumen as given).");
+  }
+  if (offset == 0.0)
+  {
+    return path;
+  }
+  const mrnav::NavigationPath lumen = path.Widened(offset * 1e-3);
+  if (sphere >= lumen.MinimumRadius())
+  {
+    throw std::invalid_argument("LumenRadiusOffset (" + std::to_string(offset) +
+      " mm) narrows the lumen to " + std::to_string(std::max(0.0, path.MinimumRadius() * 1e3 + offset)) +
+      " mm at its narrowest, which leaves the sphere (radius " + std::to_string(sphere * 1e3) +
+      " mm) no room: give a smaller offset or sphere.");
+  }
+  return lumen;
+}
+
 // The path's verdict and the scanner's and the task's requirements as field data.
 void WriteVerdict(vtkPolyData* output, const std::vector<mrnav::NavigabilityPoint>& map,
   const mrnav::NavigabilityRequirements& needs, const mrnav::NavigationOptions& o, double worst,
@@ -142,7 +169,8 @@ int vtkMRNavNavigabilityMap::RequestData(
     this->FillModelOptions(o);
     o.TrackingPeriod = this->TrackingPeriod;
     const mrnav::NavigationPath path =
-      mrnav::ReadNavigationPath(this, vtkPolyData::GetData(inputVector[0], 0), this->PathIndex);
+      Offset(mrnav::ReadNavigationPath(this, vtkPolyData::GetData(inputVector[0], 0), this->PathIndex),
+        this->LumenRadiusOffset, o.Sphere.Radius);
     const mrnav::PeriodicFlow flow =
       mrnav::ReadFlow(vtkTable::GetData(inputVector[1], 0), this->MeanFlowRate);
     map = mrnav::AssessNavigability(path, flow, o);

@@ -12,6 +12,7 @@
  * WorstMargin (mT/m), WorstAbscissa, NonNavigableLength and SweptLength (mm), MaxGradient and MaxSlewRate
  * after the Scanner Profile, and the requirements RequiredMaxGradient, LargestSphereRadius and
  * RequiredFlowFraction.
+ * LumenRadiusOffset maps the lumen widened or narrowed by that much.
  * The numbers come from mrnav::AssessNavigability.
  */
 #ifndef vtkMRNavNavigabilityMap_h
@@ -31,12 +32,19 @@ public:
   vtkSetMacro(TrackingPeriod, double);
   vtkGetMacro(TrackingPeriod, double);
 
+  /// mm added to the lumen radius along the whole path before it is mapped (negative: narrowed),
+  /// as the Ensemble Study's LumenRadiusUncertainty draws it; the study maps at minus that
+  /// uncertainty, the narrowest lumen the procedure allows. 0: the lumen as given.
+  vtkSetMacro(LumenRadiusOffset, double);
+  vtkGetMacro(LumenRadiusOffset, double);
+
 protected:
   vtkMRNavNavigabilityMap() = default;
   ~vtkMRNavNavigabilityMap() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double TrackingPeriod = 0.1;
+  double LumenRadiusOffset = 0.0;
 
 private:
   vtkMRNavNavigabilityMap(const vtkMRNavNavigabilityMap&) = delete;

@@ -8,6 +8,8 @@
 // family and tracking period, then in all, for the main cases (gravity off, the seed's scanner)
 // and the supine ones on the high-gradient insert, 0.2 mm of tracking noise in both; and how many
 // cases keep their answer at 0.99 and 1.01 of the mean flow (the study's --flow-scale check).
+// The map is judged twice: at the lumen as given, and at the narrowest lumen the draws allow (the
+// lumen 0.1 mm narrower, as the study takes it).
 //
 //     BenchmarkVerdict [seed...]   (seeds 1001 1002 unless given)
 #include "ControllerSuite.h"
@@ -39,7 +41,7 @@ int main(int argc, char** argv)
   uncertainty.LumenRadius = 0.1e-3;
   struct Answer
   {
-    bool MapFeasible = false;
+    std::array<bool, 2> MapFeasible{ false, false }; // at the lumen as given, at the narrowest
     Proportion Clean;
     int Answer = 0, AtLess = 0,
         AtMore = 0; // 1 navigable, -1 not, 0 undecided: at 1, 0.99 and 1.01 of the flow
@@ -52,8 +54,12 @@ int main(int argc, char** argv)
       const NavigationPath path = MakePath(c.Shape, c.Seed).Path();
       const PeriodicFlow flow = CaseFlow(c);
       const NavigationOptions o = CaseOptions(c, SuiteController::Predictive);
-      answers[k].MapFeasible =
-        AssessRequirements(path, flow, o).RequiredMaxGradient <= margin * o.MaxGradient.minCoeff();
+      for (int narrowest : { 0, 1 })
+      {
+        const NavigationPath lumen = narrowest ? path.Widened(-uncertainty.LumenRadius) : path;
+        answers[k].MapFeasible[narrowest] =
+          AssessRequirements(lumen, flow, o).RequiredMaxGradient <= margin * o.MaxGradient.minCoeff();
+      }
       Scenario nominal;
       nominal.Flow = c.Flow;
       nominal.TrackingPeriod = c.TrackingPeriod;
@@ -81,33 +87,38 @@ int main(int argc, char** argv)
       answers[k].AtLess = decide(0.99, less);
       answers[k].AtMore = decide(1.01, more);
     });
-  // (supine, family, Tp ms) -> {map feasible and navigable, feasible not navigable, infeasible
-  // navigable, infeasible not navigable, sum of the probabilities}; -1: all of them
-  std::map<std::tuple<int, int, int>, std::array<double, 5>> table;
+  // (map at the narrowest lumen, supine, family, Tp ms) -> {map feasible and navigable, feasible
+  // not navigable, infeasible navigable, infeasible not navigable, sum of the probabilities}; -1:
+  // all of them
+  std::map<std::tuple<int, int, int, int>, std::array<double, 5>> table;
   for (std::size_t k = 0; k < cases.size(); ++k)
   {
     const bool navigable = answers[k].Clean.Low >= level;
-    const int cell = answers[k].MapFeasible ? (navigable ? 0 : 1) : (navigable ? 2 : 3);
     const int supine = k >= main;
-    for (const auto key : { std::make_tuple(supine, static_cast<int>(cases[k].Shape),
-                              static_cast<int>(cases[k].TrackingPeriod * 1000 + 0.5)),
-           std::make_tuple(supine, -1, -1) })
+    for (int narrowest : { 0, 1 })
     {
-      table[key][cell] += 1.0;
-      table[key][4] += answers[k].Clean.Estimate;
+      const int cell = answers[k].MapFeasible[narrowest] ? (navigable ? 0 : 1) : (navigable ? 2 : 3);
+      for (const auto key : { std::make_tuple(narrowest, supine, static_cast<int>(cases[k].Shape),
+                                static_cast<int>(cases[k].TrackingPeriod * 1000 + 0.5)),
+             std::make_tuple(narrowest, supine, -1, -1) })
+      {
+        table[key][cell] += 1.0;
+        table[key][4] += answers[k].Clean.Estimate;
+      }
     }
   }
   std::printf(
     "%d draws per case (doubled up to %d until decided), map feasible within %.0f %% of the limit, navigable "
     "at a lower bound >= %.1f\n",
     static_cast<int>(draws), static_cast<int>(mostDraws), 100 * margin, level);
-  std::printf("%-7s %-15s %4s %6s | %15s %14s %14s %13s | %s\n", "", "family", "Tp", "cases",
+  std::printf("%-9s %-7s %-15s %4s %6s | %15s %14s %14s %13s | %s\n", "lumen", "", "family", "Tp", "cases",
     "map yes sim yes", "map yes sim no", "map no sim yes", "map no sim no", "mean p");
   for (const auto& [key, t] : table)
   {
-    const auto [supine, shape, tp] = key;
+    const auto [narrowest, supine, shape, tp] = key;
     const double n = t[0] + t[1] + t[2] + t[3];
-    std::printf("%-7s %-15s %4s %6.0f | %15.0f %14.0f %14.0f %13.0f | %.3f\n", supine ? "supine" : "main",
+    std::printf("%-9s %-7s %-15s %4s %6.0f | %15.0f %14.0f %14.0f %13.0f | %.3f\n",
+      narrowest ? "narrowest" : "as given", supine ? "supine" : "main",
       shape < 0 ? "all" : GeometryName(static_cast<Geometry>(shape)),
       tp < 0 ? "all" : std::to_string(tp).c_str(), n, t[0], t[1], t[2], t[3], t[4] / n);
   }
@@ -124,11 +135,14 @@ int main(int argc, char** argv)
       supine ? "supine" : "main", same[supine], static_cast<int>(supine ? cases.size() - main : main),
       undecided[supine]);
   }
-  for (int supine : { 0, 1 })
+  for (int narrowest : { 0, 1 })
   {
-    const auto& all = table[{ supine, -1, -1 }];
-    std::printf("verdict_map_agreement_%s %.3f\n", supine ? "supine" : "main",
-      (all[0] + all[3]) / (all[0] + all[1] + all[2] + all[3]));
+    for (int supine : { 0, 1 })
+    {
+      const auto& all = table[{ narrowest, supine, -1, -1 }];
+      std::printf("verdict_map_agreement_%s%s %.3f\n", supine ? "supine" : "main",
+        narrowest ? "_narrowest_lumen" : "", (all[0] + all[3]) / (all[0] + all[1] + all[2] + all[3]));
+    }
   }
   return 0;
 }

@@ -3,7 +3,7 @@
 honestly: each filter enforces the domain itself, with one error that names the property and an
 empty output, before any step of work (no progress reported first): negative or non-finite radii and coordinates in
 the Virtual Fixture Tube, a tube beyond 1 GB, a negative or NaN MeanFlowRate in the simulator and
-the Navigability Map, a negative CostPower in the Centerline Extraction, 10 000 sigma steps in the
+the Navigability Map, a Lumen Radius Offset that leaves the sphere no room or is NaN, a negative CostPower in the Centerline Extraction, 10 000 sigma steps in the
 Vessel Segmentation, an unknown ScannerProfile, a negative FlowFraction and a PredictionHorizon
 longer than MaxTime in the navigation filters, a simulator error inside the figures, a Vessel
 Segmentation of an image with no contrast or with NaN voxels (errors) or of noise only (a warning), and a Centerline Extraction fed the
@@ -81,6 +81,11 @@ for value in (-1.0, float("nan")):
     expect_error(f"MeanFlowRate {value} in the Navigability Map",
                  simple.NavigabilityMap(Path=path, MeanFlowRate=value), "MeanFlowRate must be a finite flow")
 
+# The lumen of radius 2 mm narrowed by 1.8 mm leaves the 0.3 mm sphere no room.
+expect_error("a Lumen Radius Offset that leaves the sphere no room in the Navigability Map",
+             simple.NavigabilityMap(Path=path, LumenRadiusOffset=-1.8), "leaves the sphere (radius 0.300000 mm) no room")
+expect_error("a NaN Lumen Radius Offset in the Navigability Map",
+             simple.NavigabilityMap(Path=path, LumenRadiusOffset=float("nan")), "LumenRadiusOffset must be a finite")
 for name, make in (("simulator", simple.MRbotNavigationSimulator), ("Navigability Map", simple.NavigabilityMap)):
     expect_error(f"an unknown ScannerProfile in the {name}", make(Path=path, ScannerProfile=7),
                  "ScannerProfile must be Clinical (0), HighGradientInsert (1) or Custom (2)")

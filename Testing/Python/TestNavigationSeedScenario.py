@@ -40,6 +40,18 @@ mt.check("cannot be levitated" in mt.field(run, "EndExplanation"), "the reason i
 navigability = simple.servermanager.Fetch(simple.NavigabilityMap(**heavy))
 mt.check(mt.field(navigability, "Navigable") == 0 and mt.field(navigability, "CanLevitate") == 0,
       "the navigability map agrees: not navigable, cannot levitate")
+# The map of a lumen narrowed by LumenRadiusOffset is the map of a path whose radius is that much
+# smaller; a narrower lumen carries faster blood, which asks more gradient.
+radius = simple.servermanager.Fetch(path).GetPointData().GetScalars().GetName()
+plain = dict(Path=path, Gravity=[0, 0, 0])
+narrowed = dict(plain, LumenRadiusOffset=-0.4)
+smaller = dict(plain, Path=simple.Calculator(Input=path, ResultArrayName="Smaller", Function=f"{radius}-0.4"),
+               RadiusArrayName="Smaller")
+maps = [simple.servermanager.Fetch(simple.NavigabilityMap(**m)) for m in (plain, narrowed, smaller)]
+needs = [mt.field(m, "RequiredMaxGradient") for m in maps]
+mt.check(math.isclose(needs[1], needs[2], rel_tol=1e-9) and needs[1] > needs[0] and
+         np.allclose(mt.point_array(maps[1], "CorridorRadius"), mt.point_array(maps[2], "CorridorRadius"), atol=1e-12),
+         f"the map narrowed by 0.4 mm is the map of a radius 0.4 mm smaller, and asks more ({needs})")
 
 # Open loop, plug flow, no gravity, Schiller-Naumann: terminal slip against SciPy.
 line = np.c_[np.linspace(0, 300, 301), np.zeros(301), np.zeros(301)]

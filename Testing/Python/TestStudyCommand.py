@@ -103,12 +103,11 @@ mt.check(not clinical["navigable"] and ("need more than the maximum gradient" in
          f"the phantom is not navigable on a clinical scanner, and says why ({clinical['reasons'][:1]})")
 mt.check("it would take" in clinical["reasons"][0], "the reason says what it would take")
 # The phantom's verdict, asserted: navigable and safe on no profile, exit 1. Its trunk's flow divides
-# between the branches (Murray: 0.54 and 0.46 of it), so on the insert the map, at the peak of the
-# Normal flow (the hardest asked for), asks less than its 443 mT/m on both lines (about 285 and 184;
-# 685 and 620 when every line carried the whole flow), but the simulator does not arrive cleanly at
-# the probability level on both: the insert's answer is "uncertain" (line 1 navigable with four plan
-# steps in pulsatile flow, line 0 clean in 0.8-0.9 of its pulsatile runs, which more runs do not
-# decide), and the notes say what a stronger gradient would not do.
+# between the branches (Murray: 0.54 and 0.46 of it). The map is taken at the peak of the Normal flow
+# (the hardest asked for) and at the narrowest lumen the uncertainty allows (half a 0.5 mm voxel less):
+# on the insert it asks more than 443 mT/m for line 0 (about 560; 285 at the lumen as segmented) and
+# less for line 1 (about 410). The simulator agrees: line 1 arrives cleanly at the probability level
+# in every scenario, line 0 does not (0.8-0.9 of its pulsatile runs), so the insert's answer is no.
 insert = verdict["profiles"]["HighGradientInsert"]
 shares = [min(mt.point_array(path, "FlowShare")[ids]) for ids in mt.line_ids(path)]
 mt.check(all(0.3 < f < 0.7 for f in shares) and abs(sum(shares) - 1) < 0.02 and
@@ -116,11 +115,19 @@ mt.check(all(0.3 < f < 0.7 for f in shares) and abs(sum(shares) - 1) < 0.02 and
          all(a["flow_share"] == shares[a["line"]] for a in atlas),
          f"each branch carries its share of the trunk's flow, the two about the whole, as study.json and the "
          f"atlas say ({shares})")
-mt.check(verdict["navigable_and_safe_on"] == [] and run.returncode == 1 and insert["navigable"] == "uncertain" and
-         all(line["navigability"]["HighGradientInsert"]["Navigable"] for line in result["lines"]) and
-         insert["undecided"] and all(" Tp " in u for u in insert["undecided"]),
-         f"the phantom's verdict: navigable and safe on no profile, exit 1; on the insert the map finds both lines "
-         f"navigable and the runs leave it uncertain ({insert['navigable']}, {insert['undecided'][:2]})")
+insert_maps = [line["navigability"]["HighGradientInsert"] for line in result["lines"]]
+insert_runs = [[s for s in result["scenarios"] if s["ScannerProfile"] == "HighGradientInsert" and s["Line"] == k]
+               for k in range(len(result["lines"]))]
+mt.check(all(m["lumen_radius_offset_mm"] == -result["inputs"]["lumen_radius_uncertainty_mm"] for m in insert_maps)
+         and [m["Navigable"] for m in insert_maps] == [0, 1] and insert_maps[0]["RequiredMaxGradient"] > 443 and
+         all(s["clean_interval"][0] >= 0.9 for s in insert_runs[1]) and
+         not all(s["clean_interval"][0] >= 0.9 for s in insert_runs[0]),
+         f"on the insert, at the narrowest lumen, the map and the simulator agree: line 0 no, line 1 yes "
+         f"({[(m['Navigable'], m['RequiredMaxGradient']) for m in insert_maps]})")
+mt.check(verdict["navigable_and_safe_on"] == [] and run.returncode == 1 and insert["navigable"] is False and
+         insert["lines_navigable"] == [False, True] and any(r.startswith("line 0:") for r in insert["reasons"]),
+         f"the phantom's verdict: navigable and safe on no profile, exit 1; on the insert line 1 alone "
+         f"({insert['navigable']}, {insert['lines_navigable']}, {insert['reasons'][:1]})")
 print(f"phantom verdict: navigable and safe on {verdict['navigable_and_safe_on']}; {clinical['reasons'][0]}")
 # ... and what it would take: on the clinical scanner more than its 40 mT/m (less than the insert's
 # 443), a sphere that fits, a flow fraction; the map's estimate checked by simulation there first.
@@ -129,8 +136,8 @@ for line in result["lines"]:
     simulated = (needs["confirmation"]["flow"], needs["confirmation"]["tracking_period_s"])
     mt.check(all((m["flow"], m["tracking_period_s"]) == simulated == ("Normal", 0.2) for m in maps.values()),
              f"the map is taken in the scenario the confirmation simulates, the hardest ({simulated}, {maps})")
-    mt.check(40 < needs["RequiredMaxGradient"] < 443 and 0 < needs["LargestSphereRadius"] <= line["min_radius_mm"] and
-             0 <= needs["RequiredFlowFraction"]["Clinical"] < 1 and maps["HighGradientInsert"]["Navigable"] and
+    mt.check(40 < needs["RequiredMaxGradient"] and 0 < needs["LargestSphereRadius"] <= line["min_radius_mm"] and
+             0 <= needs["RequiredFlowFraction"]["Clinical"] < 1 and
              maps["Clinical"]["MaxGradient"] == 40 and maps["HighGradientInsert"]["MaxGradient"] == 443,
              f"what it would take is in study.json ({needs})")
     confirmation = needs["confirmation"]
@@ -228,12 +235,13 @@ if run.returncode in (0, 1):
              f"with only --image, the lines run from the trunk's end ({inputs['start_mm']}, {offset:.2f} mm from "
              f"it) to both outlets ({ends})")
 
-# A sphere wider than one branch's narrowest lumen (0.88 mm; the other's is 1.06): that outlet is
-# left out and listed with its narrowest radius, the other planned. (Wider than both: bad input below.)
+# A sphere that, with the lumen's uncertainty (half of the phantom's 0.5 mm voxel), is wider than one
+# branch's narrowest lumen (0.88 mm; the other's is 1.06): that outlet is left out and listed with its
+# narrowest radius, the other planned. (Wider than both: bad input below.)
 narrow_output = os.path.join(work, "narrow")
-run = study("--image", mrnav.sample_path("phantom-mra.mha"), "--sphere-radius", "0.95", "--flows", "Steady",
+run = study("--image", mrnav.sample_path("phantom-mra.mha"), "--sphere-radius", "0.7", "--flows", "Steady",
             "--tracking-periods", "0.1", "--scanner-profiles", "Clinical", "--output", narrow_output)
-mt.check(run.returncode in (0, 1) and "does not fit on the way to 1 of 2 outlets" in run.stdout,
+mt.check(run.returncode in (0, 1) and "uncertainty (0.25 mm), on the way to 1 of 2 outlets" in run.stdout,
          f"a sphere too wide for one branch: the study plans the other and says so ({run.stdout[-600:]}, "
          f"{run.stderr[-600:]})")
 if run.returncode in (0, 1):
@@ -242,6 +250,7 @@ if run.returncode in (0, 1):
     left_out = narrow["too_narrow"]
     mt.check(len(narrow["lines"]) == 1 and narrow["lines"][0]["min_radius_mm"] > 0.95 and len(left_out) == 1 and
              left_out[0]["min_radius_mm"] <= 0.95 and left_out[0]["outlet_mm"][0] > 5 and
+             narrow["lines"][0]["navigability"]["Clinical"]["lumen_radius_offset_mm"] == -0.25 and
              [a["line"] for a in narrow["atlas"]] == [0],
              f"the branch too narrow for the sphere is left out and listed ({left_out}, {len(narrow['lines'])} line)")
 
@@ -336,7 +345,9 @@ for arguments, fragment in ((["--image", os.path.join(work, "missing.nii.gz"), "
                             (["--image", phantom, "--start=500,0,0", outlet], "lies outside the image"),
                             (inlet + [outlet, "--scales", "1,500,3"], "cannot fit the image"),
                             (["--image", phantom, "--start=-30,20,20", outlet], "is not in a vessel"),
-                            (["--image", phantom, "--sphere-radius", "1.2"], "narrows to the Minimum Lumen Radius (1.2 mm)"),
+                            (["--image", phantom, "--sphere-radius", "1.2"],
+                             "the path, for the sphere's 1.2 mm radius and the lumen's 0.25 mm uncertainty: every line's "
+                             "lumen narrows to the Minimum Lumen Radius (1.45 mm)"),
                             (inlet + ["--target=1,2"], "not three comma-separated numbers"),
                             (inlet + [outlet, "--step-length", "-1"], "greater than 0"),
                             (inlet + [outlet, "--output", os.path.join(not_a_folder, "out")],

@@ -169,15 +169,18 @@ def predict(path, flow, config=None, tracking_period=None, name=None, **settings
                                                                            tracking_period), **settings)
 
 
-def navigability(path, flow, tracking_period, index=0, profile="Clinical", config=None, name=None):
+def navigability(path, flow, tracking_period, index=0, profile="Clinical", config=None, name=None,
+                 lumen_radius_offset=0.0):
     """The Navigability Map of line `index` on a scanner profile under the waveform preset `flow` at
-    the study's mean flow and a tracking period (s), for the study's sphere and gravity."""
+    the study's mean flow and a tracking period (s), for the study's sphere and gravity, of the lumen
+    widened by `lumen_radius_offset` (mm; negative narrows it)."""
     config = current(config)
     from paraview import simple
     return simple.NavigabilityMap(registrationName=name, Path=path,
                                   Flow=waveform(flow, config, name=f"{name}-{flow}Flow" if name else None),
                                   TrackingPeriod=tracking_period, PathIndex=index, SphereRadius=config.sphere_radius,
-                                  Gravity=list(config.gravity), ScannerProfile=profile)
+                                  Gravity=list(config.gravity), ScannerProfile=profile,
+                                  LumenRadiusOffset=lumen_radius_offset)
 
 
 def uncertainty_ensemble(path, index, profile, config, flows, periods, uncertainty, lumen_radius, first=0, runs=None,

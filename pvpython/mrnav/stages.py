@@ -77,15 +77,19 @@ def plan_path(options, steps):
             options.start = [round(c, 4) for c in lines.GetPoint(lines.GetCell(0).GetPointId(0))]
             print(f"      the start: the tree's inlet at {', '.join(f'{c:g}' for c in options.start)} mm", flush=True)
     progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
-    path.MinimumLumenRadius = options.config.sphere_radius  # the lines it cannot pass: left out, listed
-    data = update(path, "the path")
+    # The lines the sphere cannot pass where the lumen is as narrow as its uncertainty allows: left
+    # out, listed (the map is taken at that lumen, below, and needs the sphere to fit it).
+    path.MinimumLumenRadius = options.config.sphere_radius + lumen_radius_uncertainty(options)
+    data = update(path, f"the path, for the sphere's {options.config.sphere_radius:g} mm radius and the lumen's "
+                        f"{lumen_radius_uncertainty(options):g} mm uncertainty")
     if data.GetNumberOfPoints() == 0:
         raise StudyError("the centerline holds no usable line; check that it has polylines of two distinct points.")
     options.too_narrow = _left_out(data)
     if options.too_narrow:
-        print(f"      the sphere (radius {options.config.sphere_radius:g} mm) does not fit on the way to "
-              f"{len(options.too_narrow)} of {len(options.too_narrow) + data.GetNumberOfCells()} outlets: planned "
-              "without them (study.json: too_narrow)", flush=True)
+        print(f"      the sphere (radius {options.config.sphere_radius:g} mm) does not fit, with the lumen's "
+              f"uncertainty ({lumen_radius_uncertainty(options):g} mm), on the way to {len(options.too_narrow)} of "
+              f"{len(options.too_narrow) + data.GetNumberOfCells()} outlets: planned without them "
+              "(study.json: too_narrow)", flush=True)
     # The radius the filter chose (mrnavRadiusArray.h) is the path's point scalars.
     scalars = data.GetPointData().GetScalars()
     return path, data, surface, scalars.GetName() if scalars is not None else "None"
@@ -176,13 +180,15 @@ def branch_geometry(path, radius_name):
 
 def navigability(path, index, options, profile, scenario):
     """The Navigability Map of a line on a scanner profile in `scenario` (flow preset, Tp: the
-    hardest asked for): its field data, whether the sphere fits, and the required per-axis
-    gradient along the line (for the figure)."""
+    hardest asked for), at the narrowest lumen the procedure's uncertainty allows (its runs that
+    narrow the lumen carry faster blood, and lose the most): its field data, whether the sphere
+    fits, and the required per-axis gradient along the line (for the figure)."""
     from paraview import simple
     from mrnav.figures import _field
     from vtkmodules.util.numpy_support import vtk_to_numpy
+    narrowed = -lumen_radius_uncertainty(options)
     proxy = pipeline.navigability(path, *scenario, index, profile, options.config,
-                                  name=f"Navigability{index}-{profile}")
+                                  name=f"Navigability{index}-{profile}", lumen_radius_offset=narrowed)
     data = update(proxy, f"the navigability map of line {index}")
     result = {name: _field(data, name) for name in ("Navigable", "CanLevitate", "WorstMargin", "WorstAbscissa",
                                                     "NonNavigableLength", "SweptLength", "MaxGradient", "MaxSlewRate",
@@ -191,6 +197,7 @@ def navigability(path, index, options, profile, scenario):
     fits = data.GetPointData().GetArray("CorridorRadius")
     result["Fits"] = int(fits is None or fits.GetRange()[0] > 0)
     result["flow"], result["tracking_period_s"] = scenario
+    result["lumen_radius_offset_mm"] = narrowed
     along = {name: vtk_to_numpy(data.GetPointData().GetArray(name)).tolist()
              for name in ("Abscissa", "PointRequiredMaxGradient")}
     if profile != options.scanner_profiles[0]:
