@@ -8,8 +8,8 @@
 // family and tracking period, then in all, for the main cases (gravity off, the seed's scanner)
 // and the supine ones on the high-gradient insert, 0.2 mm of tracking noise in both; and how many
 // cases keep their answer at 0.99 and 1.01 of the mean flow (the study's --flow-scale check).
-// The map is judged twice: at the lumen as given, and at the narrowest lumen the draws allow (the
-// lumen 0.1 mm narrower, as the study takes it).
+// The map is judged twice: at the lumen as given, and at the narrowest lumen the draws allow (0.1 mm
+// narrower here; the study narrows it by its own lumen uncertainty).
 //
 //     BenchmarkVerdict [seed...]   (seeds 1001 1002 unless given)
 #include "ControllerSuite.h"
