@@ -59,7 +59,7 @@ for seed, sphere, gravity in CASES:
     options.voxel_mm = 0.0
     path = pipeline.resample(pipeline.read_centerline(line), options.config)
     mrnav.update_or_raise(path, "the straight tube")
-    estimate = stages.navigability(path, 0, options, "Clinical", ("Steady", 0.1))[0]["RequiredMaxGradient"]
+    estimate = stages.navigability(path, 0, options, "Clinical", ("Steady", 0.1), 2.0)[0]["RequiredMaxGradient"]
     mt.check(abs(estimate / LEVITATION - 1.0) < 0.01, f"{case}: the map's estimate is the levitation gradient "
              f"({estimate:.2f} against {LEVITATION:.2f} mT/m)")
 

@@ -235,13 +235,14 @@ if run.returncode in (0, 1):
              f"with only --image, the lines run from the trunk's end ({inputs['start_mm']}, {offset:.2f} mm from "
              f"it) to both outlets ({ends})")
 
-# A sphere that, with the lumen's uncertainty (half of the phantom's 0.5 mm voxel), is wider than one
-# branch's narrowest lumen (0.88 mm; the other's is 1.06): that outlet is left out and listed with its
-# narrowest radius, the other planned. (Wider than both: bad input below.)
+# A sphere wider than one branch's narrowest lumen (0.88 mm; the other's is 1.06): that outlet is
+# left out and listed with its narrowest radius, the other planned. (Wider than both: bad input below.)
+# The other's lumen less its uncertainty (half of the phantom's 0.5 mm voxel) leaves the sphere no
+# room: its map is of the lumen as given, and the sphere's fit rules it out.
 narrow_output = os.path.join(work, "narrow")
-run = study("--image", mrnav.sample_path("phantom-mra.mha"), "--sphere-radius", "0.7", "--flows", "Steady",
+run = study("--image", mrnav.sample_path("phantom-mra.mha"), "--sphere-radius", "0.95", "--flows", "Steady",
             "--tracking-periods", "0.1", "--scanner-profiles", "Clinical", "--output", narrow_output)
-mt.check(run.returncode in (0, 1) and "uncertainty (0.25 mm), on the way to 1 of 2 outlets" in run.stdout,
+mt.check(run.returncode == 1 and "does not fit on the way to 1 of 2 outlets" in run.stdout,
          f"a sphere too wide for one branch: the study plans the other and says so ({run.stdout[-600:]}, "
          f"{run.stderr[-600:]})")
 if run.returncode in (0, 1):
@@ -250,7 +251,11 @@ if run.returncode in (0, 1):
     left_out = narrow["too_narrow"]
     mt.check(len(narrow["lines"]) == 1 and narrow["lines"][0]["min_radius_mm"] > 0.95 and len(left_out) == 1 and
              left_out[0]["min_radius_mm"] <= 0.95 and left_out[0]["outlet_mm"][0] > 5 and
-             narrow["lines"][0]["navigability"]["Clinical"]["lumen_radius_offset_mm"] == -0.25 and
+             narrow["lines"][0]["navigability"]["Clinical"]["lumen_radius_offset_mm"] == 0 and
+             narrow["lines"][0]["navigability"]["Clinical"]["FitsNarrowestLumen"] == 0 and
+             narrow["lines"][0]["min_radius_mm"] - 0.25 <= 0.95 and
+             any(r.startswith("line 0: the sphere does not fit where the lumen is as narrow as its uncertainty allows")
+                 and "less 0.25)" in r for r in narrow["verdict"]["profiles"]["Clinical"]["reasons"]) and
              [a["line"] for a in narrow["atlas"]] == [0],
              f"the branch too narrow for the sphere is left out and listed ({left_out}, {len(narrow['lines'])} line)")
 
@@ -345,9 +350,7 @@ for arguments, fragment in ((["--image", os.path.join(work, "missing.nii.gz"), "
                             (["--image", phantom, "--start=500,0,0", outlet], "lies outside the image"),
                             (inlet + [outlet, "--scales", "1,500,3"], "cannot fit the image"),
                             (["--image", phantom, "--start=-30,20,20", outlet], "is not in a vessel"),
-                            (["--image", phantom, "--sphere-radius", "1.2"],
-                             "the path, for the sphere's 1.2 mm radius and the lumen's 0.25 mm uncertainty: every line's "
-                             "lumen narrows to the Minimum Lumen Radius (1.45 mm)"),
+                            (["--image", phantom, "--sphere-radius", "1.2"], "narrows to the Minimum Lumen Radius (1.2 mm)"),
                             (inlet + ["--target=1,2"], "not three comma-separated numbers"),
                             (inlet + [outlet, "--step-length", "-1"], "greater than 0"),
                             (inlet + [outlet, "--output", os.path.join(not_a_folder, "out")],

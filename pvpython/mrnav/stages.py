@@ -77,19 +77,15 @@ def plan_path(options, steps):
             options.start = [round(c, 4) for c in lines.GetPoint(lines.GetCell(0).GetPointId(0))]
             print(f"      the start: the tree's inlet at {', '.join(f'{c:g}' for c in options.start)} mm", flush=True)
     progress(4, steps, f"resampling every {options.step_length} mm ({options.curvature_method} curvature)")
-    # The lines the sphere cannot pass where the lumen is as narrow as its uncertainty allows: left
-    # out, listed (the map is taken at that lumen, below, and needs the sphere to fit it).
-    path.MinimumLumenRadius = options.config.sphere_radius + lumen_radius_uncertainty(options)
-    data = update(path, f"the path, for the sphere's {options.config.sphere_radius:g} mm radius and the lumen's "
-                        f"{lumen_radius_uncertainty(options):g} mm uncertainty")
+    path.MinimumLumenRadius = options.config.sphere_radius  # the lines it cannot pass: left out, listed
+    data = update(path, "the path")
     if data.GetNumberOfPoints() == 0:
         raise StudyError("the centerline holds no usable line; check that it has polylines of two distinct points.")
     options.too_narrow = _left_out(data)
     if options.too_narrow:
-        print(f"      the sphere (radius {options.config.sphere_radius:g} mm) does not fit, with the lumen's "
-              f"uncertainty ({lumen_radius_uncertainty(options):g} mm), on the way to {len(options.too_narrow)} of "
-              f"{len(options.too_narrow) + data.GetNumberOfCells()} outlets: planned without them "
-              "(study.json: too_narrow)", flush=True)
+        print(f"      the sphere (radius {options.config.sphere_radius:g} mm) does not fit on the way to "
+              f"{len(options.too_narrow)} of {len(options.too_narrow) + data.GetNumberOfCells()} outlets: planned "
+              "without them (study.json: too_narrow)", flush=True)
     # The radius the filter chose (mrnavRadiusArray.h) is the path's point scalars.
     scalars = data.GetPointData().GetScalars()
     return path, data, surface, scalars.GetName() if scalars is not None else "None"
@@ -178,15 +174,19 @@ def branch_geometry(path, radius_name):
     return result
 
 
-def navigability(path, index, options, profile, scenario):
-    """The Navigability Map of a line on a scanner profile in `scenario` (flow preset, Tp: the
-    hardest asked for), at the narrowest lumen the procedure's uncertainty allows (its runs that
-    narrow the lumen carry faster blood, and lose the most): its field data, whether the sphere
-    fits, and the required per-axis gradient along the line (for the figure)."""
+def navigability(path, index, options, profile, scenario, min_radius):
+    """The Navigability Map of a line (its narrowest lumen radius `min_radius`, mm, NaN without one) on a
+    scanner profile in `scenario` (flow preset, Tp: the hardest asked for), at the narrowest lumen the
+    procedure's uncertainty allows (its runs that narrow the lumen carry faster blood, and lose the
+    most): its field data, whether the sphere fits there, and the required per-axis gradient along
+    the line (for the figure). Where that lumen leaves the sphere no room, the map is of the lumen as
+    given, and the line does not fit (FitsNarrowestLumen)."""
     from paraview import simple
     from mrnav.figures import _field
     from vtkmodules.util.numpy_support import vtk_to_numpy
     narrowed = -lumen_radius_uncertainty(options)
+    fits_narrowest = not min_radius + narrowed <= options.config.sphere_radius + 1e-9  # mm; NaN: no radius to narrow
+    narrowed = narrowed if fits_narrowest else 0.0
     proxy = pipeline.navigability(path, *scenario, index, profile, options.config,
                                   name=f"Navigability{index}-{profile}", lumen_radius_offset=narrowed)
     data = update(proxy, f"the navigability map of line {index}")
@@ -195,9 +195,11 @@ def navigability(path, index, options, profile, scenario):
                                                     "RequiredMaxGradient", "LargestSphereRadius",
                                                     "RequiredFlowFraction")}
     fits = data.GetPointData().GetArray("CorridorRadius")
-    result["Fits"] = int(fits is None or fits.GetRange()[0] > 0)
+    result["FitsNarrowestLumen"] = int(fits_narrowest)
+    result["narrowest_radius_mm"] = float(min_radius) if math.isfinite(min_radius) else None
+    result["Fits"] = int((fits is None or fits.GetRange()[0] > 0) and fits_narrowest)
     result["flow"], result["tracking_period_s"] = scenario
-    result["lumen_radius_offset_mm"] = narrowed
+    result["lumen_radius_offset_mm"], result["lumen_uncertainty_mm"] = narrowed, lumen_radius_uncertainty(options)
     along = {name: vtk_to_numpy(data.GetPointData().GetArray(name)).tolist()
              for name in ("Abscissa", "PointRequiredMaxGradient")}
     if profile != options.scanner_profiles[0]:

@@ -91,7 +91,8 @@ def run(options, folder):
     for index, line in enumerate(lines):
         line["navigability"], line["along"] = {}, {}
         for profile in profiles:
-            line["navigability"][profile], line["along"][profile] = navigability(path, index, options, profile, hardest)
+            line["navigability"][profile], line["along"][profile] = navigability(path, index, options, profile, hardest,
+                                                                                min(line["radius"]))
 
     ceiling = max(line["navigability"][p]["MaxGradient"] for line in lines for p in profiles)
     progress(7, steps, f"confirming what it would take by simulation (up to {ceiling:.0f} mT/m, {options.runs} runs "
