@@ -26,6 +26,7 @@
         <Documentation>(s) Time between tracked positions, as the simulator's: the plan slows in a bend so that the sphere stays within half the corridor over one tracking delay (seed: 0.1 and 0.2 s).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="LumenRadiusOffset" panel_visibility="advanced" label="Lumen Radius Offset" command="SetLumenRadiusOffset" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-5" max="5"/>
         <Documentation>(mm) Added to the lumen radius along the whole path before it is mapped; negative narrows it. The study maps at minus the lumen's uncertainty (half a voxel by default), the narrowest lumen the Ensemble Study draws, where a narrower lumen carries faster blood; an offset that leaves the sphere no room is refused. 0: the lumen as given.</Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="Tracking">

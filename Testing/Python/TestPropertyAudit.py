@@ -31,6 +31,7 @@ EXPERT = {
     "CenterlinePCHIP": "SplineTolerance SmoothingIterations SmoothingFactor",
     "CenterlineExtraction": "CostPower",
     "CenterlineBranches": "SharedTolerance",
+    "NavigabilityMap": "LumenRadiusOffset",
     "DbDtCalculator": "GradientXArrayName GradientYArrayName GradientZArrayName",
 }
 # What a proxy's own scenario lists replace: the single values must not be inherited.
