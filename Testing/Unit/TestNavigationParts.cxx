@@ -186,7 +186,7 @@ TEST(SpeedPlan, CruiseCurvatureAndScannerLimits)
   {
     EXPECT_DOUBLE_EQ(v, o.V0);
   }
-  // Curvature 0.5 / mm: sqrt(corridor / kappa) / D with D = Tp + latency + update period.
+  // Curvature 0.5 / mm: sqrt(corridor / kappa) / D with D = Tp + latency + update period (Tp 0.1 s).
   const double corridor = 2.0e-3 - 0.3e-3 - 0.1e-3, kappa = 500.0, delay = 0.2;
   for (double v : PlanSpeed(Straight(30.0, 2.0, 0.5), PeriodicFlow(0.0), model).Speed)
   {
@@ -206,6 +206,29 @@ TEST(SpeedPlan, CruiseCurvatureAndScannerLimits)
   const NavigationModel pid(seed);
   EXPECT_DOUBLE_EQ(
     PlanSpeed(Straight(30.0, 2.0, 0.5), PeriodicFlow(0.0), pid).Speed[3], pid.SeedSetpointSpeed(500.0));
+}
+
+TEST(SpeedPlan, ATrackingPeriodShorterThanTheUpdatePeriodDoesNotShortenTheDelay)
+{
+  // A sample between two updates waits for the next one, whose command then holds for a period.
+  NavigationOptions o;
+  o.GradientUpdatePeriod = 0.1;
+  o.TrackingPeriod = 0.05;
+  EXPECT_DOUBLE_EQ(ControlDelay(o), 0.2);
+  o.TrackingPeriod = 0.2;
+  o.TrackingLatency = 0.03;
+  EXPECT_DOUBLE_EQ(ControlDelay(o), 0.33);
+  // So in a bend against the flow a 0.05 s tracker plans as a 0.1 s one, not to a lower floor.
+  o.Gravity = Vector3::Zero();
+  o.TrackingLatency = 0.0;
+  o.TrackingPeriod = 0.05;
+  NavigationOptions tenth = o;
+  tenth.TrackingPeriod = 0.1;
+  const double q = 0.63;
+  const SpeedPlan fast = PlanSpeed(Straight(30.0, 2.0, 0.5), PeriodicFlow(q), NavigationModel(o));
+  const SpeedPlan plain = PlanSpeed(Straight(30.0, 2.0, 0.5), PeriodicFlow(q), NavigationModel(tenth));
+  EXPECT_EQ(fast.Speed, plain.Speed);
+  EXPECT_NEAR(fast.Speed[3], NavigationModel(o).AxialVelocity(q, 2.0e-3) - 4.0 / (500.0 * 0.2), 1e-12);
 }
 
 TEST(SpeedPlan, InABendTheSphereIsNotBrakedHarderThanTheBoundAgainstTheFlow)

@@ -106,7 +106,7 @@ std::vector<double> NavigationFeatures(
   const PeriodicFlow flow = fullFlow.Scaled(o.FlowFraction);
   const NavigationModel model(o);
   const std::size_t n = path.NumberOfPoints();
-  const double delay = o.TrackingPeriod + o.TrackingLatency + o.GradientUpdatePeriod;
+  const double delay = ControlDelay(o);
 
   double brakingTurn = 0.0, brakingTurnIntegral = 0.0, hardBend = 0.0, flowRise = 0.0, peakAxial = 0.0,
          gravityAcross = 0.0;

@@ -265,6 +265,11 @@ void ValidateNavigationOptions(const NavigationOptions& o, const NavigationPath&
       " mm): choose a smaller SphereRadius or another path.");
 }
 
+double ControlDelay(const NavigationOptions& o)
+{
+  return std::max(o.TrackingPeriod, o.GradientUpdatePeriod) + o.TrackingLatency + o.GradientUpdatePeriod;
+}
+
 NavigationModel::NavigationModel(const NavigationOptions& o)
   : O(o)
   , Rs(o.Sphere.Radius)

@@ -114,7 +114,7 @@ SpeedPlan PlanSpeed(const NavigationPath& path, const PeriodicFlow& flow, const 
     }
     return plan;
   }
-  const double delay = o.TrackingPeriod + o.TrackingLatency + o.GradientUpdatePeriod;
+  const double delay = ControlDelay(o);
   const double slowest = 0.1 * o.V0;
   std::vector<double> speed(n), forced(n, 0.0); // the plan without its floors; the floors
   for (std::size_t i = 0; i < n; ++i)
