@@ -208,7 +208,7 @@ TEST(SpeedPlan, CruiseCurvatureAndScannerLimits)
     PlanSpeed(Straight(30.0, 2.0, 0.5), PeriodicFlow(0.0), pid).Speed[3], pid.SeedSetpointSpeed(500.0));
 }
 
-TEST(SpeedPlan, ATrackingPeriodShorterThanTheUpdatePeriodDoesNotShortenTheDelay)
+TEST(SpeedPlan, TheDelayRunsToTheFirstCommandThatSeesANewerSample)
 {
   // A sample between two updates waits for the next one, whose command then holds for a period.
   NavigationOptions o;
@@ -218,6 +218,15 @@ TEST(SpeedPlan, ATrackingPeriodShorterThanTheUpdatePeriodDoesNotShortenTheDelay)
   o.TrackingPeriod = 0.2;
   o.TrackingLatency = 0.03;
   EXPECT_DOUBLE_EQ(ControlDelay(o), 0.33);
+  // Where neither period divides the other a sample waits for its update: one taken 0.05 s after
+  // an update waits 0.05 s, so at Tp 0.15 s a newer sample is seen 0.2 s after the last.
+  o.TrackingLatency = 0.0;
+  o.TrackingPeriod = 0.15;
+  EXPECT_NEAR(ControlDelay(o), 0.15 + 0.05 + 0.1, 1e-12);
+  o.TrackingPeriod = 0.105; // 0.005 s after an update, the sample waits 0.095 s
+  EXPECT_NEAR(ControlDelay(o), 0.105 + 0.095 + 0.1, 1e-12);
+  o.TrackingPeriod = 0.03; // faster than the updates: at 0.01 s after one, it waits 0.09 s
+  EXPECT_NEAR(ControlDelay(o), 0.03 + 0.09 + 0.1, 1e-12);
   // So in a bend against the flow a 0.05 s tracker plans as a 0.1 s one, not to a lower floor.
   o.Gravity = Vector3::Zero();
   o.TrackingLatency = 0.0;

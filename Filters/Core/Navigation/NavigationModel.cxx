@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -267,7 +268,14 @@ void ValidateNavigationOptions(const NavigationOptions& o, const NavigationPath&
 
 double ControlDelay(const NavigationOptions& o)
 {
-  return std::max(o.TrackingPeriod, o.GradientUpdatePeriod) + o.TrackingLatency + o.GradientUpdatePeriod;
+  // The periods in whole time steps, as the simulator realises them from one start. Where neither
+  // divides the other, a sample waits for its update up to the shorter period less their common
+  // divisor beyond what it waits when the clocks meet at every sample or at every update.
+  const long long tracking = std::max(1LL, std::llround(o.TrackingPeriod / o.TimeStep));
+  const long long update = std::max(1LL, std::llround(o.GradientUpdatePeriod / o.TimeStep));
+  const long long wait = std::min(tracking, update) - std::gcd(tracking, update);
+  return std::max(o.TrackingPeriod, o.GradientUpdatePeriod) + o.TrackingLatency + o.GradientUpdatePeriod +
+    static_cast<double>(wait) * o.TimeStep;
 }
 
 NavigationModel::NavigationModel(const NavigationOptions& o)

@@ -163,9 +163,10 @@ const char* ScannerProfileName(ScannerProfile profile);
 /// Sets MaxGradient (all axes) and MaxSlewRate of a preset; Custom leaves them as they are.
 void ApplyScannerProfile(ScannerProfile profile, NavigationOptions& options);
 
-/// How long a wrong belief of where the sphere is acts before a command corrects it (s): the
-/// time to the first update that sees a newer sample, at least one update period however often the
-/// tracker samples, plus the latency, plus the update period that command holds.
+/// How long a wrong belief of where the sphere is acts before a command corrects it, at worst (s):
+/// the time to the first update that sees a newer sample (at least one update period however
+/// often the tracker samples, and longer where neither period divides the other, for a sample then
+/// waits for its update), plus the latency, plus the update period that command holds.
 double ControlDelay(const NavigationOptions& options);
 
 /// Checks the options (throws std::invalid_argument naming the property and the fix).

@@ -3,8 +3,7 @@
 //
 // The speed plan (eq (3) generalised, Predictive): at each path point the least of the cruising
 // speed V0, a curvature limit (the sphere moves v D between the moment it is seen and the moment
-// the next command that sees it anew ends, D = ControlDelay: max(TrackingPeriod,
-// GradientUpdatePeriod) + TrackingLatency + GradientUpdatePeriod; the chord
+// the next command that sees it anew ends, D = ControlDelay in NavigationModel.h; the chord
 // of that arc departs by kappa (v D)^2 / 2 from the axis, kept within half the corridor) and what
 // the scanner can push against the local peak flow with 80 % of its per-axis limits once the
 // weight is held; never below V0 / 10 (slower than that a path is better called not navigable),
