@@ -22,9 +22,9 @@ mt.check(auc >= 0.7, f"AUC {auc:.3f} >= 0.7 on the real windows")
 # fifth of the old staircase's), the same model gave 0.112, and 0.108 on the longest line of the
 # tree that the extraction now finds. Retrained on those blocks it gave 0.108 here but 0.33 on the
 # phantom's screening (Python.StudyScreen), so it is not retrained. A regression ceiling, named as
-# one: the measured 0.108-0.112 plus a margin of 15-20 %. Models retrained since gave 0.084, 0.128
-# and 0.110 on these same simulations (docs/results.md: The card): the figure scatters with the
-# training set by more than the aim's margin.
+# one: the measured 0.108-0.112 plus a margin of 15-20 %. Models retrained since gave 0.084, 0.128,
+# 0.110 and 0.127 on these same simulations (docs/results.md: The card): the figure scatters with
+# the training set by more than the aim's margin.
 TIME_ERROR_CEILING = 0.13
 mt.check(relative <= TIME_ERROR_CEILING,
          f"median relative error of the time {relative:.3f} <= {TIME_ERROR_CEILING} (a ceiling; the aim 0.10 missed)")

@@ -216,8 +216,17 @@ TEST(SpeedPlan, TheDelayRunsToTheFirstCommandThatSeesANewerSample)
   o.TrackingPeriod = 0.05;
   EXPECT_DOUBLE_EQ(ControlDelay(o), 0.2);
   o.TrackingPeriod = 0.2;
+  EXPECT_DOUBLE_EQ(ControlDelay(o), 0.3);
+  // A latency makes a sample taken at an update miss it: at Tp 0.1 s 10 ms of latency delay each
+  // sample by a whole update, as 0.1 s of latency do; at Tp 0.2 s with 30 ms it waits 70 ms more.
+  o.TrackingPeriod = 0.1;
+  o.TrackingLatency = 0.01;
+  EXPECT_NEAR(ControlDelay(o), 0.1 + 0.01 + 0.09 + 0.1, 1e-12);
+  o.TrackingLatency = 0.1;
+  EXPECT_NEAR(ControlDelay(o), 0.1 + 0.1 + 0.0 + 0.1, 1e-12);
+  o.TrackingPeriod = 0.2;
   o.TrackingLatency = 0.03;
-  EXPECT_DOUBLE_EQ(ControlDelay(o), 0.33);
+  EXPECT_NEAR(ControlDelay(o), 0.2 + 0.03 + 0.07 + 0.1, 1e-12);
   // Where neither period divides the other a sample waits for its update: one taken 0.05 s after
   // an update waits 0.05 s, so at Tp 0.15 s a newer sample is seen 0.2 s after the last.
   o.TrackingLatency = 0.0;

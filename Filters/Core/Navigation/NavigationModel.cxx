@@ -268,13 +268,15 @@ void ValidateNavigationOptions(const NavigationOptions& o, const NavigationPath&
 
 double ControlDelay(const NavigationOptions& o)
 {
-  // The periods in whole time steps, as the simulator realises them from one start. Where neither
-  // divides the other, a sample waits for its update up to the shorter period less their common
-  // divisor beyond what it waits when the clocks meet at every sample or at every update.
-  const long long tracking = std::max(1LL, std::llround(o.TrackingPeriod / o.TimeStep));
-  const long long update = std::max(1LL, std::llround(o.GradientUpdatePeriod / o.TimeStep));
-  const long long wait = std::min(tracking, update) - std::gcd(tracking, update);
-  return std::max(o.TrackingPeriod, o.GradientUpdatePeriod) + o.TrackingLatency + o.GradientUpdatePeriod +
+  // On the simulator's step grid, from one start: samples reach the controller `latency` after
+  // they are taken, on a grid of the two periods' greatest common divisor against the updates, and
+  // each waits for the first update at or after its arrival; at worst it arrives just past one.
+  auto steps = [&](double period) { return std::llround(period / o.TimeStep); };
+  const long long update = std::max(1LL, steps(o.GradientUpdatePeriod));
+  const long long common = std::gcd(std::max(1LL, steps(o.TrackingPeriod)), update);
+  const long long past = steps(o.TrackingLatency) % common;
+  const long long wait = update - (past > 0 ? past : common);
+  return o.TrackingPeriod + o.TrackingLatency + o.GradientUpdatePeriod +
     static_cast<double>(wait) * o.TimeStep;
 }
 

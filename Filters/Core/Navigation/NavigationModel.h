@@ -164,9 +164,10 @@ const char* ScannerProfileName(ScannerProfile profile);
 void ApplyScannerProfile(ScannerProfile profile, NavigationOptions& options);
 
 /// How long a wrong belief of where the sphere is acts before a command corrects it, at worst (s):
-/// the time to the first update that sees a newer sample (at least one update period however
-/// often the tracker samples, and longer where neither period divides the other, for a sample then
-/// waits for its update), plus the latency, plus the update period that command holds.
+/// the tracking period to the next sample, its latency, its wait for the first update after it
+/// arrives (at worst an update period less the grid on which samples arrive between updates:
+/// none where the clocks meet at every update, and at least one update period in all however
+/// often the tracker samples), and the update period that command holds.
 double ControlDelay(const NavigationOptions& options);
 
 /// Checks the options (throws std::invalid_argument naming the property and the fix).
