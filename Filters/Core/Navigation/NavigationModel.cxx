@@ -268,9 +268,7 @@ void ValidateNavigationOptions(const NavigationOptions& o, const NavigationPath&
 
 double ControlDelay(const NavigationOptions& o)
 {
-  // On the simulator's step grid, from one start: samples reach the controller `latency` after
-  // they are taken, on a grid of the two periods' greatest common divisor against the updates, and
-  // each waits for the first update at or after its arrival; at worst it arrives just past one.
+  // In whole time steps, as the simulator runs both clocks from one start.
   auto steps = [&](double period) { return std::llround(period / o.TimeStep); };
   const long long update = std::max(1LL, steps(o.GradientUpdatePeriod));
   const long long common = std::gcd(std::max(1LL, steps(o.TrackingPeriod)), update);

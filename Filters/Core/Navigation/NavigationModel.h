@@ -165,9 +165,9 @@ void ApplyScannerProfile(ScannerProfile profile, NavigationOptions& options);
 
 /// How long a wrong belief of where the sphere is acts before a command corrects it, at worst (s):
 /// the tracking period to the next sample, its latency, its wait for the first update after it
-/// arrives (at worst an update period less the grid on which samples arrive between updates:
-/// none where the clocks meet at every update, and at least one update period in all however
-/// often the tracker samples), and the update period that command holds.
+/// arrives, and the update period that command holds. Samples arrive on the grid of the two
+/// periods' greatest common divisor, offset by the latency; the wait is at worst an update period
+/// less that offset (less the divisor where there is none): zero where every sample meets an update.
 double ControlDelay(const NavigationOptions& options);
 
 /// Checks the options (throws std::invalid_argument naming the property and the fix).
