@@ -111,7 +111,7 @@ def _map_reasons(index, line, profile, simulated_clean):
     ask more than the simulator needs, and a note then says so. (reasons, notes)"""
     nav = line["navigability"][profile]
     reasons = []
-    if not nav.get("FitsNarrowestLumen", 1):
+    if not nav["FitsNarrowestLumen"]:
         reasons.append(f"line {index}: the sphere does not fit where the lumen is as narrow as its uncertainty allows "
                        f"({nav['narrowest_radius_mm']:.2f} mm at its narrowest, less {nav['lumen_uncertainty_mm']:.2f})")
     elif not nav["Fits"]:
