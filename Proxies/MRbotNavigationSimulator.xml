@@ -22,7 +22,7 @@
       <OutputPort name="GradientWaveform" index="3"/>
       <DoubleVectorProperty name="TrackingPeriod" label="Tracking Period" command="SetTrackingPeriod" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(s) Time between tracked positions (seed: 0.1 and 0.2 s).</Documentation>
+        <Documentation>(s) Time between tracked positions (seed: 0.1 and 0.2 s); at most Max Time.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NoiseSeed" panel_visibility="advanced" label="Noise Seed" command="SetNoiseSeed" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="0"/>

@@ -21,7 +21,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="GradientUpdatePeriod" panel_visibility="advanced" label="Gradient Update Period" command="SetGradientUpdatePeriod" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>(s) Time between gradient commands (seed: 100 ms). Also the controller's step delta.</Documentation>
+        <Documentation>(s) Time between gradient commands (seed: 100 ms); at most Max Time. Also the controller's step delta.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="PropulsionDutyCycle" panel_visibility="advanced" label="Propulsion Duty Cycle" command="SetPropulsionDutyCycle" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" max="1"/>

@@ -5,7 +5,7 @@ empty output, before any step of work (no progress reported first): negative or 
 the Virtual Fixture Tube, a tube beyond 1 GB, a negative or NaN MeanFlowRate in the simulator and
 the Navigability Map, a Lumen Radius Offset that leaves the sphere no room or is NaN, a negative CostPower in the Centerline Extraction, 10 000 sigma steps in the
 Vessel Segmentation, an unknown ScannerProfile, a negative FlowFraction and a PredictionHorizon
-longer than MaxTime in the navigation filters, a simulator error inside the figures, a Vessel
+longer than MaxTime in the navigation filters, a tracking or update period longer than MaxTime in the simulator, a simulator error inside the figures, a Vessel
 Segmentation of an image with no contrast or with NaN voxels (errors) or of noise only (a warning), and a Centerline Extraction fed the
 raw angiogram, a label with no background or a label of one voxel; and ParaView's abort of a
 navigation, a segmentation and an Ensemble Study."""
@@ -93,6 +93,10 @@ for name, make in (("simulator", simple.MRbotNavigationSimulator), ("Navigabilit
                  "FlowFraction must lie in [0, 1]")
 expect_error("a PredictionHorizon longer than MaxTime",
              simple.MRbotNavigationSimulator(Path=path, PredictionHorizon=2.0, MaxTime=1.0), "is longer than MaxTime")
+# A period of 1e300 s would overflow its count of time steps; any period beyond MaxTime is refused.
+for period in ("TrackingPeriod", "GradientUpdatePeriod"):
+    expect_error(f"a {period} of 1e300 s in the simulator",
+                 simple.MRbotNavigationSimulator(Path=path, **{period: 1e300}), "must not exceed MaxTime")
 
 from mrnav import pipeline  # noqa: E402
 try:

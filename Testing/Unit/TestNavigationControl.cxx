@@ -193,6 +193,14 @@ TEST(NavigationInput, BadInputIsRefusedWithAReason)
   refuse([](NavigationOptions& o) { o.TrackingPeriod = 0.0; }, "must be > 0 s");
   refuse([](NavigationOptions& o) { o.GradientUpdatePeriod = -0.1; }, "must be > 0 s");
   refuse([](NavigationOptions& o) { o.TimeStep = 0.5; }, "TimeStep must not exceed TrackingPeriod");
+  refuse([](NavigationOptions& o) { o.TrackingPeriod = 1e300; }, "must not exceed MaxTime");
+  refuse(
+    [](NavigationOptions& o)
+    {
+      o.MaxTime = 0.5;
+      o.GradientUpdatePeriod = 0.6;
+    },
+    "must not exceed MaxTime");
   refuse([](NavigationOptions& o) { o.TimeStep = std::numeric_limits<double>::quiet_NaN(); },
     "TimeStep must be > 0");
   refuse([](NavigationOptions& o) { o.PropulsionDutyCycle = 0.0; }, "PropulsionDutyCycle");

@@ -221,6 +221,10 @@ void ValidateNavigationOptions(const NavigationOptions& o, const NavigationPath&
     "sample.");
   Require(
     positive(o.MaxTime) && o.MaxTime / o.TimeStep <= 1e10, "MaxTime must be > 0 s and at most 1e10 steps.");
+  // Bounded by MaxTime, every period's count of time steps is bounded too (at most 1e10).
+  Require(o.TrackingPeriod <= o.MaxTime && o.GradientUpdatePeriod <= o.MaxTime,
+    "TrackingPeriod and GradientUpdatePeriod must not exceed MaxTime: the run would end before its "
+    "second sample or update; shorten the periods or lengthen MaxTime.");
   Require(positive(o.StallTime), "StallTime must be > 0 s.");
   Require(std::isfinite(o.TrackingNoise) && o.TrackingNoise >= 0.0 && o.TrackingLatency >= 0.0 &&
       o.TrackingLatency < o.MaxTime,
