@@ -223,7 +223,8 @@ def _fitted_voxel(voxel, anisotropy, narrowest):
 
 # The TOF tree's sub-trees (mm at scale 1 unless said): a ball of 25-40 mm around a point of the
 # tree; radii of at least 0.3 mm (a running median of seven points, the label's staircase aside);
-# every branch at least five of its radii long, and the trunk to the first fork too; 2-6 outlets.
+# every branch at least five of its radii long, and the trunk to the first fork too, its tip out of
+# the rest's lumen by its own radius; 2-6 outlets.
 TREE_BALL = (25.0, 40.0)
 TREE_MINIMUM_RADIUS = 0.3
 TREE_BRANCH_RADII = 5.0
@@ -288,11 +289,24 @@ def sub_tree(lines, random, minimum_radius=TREE_MINIMUM_RADIUS):
             found.append(nodes)
         return found
 
+    def buried(nodes):
+        """Whether the branch's tip stands out of the rest of the sub-tree's lumen by less than its
+        own radius: two lines side by side through one vessel, no outlet of the image."""
+        rest, stack = [], [top]
+        while stack:
+            node = stack.pop()
+            stack += children[node]
+            rest.append(node)
+        rest = np.setdiff1d(rest, nodes)
+        gap = np.linalg.norm(points[rest] - points[nodes[0]], axis=1) - median[rest]
+        return gap.min() < median[nodes[0]]
+
     while True:
         found = branches()
         if len(found) < 2:
             return None
-        short = [nodes for nodes in found if step[nodes].sum() < TREE_BRANCH_RADII * np.median(median[nodes])]
+        short = [nodes for nodes in found
+                 if step[nodes].sum() < TREE_BRANCH_RADII * np.median(median[nodes]) or buried(nodes)]
         if not short:
             break
         for node in min(short, key=lambda nodes: step[nodes].sum()):
