@@ -273,43 +273,44 @@ def sub_tree(lines, random, minimum_radius=TREE_MINIMUM_RADIUS):
             children[p].append(i)
     step = np.linalg.norm(points - points[np.maximum(parent, 0)], axis=1)
 
-    def branches():
-        """(nodes from the fork's child to the leaf) for every leaf, and the trunk to the first fork."""
-        leaves, stack = [], [top]
+    def sub_tree_nodes():
+        """Every node of the sub-tree, from `top` down."""
+        nodes, stack = [], [top]
         while stack:
             node = stack.pop()
             stack += children[node]
-            if not children[node]:
-                leaves.append(node)
+            nodes.append(node)
+        return nodes
+
+    def branches(nodes):
+        """(nodes from the fork's child to the leaf) for every leaf of `nodes`, and the trunk to the
+        first fork."""
         found = []
-        for leaf in leaves:
-            nodes = [leaf]
-            while nodes[-1] != top and len(children[parent[nodes[-1]]]) == 1:
-                nodes.append(parent[nodes[-1]])
-            found.append(nodes)
+        for leaf in (node for node in nodes if not children[node]):
+            branch = [leaf]
+            while branch[-1] != top and len(children[parent[branch[-1]]]) == 1:
+                branch.append(parent[branch[-1]])
+            found.append(branch)
         return found
 
-    def buried(nodes):
-        """Whether the branch's tip stands out of the rest of the sub-tree's lumen by less than its
-        own radius: two lines side by side through one vessel, no outlet of the image."""
-        rest, stack = [], [top]
-        while stack:
-            node = stack.pop()
-            stack += children[node]
-            rest.append(node)
-        rest = np.setdiff1d(rest, nodes)
-        gap = np.linalg.norm(points[rest] - points[nodes[0]], axis=1) - median[rest]
-        return gap.min() < median[nodes[0]]
+    def buried(branch, nodes):
+        """Whether the branch's tip stands out of the rest of the sub-tree's lumen (`nodes` less the
+        branch) by less than its own radius: two lines side by side through one vessel, no outlet of
+        the image."""
+        rest = np.setdiff1d(nodes, branch)
+        gap = np.linalg.norm(points[rest] - points[branch[0]], axis=1) - median[rest]
+        return gap.min() < median[branch[0]]
 
     while True:
-        found = branches()
+        nodes = sub_tree_nodes()
+        found = branches(nodes)
         if len(found) < 2:
             return None
-        short = [nodes for nodes in found
-                 if step[nodes].sum() < TREE_BRANCH_RADII * np.median(median[nodes]) or buried(nodes)]
+        short = [branch for branch in found
+                 if step[branch].sum() < TREE_BRANCH_RADII * np.median(median[branch]) or buried(branch, nodes)]
         if not short:
             break
-        for node in min(short, key=lambda nodes: step[nodes].sum()):
+        for node in min(short, key=lambda branch: step[branch].sum()):
             keep[node] = False
         children = [[c for c in cs if keep[c]] for cs in children]
     trunk = [top]
