@@ -2,11 +2,12 @@
 """Real anatomy, seeded, from a real tree: the Lausanne TOF-MRA label's tree as MRNav extracts it
 (mrnav_anatomy.tof_lines), cut per seed to a connected sub-tree (a ball of 25-40 mm around a point
 of the tree, re-rooted where that point's line enters it, 2-6 outlets, radii of 0.3 mm and up,
-branches at least five radii long, each tip out of the rest's lumen by its own radius) and turned into an angiogram as the aorta families are
-(mrnav_anatomy.tree_family: the whole sub-tree scaled by 0.5-3, voxels of 0.3-1.0 mm isotropic or
-1:2 with at least 1.2 across the narrowest radius, a random orientation, grey with bias and Rician
-noise, or a binary label), each through the study's own chain with every default but the start and
-the targets, and scored against the generating lines.
+branches at least five radii long, each tip out of the rest's lumen by its own radius) and turned
+into an angiogram as the aorta families are (mrnav_anatomy.tree_family: the whole sub-tree scaled
+by 0.5-3, voxels of 0.3-1.0 mm isotropic or 1:2 with at least 1.2 across the narrowest radius, a
+random orientation, grey with bias and Rician noise, or a binary label), each through the study's
+own chain with every default but the start and the targets, and scored against the generating
+lines.
 
 Reserved seeds only: the sub-tree's constants were tried on seeds 1-8 (Testing/README.md). The
 aims are the real-anatomy issue's: axis mean within 0.5 mm and half a voxel, median radius within

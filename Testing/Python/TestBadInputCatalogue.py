@@ -1,13 +1,15 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Bad input the GUI's domains forbid but scripts can still set, and inputs too large to answer
 honestly: each filter enforces the domain itself, with one error that names the property and an
-empty output, before any step of work (no progress reported first): negative or non-finite radii and coordinates in
-the Virtual Fixture Tube, a tube beyond 1 GB, a negative or NaN MeanFlowRate in the simulator and
-the Navigability Map, a Lumen Radius Offset that leaves the sphere no room or is NaN, a negative CostPower in the Centerline Extraction, 10 000 sigma steps in the
-Vessel Segmentation, an unknown ScannerProfile, a negative FlowFraction and a PredictionHorizon
-longer than MaxTime in the navigation filters, a tracking or update period longer than MaxTime in the simulator, a simulator error inside the figures, a Vessel
-Segmentation of an image with no contrast or with NaN voxels (errors) or of noise only (a warning), and a Centerline Extraction fed the
-raw angiogram, a label with no background or a label of one voxel; and ParaView's abort of a
+empty output, before any step of work (no progress reported first): negative or non-finite radii
+and coordinates in the Virtual Fixture Tube, a tube beyond 1 GB, a negative or NaN MeanFlowRate in
+the simulator and the Navigability Map, a Lumen Radius Offset that leaves the sphere no room or is
+NaN, a negative CostPower in the Centerline Extraction, 10 000 sigma steps in the Vessel
+Segmentation, an unknown ScannerProfile, a negative FlowFraction and a PredictionHorizon longer
+than MaxTime in the navigation filters, a tracking or update period longer than MaxTime in the
+simulator, a simulator error inside the figures, a Vessel Segmentation of an image with no contrast
+or with NaN voxels (errors) or of noise only (a warning), and a Centerline Extraction fed the raw
+angiogram, a label with no background or a label of one voxel; and ParaView's abort of a
 navigation, a segmentation and an Ensemble Study."""
 import os
 import tempfile
