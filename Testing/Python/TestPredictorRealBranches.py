@@ -10,12 +10,22 @@ refused for a path feature outside the training (the conditions are inside), and
 study simulates it). Reports the area under the ROC curve of the clean-arrival probability and the
 median relative error of the time to target against the simulations; the checks are floors below
 what is measured (docs/results.md: Navigation Predictor), so that a model that has lost what it learned
-fails here."""
+fails here. Each vessel's figures are printed apart before the pooled ones that are checked."""
+import numpy as np
+
 import mrnav_real_vessels
 import mrnav_testing as mt
 
-runs = mrnav_real_vessels.navigate(mrnav_real_vessels.blocks(held_out=True))
-auc, relative = mrnav_real_vessels.summary(*runs[:4])
+# Each vessel apart first: the pooled median leans on the aorta's long runs, predicted within a
+# few per cent, and so hides how far off the cerebral windows' short ones are.
+chosen = mrnav_real_vessels.blocks(held_out=True)
+per_vessel = {vessel: mrnav_real_vessels.navigate(chosen, vessels=(vessel,))[:4]
+              for vessel in mrnav_real_vessels.CONDITIONS}
+for vessel, runs in per_vessel.items():
+    print(f"--- the {vessel} alone")
+    mrnav_real_vessels.summary(*runs)
+print("--- both")
+auc, relative = mrnav_real_vessels.summary(*(np.concatenate(parts) for parts in zip(*per_vessel.values())))
 mt.check(auc >= 0.7, f"AUC {auc:.3f} >= 0.7 on the real windows")
 # The issue's aim is 0.10, missed. The bundled model gives 0.103 on the blocks cut from the
 # earlier centerlines; on today's, smoothed at the vessel's own scale (their median curvature a
