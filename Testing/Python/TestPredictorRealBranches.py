@@ -27,15 +27,11 @@ for vessel, runs in per_vessel.items():
 print("--- both")
 auc, relative = mrnav_real_vessels.summary(*(np.concatenate(parts) for parts in zip(*per_vessel.values())))
 mt.check(auc >= 0.7, f"AUC {auc:.3f} >= 0.7 on the real windows")
-# The issue's aim is 0.10, missed. The bundled model gives 0.103 on the blocks cut from the
-# earlier centerlines; on today's, smoothed at the vessel's own scale (their median curvature a
-# fifth of the old staircase's), the same model gave 0.112, and 0.108 on the longest line of the
-# tree that the extraction now finds. Retrained on those blocks it gave 0.108 here but 0.33 on the
-# phantom's screening (Python.StudyScreen), so it is not retrained. A regression ceiling, named as
-# one: the measured 0.108-0.112 plus a margin of 15-20 %. Models retrained since gave 0.084, 0.128,
-# 0.110 and 0.127 on these same simulations (docs/results.md: The card): the figure scatters with
-# the training set by more than the aim's margin.
-TIME_ERROR_CEILING = 0.13
-mt.check(relative <= TIME_ERROR_CEILING,
-         f"median relative error of the time {relative:.3f} <= {TIME_ERROR_CEILING} (a ceiling; the aim 0.10 missed)")
+# The issue's aim is 0.10. It was missed while the planned time, the time model's base, left out
+# the release's wait: these windows' runs last 0.03-0.6 s, in pulsatile flow most of it that wait,
+# and models retrained on the same simulations gave 0.084-0.128 (docs/results.md: The card), a
+# scatter wider than the aim's margin. With the wait counted (2026-12-25): 0.074, the TOF-MRA
+# alone 0.100 (0.167 before), the aorta 0.012; the aim is held.
+TIME_ERROR_AIM = 0.10
+mt.check(relative <= TIME_ERROR_AIM, f"median relative error of the time {relative:.3f} <= {TIME_ERROR_AIM}")
 mt.finish()

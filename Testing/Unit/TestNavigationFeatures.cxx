@@ -79,6 +79,13 @@ TEST(NavigationFeatures, AStraightTubeAndAQuarterCircleInClosedForm)
   EXPECT_NEAR(Feature(g, "MaxBrakingTurn"), 100.0 * axial * 0.2, 1e-12)
     << "kappa u D, D = Tp + update period";
   EXPECT_EQ(Feature(g, "GravityAcrossMPerS2"), 0.0);
+  // Released a tenth of a cycle after the peak at 0.2 s: the planned time counts the wait, as the
+  // time to target does, and then the plan's speeds, which do not depend on it.
+  EXPECT_NEAR(ReleaseTime(PeriodicFlow(pulse), o), 0.2 + 0.1 * 0.8, 1e-12);
+  NavigationOptions atOnce = o;
+  atOnce.Release = ReleaseTiming::AtOnce;
+  EXPECT_NEAR(Feature(g, "PlannedTimeS"),
+    0.28 + Feature(NavigationFeatures(arc, PeriodicFlow(pulse), atOnce), "PlannedTimeS"), 1e-12);
 
   // The path's own features, which the predictor checks before the options: the same values,
   // and NaN for every feature of the conditions.

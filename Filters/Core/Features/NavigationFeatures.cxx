@@ -110,7 +110,9 @@ std::vector<double> NavigationFeatures(
 
   double brakingTurn = 0.0, brakingTurnIntegral = 0.0, hardBend = 0.0, flowRise = 0.0, peakAxial = 0.0,
          gravityAcross = 0.0;
-  double required = 0.0, margin = std::numeric_limits<double>::infinity(), plannedTime = 0.0;
+  // The plan's time counts from the start of the flow, as the time to target does: the release's
+  // wait and then the plan's speeds.
+  double required = 0.0, margin = std::numeric_limits<double>::infinity(), plannedTime = ReleaseTime(flow, o);
   std::size_t swept = 0, notNavigable = 0;
   for (std::size_t i = 0; i < n; ++i)
   {

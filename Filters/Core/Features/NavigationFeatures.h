@@ -9,8 +9,9 @@
 // the flow along the path), the scanner and tracker (gradient and slew limits, the full-scale
 // ramp that the safety mode plans, tracking period and noise, the sphere, gravity across the
 // path) and one Navigability Map at these conditions (the largest per-axis gradient it needs, its
-// smallest margin, the shares of the path swept or not navigable, the planned time). Each is a few
-// passes over the path's points: microseconds, where the simulation takes milliseconds.
+// smallest margin, the shares of the path swept or not navigable, the planned time from the
+// start of the flow, the release's wait included as in the time to target). Each is a few passes
+// over the path's points: microseconds, where the simulation takes milliseconds.
 #pragma once
 
 #include "NavigationSimulator.h"

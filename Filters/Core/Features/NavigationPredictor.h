@@ -5,10 +5,10 @@
 //
 // A model directory holds five boosters: CleanArrival (the probability of arriving with no wall
 // contact and no corridor violation), TimeToTarget and RMSError (the log of the time over the
-// features' PlannedTimeS, the speed plan's own time, and log mm, fitted on the runs that arrive)
-// and their Spread models (the absolute error of those in log units, fitted on folds they did not
-// see). Each booster carries its role, the conditions' and the path features' training ranges
-// as attributes, and the feature names of NavigationFeatureNames().
+// features' PlannedTimeS, the release's wait and the speed plan's time, and log mm, fitted on the
+// runs that arrive) and their Spread models (the absolute error of those in log units, fitted on
+// folds they did not see). Each booster carries its role, the conditions' and the path features'
+// training ranges as attributes, and the feature names of NavigationFeatureNames().
 #pragma once
 
 #include <memory>

@@ -196,6 +196,11 @@ private:
 };
 } // namespace
 
+double ReleaseTime(const PeriodicFlow& flow, const NavigationOptions& o)
+{
+  return o.Release == ReleaseTiming::AfterSystolicPeak ? flow.TimeAfterPeak(o.ReleasePhase) : 0.0;
+}
+
 NavigationResult SimulateNavigation(const NavigationPath& path, const PeriodicFlow& flow,
   const NavigationOptions& o, const std::function<void(double)>& progress)
 {
@@ -229,8 +234,7 @@ NavigationResult SimulateNavigation(const NavigationPath& path, const PeriodicFl
   }
 
   // The catheter holds the sphere until the release; the wait counts in MaxTime and the time to target.
-  const double release =
-    o.Release == ReleaseTiming::AfterSystolicPeak ? flow.TimeAfterPeak(o.ReleasePhase) : 0.0;
+  const double release = ReleaseTime(flow, o);
   const long long maxSteps = std::max(1LL, static_cast<long long>(std::ceil((o.MaxTime - release) / dt)));
   const long long trackingEvery = std::max(1LL, std::llround(o.TrackingPeriod / dt));
   const long long updateEvery = std::max(1LL, std::llround(o.GradientUpdatePeriod / dt));

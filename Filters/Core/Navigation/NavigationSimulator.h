@@ -101,6 +101,10 @@ struct NavigabilityRequirements
 NavigabilityRequirements AssessRequirements(
   const NavigationPath& path, const PeriodicFlow& flow, const NavigationOptions& options);
 
+/// When the catheter lets the sphere go (s from the start of the flow): ReleasePhase of a cycle
+/// after the systolic peak, or at once. The wait counts in the time to target.
+double ReleaseTime(const PeriodicFlow& flow, const NavigationOptions& o);
+
 /// Runs one navigation in the flow times options.FlowFraction. `progress`, if given, is called
 /// with the fraction of MaxTime done.
 NavigationResult SimulateNavigation(const NavigationPath& path, const PeriodicFlow& flow,
