@@ -8,9 +8,10 @@ flow at three mean flows, Tp 0.1 and 0.2 s; gravity off, 0.1 mm of noise) and pr
 filter, one window at a time (mrnav_real_vessels.navigate); a window the filter refuses must be
 refused for a path feature outside the training (the conditions are inside), and is left out (the
 study simulates it). Reports the area under the ROC curve of the clean-arrival probability and the
-median relative error of the time to target against the simulations; the checks are floors below
-what is measured (docs/results.md: Navigation Predictor), so that a model that has lost what it learned
-fails here. Each vessel's figures are printed apart before the pooled ones that are checked."""
+median relative error of the time to target against the simulations: the AUC against a floor below
+what is measured (docs/results.md: Navigation Predictor), so that a model that has lost what it
+learned fails here, the time against the aim. Each vessel's figures are printed apart before the
+pooled ones that are checked."""
 import numpy as np
 
 import mrnav_real_vessels
