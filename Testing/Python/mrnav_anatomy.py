@@ -258,9 +258,9 @@ def sub_tree(lines, random, minimum_radius=TREE_MINIMUM_RADIUS):
     point drawn along the tree, where the radius is at least `minimum_radius`, re-rooted where the
     drawn point's line enters the ball; branches shorter than TREE_BRANCH_RADII of their radii
     cut off, and those whose tip stands out of the rest's lumen by less than its own radius (two
-    lines through one vessel), and as many of the outlets left as a count drawn in 2-6: [(points, radii)] from the
-    new root to each outlet, the longest first, or None when fewer than two outlets are left or
-    the trunk to the first fork is shorter than a branch may be."""
+    lines through one vessel), and as many of the outlets left as a count drawn in 2-6:
+    [(points, radii)] from the new root to each outlet, the longest first, or None when fewer than
+    two outlets are left or the trunk to the first fork is shorter than a branch may be."""
     points, radii, median, parent = _tree(lines)
     thick = np.flatnonzero(median >= minimum_radius)
     centre = int(random.choice(thick))  # the points are about evenly spaced: a draw along the tree
